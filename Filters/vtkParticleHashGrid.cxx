@@ -1,0 +1,327 @@
+#include "vtkParticleHashGrid.h"
+
+#include "ParticleAOHashGridKernels.h"
+#include "ParticleAOParticles.h"
+#include "ParticleAOTimer.h"
+#include "vtkParticleGLContext.h"
+
+#include "vtkFloatArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointSet.h"
+
+#include <stdexcept>
+
+vtkStandardNewMacro(vtkParticleHashGrid);
+
+struct vtkParticleHashGrid::Internals
+{
+  vtkSmartPointer<vtkPointSet> DataSet;
+  vtkSmartPointer<vtkParticleGLContext> Context;
+  particleao::HashGridLayout Layout;
+  std::size_t Count = 0;
+  vtkMTimeType BuildTime = 0; // max(this, data) MTime at the last successful build
+  bool Built = false;
+  particleao::HashGridCPU CPU;
+  std::unique_ptr<particleao::HashGridGPU> GPU; // created and destroyed in Context
+  vtkSmartPointer<vtkIdTypeArray> CellStarts;
+  vtkSmartPointer<vtkIdTypeArray> SortedIds;
+  vtkSmartPointer<vtkFloatArray> SortedParticles;
+
+  void ReleaseGPU()
+  {
+    if (this->GPU && this->Context)
+    {
+      this->Context->Run([this] { this->GPU.reset(); });
+    }
+    this->GPU.reset();
+  }
+};
+
+vtkParticleHashGrid::vtkParticleHashGrid()
+  : Impl(new Internals)
+{
+}
+
+vtkParticleHashGrid::~vtkParticleHashGrid()
+{
+  this->Impl->ReleaseGPU();
+}
+
+void vtkParticleHashGrid::SetDataSet(vtkPointSet* points)
+{
+  if (this->Impl->DataSet != points)
+  {
+    this->Impl->DataSet = points;
+    this->Modified();
+  }
+}
+
+vtkPointSet* vtkParticleHashGrid::GetDataSet()
+{
+  return this->Impl->DataSet;
+}
+
+void vtkParticleHashGrid::SetContext(vtkParticleGLContext* context)
+{
+  if (this->Impl->Context != context)
+  {
+    this->Impl->ReleaseGPU();
+    this->Impl->Context = context;
+    this->Impl->Built = false;
+    this->Modified();
+  }
+}
+
+vtkParticleGLContext* vtkParticleHashGrid::GetContext()
+{
+  if (!this->Impl->Context)
+  {
+    this->Impl->Context = vtkParticleGLContext::GetGlobal();
+  }
+  return this->Impl->Context;
+}
+
+namespace
+{
+template <typename T>
+vtkSmartPointer<vtkIdTypeArray> ToIdArray(const std::vector<T>& values, const char* name)
+{
+  auto array = vtkSmartPointer<vtkIdTypeArray>::New();
+  array->SetName(name);
+  array->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  for (std::size_t i = 0; i < values.size(); ++i)
+  {
+    array->SetValue(static_cast<vtkIdType>(i), static_cast<vtkIdType>(values[i]));
+  }
+  return array;
+}
+}
+
+bool vtkParticleHashGrid::Build()
+{
+  Internals& impl = *this->Impl;
+  vtkMTimeType mtime = this->GetMTime();
+  if (impl.DataSet)
+  {
+    mtime = std::max(mtime, impl.DataSet->GetMTime());
+  }
+  if (impl.Built && impl.BuildTime == mtime)
+  {
+    return true;
+  }
+  impl.Built = false;
+  impl.CellStarts = nullptr;
+  impl.SortedIds = nullptr;
+  impl.SortedParticles = nullptr;
+  this->BackendUsed.clear();
+  this->UploadTime = this->HashTime = this->ScanTime = this->SortTime = 0.0;
+
+  // Particles relative to the bounds' minimum, validated.
+  const double t0 = particleao::NowMs();
+  particleao::ParticleSet particles;
+  std::string error;
+  if (!particleao::ExtractParticles(impl.DataSet, this->RadiusArrayName.c_str(), this->Radius,
+        nullptr, particles, error))
+  {
+    vtkErrorMacro(<< "Cannot build the hash grid: " << error);
+    return false;
+  }
+  particleao::HashGridSettings settings;
+  settings.CellSize = this->CellSize;
+  settings.MaxNumberOfCells = static_cast<std::size_t>(this->MaxNumberOfCells);
+  std::string warning;
+  impl.Layout = particleao::ComputeHashGridLayout(
+    particles.Bounds, particles.MaxRadius, particles.Count, settings, warning);
+  if (particles.Count == 0)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      impl.Layout.Origin[a] = 0.0;
+    }
+  }
+  if (!warning.empty())
+  {
+    vtkWarningMacro(<< warning);
+  }
+  impl.Count = particles.Count;
+  const double prepare = particleao::NowMs() - t0;
+
+  // Backend: the GPU unless told otherwise or no context can be made.
+  bool useGPU = this->Backend != CPU;
+  if (useGPU && !this->GetContext()->Initialize())
+  {
+    if (this->Backend == GPU)
+    {
+      vtkErrorMacro(<< "The GPU backend was requested but no OpenGL 4.3 context could be made:\n"
+                    << impl.Context->GetFailureReason()
+                    << "Use SetBackendToCPU() or SetBackendToAuto().");
+      return false;
+    }
+    vtkWarningMacro(<< "No OpenGL 4.3 context could be made, using the CPU backend:\n"
+                    << impl.Context->GetFailureReason());
+    useGPU = false;
+  }
+
+  particleao::HashGridTimes times;
+  if (useGPU)
+  {
+    const long long maxBytes = impl.Context->GetMaxStorageBlockSize();
+    try
+    {
+      impl.Context->Run([&] {
+        if (!impl.GPU)
+        {
+          impl.GPU.reset(new particleao::HashGridGPU);
+        }
+        impl.GPU->Build(particles.XYZR.data(), particles.Count, impl.Layout, maxBytes, times);
+      });
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< "GPU hash grid failed: " << e.what());
+      impl.ReleaseGPU();
+      return false;
+    }
+    impl.CPU = particleao::HashGridCPU();
+    this->BackendUsed = "GPU";
+  }
+  else
+  {
+    impl.ReleaseGPU();
+    impl.CPU.Build(particles.XYZR.data(), particles.Count, impl.Layout, times);
+    this->BackendUsed = "CPU";
+  }
+  this->UploadTime = prepare + times.Upload;
+  this->HashTime = times.Hash;
+  this->ScanTime = times.Scan;
+  this->SortTime = times.Sort;
+  impl.Built = true;
+  impl.BuildTime = mtime;
+  return true;
+}
+
+void vtkParticleHashGrid::GetDimensions(int dims[3])
+{
+  std::copy(this->Impl->Layout.Dims, this->Impl->Layout.Dims + 3, dims);
+}
+
+void vtkParticleHashGrid::GetOrigin(double origin[3])
+{
+  std::copy(this->Impl->Layout.Origin, this->Impl->Layout.Origin + 3, origin);
+}
+
+double vtkParticleHashGrid::GetCellSize()
+{
+  return this->Impl->Built ? this->Impl->Layout.CellSize : this->CellSize;
+}
+
+vtkIdType vtkParticleHashGrid::GetNumberOfCells()
+{
+  return this->Impl->Built ? static_cast<vtkIdType>(this->Impl->Layout.NumberOfCells()) : 0;
+}
+
+vtkIdType vtkParticleHashGrid::GetNumberOfParticles()
+{
+  return this->Impl->Built ? static_cast<vtkIdType>(this->Impl->Count) : 0;
+}
+
+vtkIdTypeArray* vtkParticleHashGrid::GetCellStarts()
+{
+  Internals& impl = *this->Impl;
+  if (!impl.CellStarts && impl.Built)
+  {
+    if (impl.GPU)
+    {
+      std::vector<std::uint32_t> starts;
+      impl.Context->Run([&] { starts = impl.GPU->ReadCellStarts(); });
+      impl.CellStarts = ToIdArray(starts, "CellStarts");
+    }
+    else
+    {
+      impl.CellStarts = ToIdArray(impl.CPU.CellStarts, "CellStarts");
+    }
+  }
+  return impl.CellStarts;
+}
+
+vtkIdTypeArray* vtkParticleHashGrid::GetSortedIds()
+{
+  Internals& impl = *this->Impl;
+  if (!impl.SortedIds && impl.Built)
+  {
+    if (impl.GPU)
+    {
+      std::vector<std::uint32_t> ids;
+      impl.Context->Run([&] { ids = impl.GPU->ReadSortedIds(); });
+      impl.SortedIds = ToIdArray(ids, "SortedIds");
+    }
+    else
+    {
+      impl.SortedIds = ToIdArray(impl.CPU.SortedIds, "SortedIds");
+    }
+  }
+  return impl.SortedIds;
+}
+
+vtkFloatArray* vtkParticleHashGrid::GetSortedParticles()
+{
+  Internals& impl = *this->Impl;
+  if (!impl.SortedParticles && impl.Built)
+  {
+    std::vector<float> values;
+    if (impl.GPU)
+    {
+      impl.Context->Run([&] { values = impl.GPU->ReadSortedParticles(); });
+    }
+    else
+    {
+      values = impl.CPU.SortedParticles;
+    }
+    impl.SortedParticles = vtkSmartPointer<vtkFloatArray>::New();
+    impl.SortedParticles->SetName("SortedParticles");
+    impl.SortedParticles->SetNumberOfComponents(4);
+    impl.SortedParticles->SetNumberOfTuples(static_cast<vtkIdType>(impl.Count));
+    std::copy(values.begin(), values.end(), impl.SortedParticles->GetPointer(0));
+  }
+  return impl.SortedParticles;
+}
+
+vtkIdType vtkParticleHashGrid::GetGPUBytes()
+{
+  Internals& impl = *this->Impl;
+  return impl.GPU ? static_cast<vtkIdType>(impl.GPU->GPUBytes()) : 0;
+}
+
+particleao::HashGridGPU* vtkParticleHashGrid::GetGPUGrid()
+{
+  return this->Impl->Built ? this->Impl->GPU.get() : nullptr;
+}
+
+void vtkParticleHashGrid::ReleaseResources()
+{
+  this->Impl->ReleaseGPU();
+  this->Impl->CPU = particleao::HashGridCPU();
+  this->Impl->CellStarts = nullptr;
+  this->Impl->SortedIds = nullptr;
+  this->Impl->SortedParticles = nullptr;
+  this->Impl->Built = false;
+}
+
+void vtkParticleHashGrid::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "DataSet: " << this->Impl->DataSet.GetPointer() << "\n";
+  os << indent << "RadiusArrayName: " << this->RadiusArrayName << "\n";
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "CellSize: " << this->CellSize << " (used: " << this->Impl->Layout.CellSize
+     << ")\n";
+  os << indent << "MaxNumberOfCells: " << this->MaxNumberOfCells << "\n";
+  os << indent << "Backend: " << (this->Backend == GPU ? "GPU" : this->Backend == CPU ? "CPU" : "Auto")
+     << "\n";
+  os << indent << "BackendUsed: " << this->BackendUsed << "\n";
+  os << indent << "Dimensions: " << this->Impl->Layout.Dims[0] << " " << this->Impl->Layout.Dims[1]
+     << " " << this->Impl->Layout.Dims[2] << "\n";
+  os << indent << "Times (ms): upload " << this->UploadTime << ", hash " << this->HashTime
+     << ", scan " << this->ScanTime << ", sort " << this->SortTime << "\n";
+}

@@ -1,0 +1,7 @@
+# The ParaView plugin `ParticleAO`: the module libraries that Python uses too (no second copy),
+# plus the server-manager XML. Added by paraview_plugin_build() in the top-level CMakeLists.txt.
+paraview_add_plugin(ParticleAO
+  VERSION "${PROJECT_VERSION}"
+  MODULES ParticleAO::Filters ParticleAO::Rendering
+  SERVER_MANAGER_XML ParticleAO.xml
+  XML_DOCUMENTATION OFF)

@@ -1,0 +1,5 @@
+set(classes
+  vtkParticleAOMapper)
+
+vtk_module_add_module(ParticleAO::Rendering
+  CLASSES ${classes})
