@@ -51,22 +51,22 @@ HashGridLayout ComputeHashGridLayout(const double bounds[6], double maxRadius,
   std::size_t cells = CellsFor(edge, cellSize, layout.Dims);
   if (cells > maxCells)
   {
-    // Grow the cell until the grid fits: start from the volume estimate, then step up.
+    // The smallest cell that fits: the count falls monotonically as the cell grows, so bisect
+    // (in log space) between the requested size and one cell spanning the longest edge.
     const double requested = cellSize;
     const std::size_t requestedCells = cells;
-    double volume = 1.0;
-    for (int a = 0; a < 3; ++a)
+    double lo = cellSize, hi = std::max(longest, cellSize) * 1.000001;
+    for (int iteration = 0; iteration < 100 && hi > lo * (1 + 1e-9); ++iteration)
     {
-      volume *= std::max(edge[a], cellSize);
+      const double mid = std::sqrt(lo * hi);
+      (CellsFor(edge, mid, layout.Dims) > maxCells ? lo : hi) = mid;
     }
-    cellSize = std::max(cellSize, std::cbrt(volume / double(maxCells)));
-    while ((cells = CellsFor(edge, cellSize, layout.Dims)) > maxCells)
-    {
-      cellSize *= 1.01;
-    }
+    cellSize = hi;
+    cells = CellsFor(edge, cellSize, layout.Dims);
     std::ostringstream s;
     s << "The particles' bounds (" << edge[0] << " x " << edge[1] << " x " << edge[2]
-      << ") need " << requestedCells << " hash-grid cells of size " << requested
+      << ") need " << (requestedCells >= std::size_t(1e18) ? "over 10^18" : std::to_string(requestedCells))
+      << " hash-grid cells of size " << requested
       << ", more than MaxNumberOfCells = " << maxCells << "; using cells of size " << cellSize
       << " (" << cells << " cells) instead. Searches get slower; if a few outlying particles "
       << "cause this, remove them, or raise MaxNumberOfCells.";

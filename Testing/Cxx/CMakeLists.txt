@@ -1,1 +1,48 @@
+# C++ tests: one executable per topic, one ctest entry per case (STYLE.md). GL compute tests run
+# under EGL and under OSMesa (PARTICLEAO_GL); a test that cannot run here returns 125 (skipped).
+set(test_env
+  "PARTICLEAO_DATA=${CMAKE_SOURCE_DIR}/Data")
+# Any VTK error or warning that a test did not observe itself fails it (vtkLogger's "ERR|").
+set(fail_on_vtk_messages "ERR\\|;WARN\\|")
 
+function (particleao_add_test_executable name)
+  add_executable(${name} ${name}.cxx)
+  target_link_libraries(${name} PRIVATE ${ARGN})
+endfunction ()
+
+# particleao_add_test(<test name> <executable> [args...]) under both headless APIs.
+function (particleao_add_gl_test test exe)
+  foreach (api IN ITEMS egl osmesa)
+    add_test(NAME "${test}.${api}" COMMAND ${exe} ${ARGN})
+    set_tests_properties("${test}.${api}" PROPERTIES
+      ENVIRONMENT "${test_env};PARTICLEAO_GL=${api}" SKIP_RETURN_CODE 125 LABELS "gl"
+      FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+  endforeach ()
+endfunction ()
+
+set(filters_deps ParticleAO::Filters VTK::IOChemistry VTK::CommonCore VTK::CommonDataModel)
+foreach (exe IN ITEMS TestHashGridBackends TestHashGridScan TestHashGridSizes
+                      TestHashGridInvalidInput TestHashGridOutlier TestGLContextFallback)
+  particleao_add_test_executable(${exe} ${filters_deps})
+endforeach ()
+particleao_add_test_executable(TestGLContextInsideVTK ${filters_deps}
+  VTK::RenderingOpenGL2 VTK::RenderingUI VTK::RenderingCore)
+vtk_module_autoinit(TARGETS TestGLContextInsideVTK MODULES VTK::RenderingOpenGL2 VTK::RenderingUI)
+
+foreach (data IN ITEMS random il2.pdb 1tii.pdb rho.pdb)
+  particleao_add_gl_test(HashGrid.Backends.${data} TestHashGridBackends ${data})
+endforeach ()
+foreach (cells IN ITEMS 1 2 1023 1024 1025 1000001)
+  particleao_add_gl_test(HashGrid.Scan.${cells} TestHashGridScan ${cells})
+endforeach ()
+foreach (n IN ITEMS 0 1 1000000)
+  particleao_add_gl_test(HashGrid.Particles.${n} TestHashGridSizes ${n})
+endforeach ()
+particleao_add_gl_test(HashGrid.InvalidInput TestHashGridInvalidInput)
+particleao_add_gl_test(HashGrid.Outlier TestHashGridOutlier)
+particleao_add_gl_test(GLContext.InsideVTKRenderWindow TestGLContextInsideVTK)
+
+add_test(NAME GLContext.FallbackToCPU COMMAND TestGLContextFallback)
+set_tests_properties(GLContext.FallbackToCPU PROPERTIES
+  ENVIRONMENT "${test_env};PARTICLEAO_GL=egl;__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"
+  FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
