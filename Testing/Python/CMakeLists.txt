@@ -1,1 +1,18 @@
+# Python tests: Debian's /usr/bin/python3 (import vtk, particleao), and ParaView's pvbatch and
+# pvpython loading the plugin. The build tree's package comes first on PYTHONPATH.
+set(python_env
+  "PYTHONPATH=${PARTICLEAO_PYTHONPATH}"
+  "PARTICLEAO_DATA=${CMAKE_SOURCE_DIR}/Data"
+  "PARTICLEAO_PLUGIN=$<TARGET_FILE:ParticleAO>")
+set(fail_on_vtk_messages "ERR\\|;WARN\\|;Traceback")
 
+add_test(NAME Python.HashGrid
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestHashGrid.py")
+find_program(PVBATCH pvbatch REQUIRED)
+find_program(PVPYTHON pvpython REQUIRED)
+add_test(NAME ParaView.PluginLoad.pvbatch
+  COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLoad.py")
+add_test(NAME ParaView.PluginLoad.pvpython
+  COMMAND "${PVPYTHON}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLoad.py")
+set_tests_properties(Python.HashGrid ParaView.PluginLoad.pvbatch ParaView.PluginLoad.pvpython
+  PROPERTIES ENVIRONMENT "${python_env}" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")

@@ -1,0 +1,70 @@
+"""ParticleAO demo on bundled real data: the hashed uniform grid of a membrane protein system
+(Data/rho.pdb) built on the GPU (headless GL) and with the CPU reference, with grid statistics
+and per-stage timings."""
+import argparse
+import os
+import statistics
+
+import vtk
+import particleao
+
+
+def read_pdb(path):
+    reader = vtk.vtkPDBReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def hash_grid_demo(atoms, runs):
+    ctx = particleao.vtkParticleGLContext.GetGlobal()
+    if ctx.Initialize():
+        print("GL context: %s, %s, %s" % (ctx.GetAPIName(), ctx.GetRendererString(),
+                                           ctx.GetVersionString()))
+    else:
+        print("No GL 4.3 context (%s): the GPU rows fall back to the CPU"
+              % ctx.GetFailureReason().strip())
+    print("\n%-4s %9s %9s %9s %9s %9s   (median of %d builds, ms)"
+          % ("", "upload", "hash", "scan", "sort", "total", runs))
+    for backend in ("GPU", "CPU"):
+        grid = particleao.vtkParticleHashGrid()
+        grid.SetDataSet(atoms)
+        getattr(grid, "SetBackendTo" + backend)()
+        grid.Build()  # warm-up: compiles the shaders once
+        samples = []
+        for _ in range(runs):
+            grid.Modified()
+            grid.Build()
+            samples.append((grid.GetUploadTime(), grid.GetHashTime(), grid.GetScanTime(),
+                            grid.GetSortTime(), grid.GetBuildTime()))
+        med = [statistics.median(s[i] for s in samples) for i in range(5)]
+        print("%-4s %9.2f %9.2f %9.2f %9.2f %9.2f" % ((grid.GetBackendUsed(),) + tuple(med)))
+    dims = [0, 0, 0]
+    grid.GetDimensions(dims)
+    starts = grid.GetCellStarts()
+    counts = [starts.GetValue(c + 1) - starts.GetValue(c) for c in range(grid.GetNumberOfCells())]
+    occupied = [c for c in counts if c]
+    print("\ngrid: %d x %d x %d = %d cells of %.2f A; %d occupied (%.0f %%), "
+          "particles per occupied cell: mean %.2f, max %d"
+          % (dims[0], dims[1], dims[2], grid.GetNumberOfCells(), grid.GetCellSize(),
+             len(occupied), 100.0 * len(occupied) / len(counts),
+             statistics.mean(occupied), max(occupied)))
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__)
+    parser.add_argument("--data", default="Data", help="folder with the bundled data")
+    parser.add_argument("--out", default="out", help="folder for the demo's output files")
+    parser.add_argument("--runs", type=int, default=5, help="builds per backend (median)")
+    args = parser.parse_args()
+    os.makedirs(args.out, exist_ok=True)
+    path = os.path.join(args.data, "rho.pdb")
+    atoms = read_pdb(path)
+    bounds = atoms.GetBounds()
+    print("%s: %d atoms, bounds %.1f..%.1f x %.1f..%.1f x %.1f..%.1f A"
+          % ((path, atoms.GetNumberOfPoints()) + bounds))
+    hash_grid_demo(atoms, args.runs)
+
+
+if __name__ == "__main__":
+    main()
