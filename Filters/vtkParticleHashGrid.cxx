@@ -20,6 +20,8 @@ struct vtkParticleHashGrid::Internals
   vtkSmartPointer<vtkParticleGLContext> Context;
   particleao::HashGridLayout Layout;
   std::size_t Count = 0;
+  double MaxRadius = 0.0;
+  double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
   vtkMTimeType BuildTime = 0; // max(this, data) MTime at the last successful build
   bool Built = false;
   particleao::HashGridCPU CPU;
@@ -145,6 +147,8 @@ bool vtkParticleHashGrid::Build()
     vtkWarningMacro(<< warning);
   }
   impl.Count = particles.Count;
+  impl.MaxRadius = particles.MaxRadius;
+  std::copy(particles.Bounds, particles.Bounds + 6, impl.Bounds);
   const double prepare = particleao::NowMs() - t0;
 
   // Backend: the GPU unless told otherwise or no context can be made.
@@ -296,6 +300,26 @@ vtkIdType vtkParticleHashGrid::GetGPUBytes()
 particleao::HashGridGPU* vtkParticleHashGrid::GetGPUGrid()
 {
   return this->Impl->Built ? this->Impl->GPU.get() : nullptr;
+}
+
+const particleao::HashGridCPU* vtkParticleHashGrid::GetCPUGrid()
+{
+  return (this->Impl->Built && !this->Impl->GPU) ? &this->Impl->CPU : nullptr;
+}
+
+const particleao::HashGridLayout& vtkParticleHashGrid::GetLayout()
+{
+  return this->Impl->Layout;
+}
+
+double vtkParticleHashGrid::GetMaxRadius()
+{
+  return this->Impl->Built ? this->Impl->MaxRadius : 0.0;
+}
+
+void vtkParticleHashGrid::GetParticleBounds(double bounds[6])
+{
+  std::copy(this->Impl->Bounds, this->Impl->Bounds + 6, bounds);
 }
 
 void vtkParticleHashGrid::ReleaseResources()

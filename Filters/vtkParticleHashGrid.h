@@ -54,6 +54,8 @@ class vtkPointSet;
 namespace particleao
 {
 class HashGridGPU;
+struct HashGridCPU;
+struct HashGridLayout;
 }
 #endif
 
@@ -201,7 +203,22 @@ public:
    * read it inside GetContext()->Run().
    */
   particleao::HashGridGPU* GetGPUGrid();
+  /// The CPU grid of the last Build() (nullptr unless the CPU backend was used).
+  const particleao::HashGridCPU* GetCPUGrid();
+  /// The layout of the last Build().
+  const particleao::HashGridLayout& GetLayout();
 #endif
+
+  /**
+   * The largest radius of the last Build()'s particles.
+   */
+  double GetMaxRadius();
+
+  /**
+   * The box of all spheres (centre ± radius) of the last Build(): xmin, xmax, ymin, ... (an
+   * empty box, min > max, when there were no particles).
+   */
+  void GetParticleBounds(double bounds[6]);
 
 protected:
   vtkParticleHashGrid();

@@ -1,0 +1,74 @@
+// The voxel grid, the pyramid's level sizes, the frame shared by both backends, memory planning.
+#include "ParticleAOVoxelizerKernels.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace particleao
+{
+
+VoxelGridLayout ComputeVoxelGrid(const double bounds[6], int resolution)
+{
+  VoxelGridLayout grid;
+  resolution = std::max(resolution, 1);
+  double edge[3], longest = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    grid.Origin[a] = bounds[2 * a] <= bounds[2 * a + 1] ? bounds[2 * a] : 0.0;
+    edge[a] = std::max(0.0, bounds[2 * a + 1] - bounds[2 * a]);
+    longest = std::max(longest, edge[a]);
+  }
+  grid.Spacing = longest > 0.0 ? longest / resolution : 1.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    // A hair of tolerance so that edge / h = 127.99999997 does not become 128 + 1 voxels.
+    const double n = std::ceil(edge[a] / grid.Spacing - 1e-9);
+    grid.Dims[a] = std::max(1, static_cast<int>(std::min(n, double(resolution))));
+  }
+  return grid;
+}
+
+std::vector<std::array<int, 3>> PyramidDims(const int dims[3], int levels)
+{
+  std::vector<std::array<int, 3>> out{ { dims[0], dims[1], dims[2] } };
+  while ((levels <= 0 || static_cast<int>(out.size()) < levels) &&
+    (out.back()[0] > 1 || out.back()[1] > 1 || out.back()[2] > 1))
+  {
+    const std::array<int, 3>& f = out.back();
+    out.push_back({ (f[0] + 1) / 2, (f[1] + 1) / 2, (f[2] + 1) / 2 });
+  }
+  return out;
+}
+
+VoxelizeFrame MakeVoxelizeFrame(
+  const VoxelGridLayout& voxels, const HashGridLayout& cells, double maxRadius)
+{
+  VoxelizeFrame frame;
+  for (int a = 0; a < 3; ++a)
+  {
+    frame.VoxelOffset[a] = static_cast<float>(voxels.Origin[a] - cells.Origin[a]);
+  }
+  frame.VoxelSize = static_cast<float>(voxels.Spacing);
+  frame.MaxRadius = static_cast<float>(maxRadius);
+  frame.Voxels = voxels;
+  frame.Cells = cells;
+  return frame;
+}
+
+VoxelizerMemoryPlan PlanVoxelizerMemory(
+  std::size_t particles, std::size_t cells, const VoxelGridLayout& voxels, int levels)
+{
+  VoxelizerMemoryPlan plan;
+  // Hash grid: particles twice (input order and sorted, vec4), ids, cell/slot scratch, starts.
+  const std::size_t hashBytes = particles * (16 + 16 + 4 + 8) + 4 * (cells + 1);
+  std::size_t levelBytes = 0;
+  for (const auto& d : PyramidDims(voxels.Dims, levels))
+  {
+    levelBytes += 4 * std::size_t(d[0]) * d[1] * d[2];
+  }
+  plan.LargestBuffer = std::max({ 16 * particles, 4 * (cells + 1), 4 * voxels.NumberOfVoxels() });
+  plan.Total = hashBytes + levelBytes;
+  return plan;
+}
+
+}

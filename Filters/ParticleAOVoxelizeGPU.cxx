@@ -1,0 +1,189 @@
+// GPU voxelizer: gather or scatter into level 0, clamp, then the mip pyramid (compute shaders).
+#include "ParticleAOGLUtilities.h"
+#include "ParticleAOVoxelizerKernels.h"
+
+#include "Coverage.h"          // embedded glsl/Coverage.glsl
+#include "CoverageExact.h"     // embedded glsl/CoverageExact.glsl
+#include "PyramidDownsample.h" // embedded glsl/PyramidDownsample.glsl
+#include "VoxelizeClamp.h"     // embedded glsl/VoxelizeClamp.glsl
+#include "VoxelizeGather.h"    // embedded glsl/VoxelizeGather.glsl
+#include "VoxelizeScatter.h"   // embedded glsl/VoxelizeScatter.glsl
+
+#include <sstream>
+#include <stdexcept>
+
+namespace particleao
+{
+
+struct VoxelizerGPU::Internals
+{
+  ComputeProgram Gather;
+  ComputeProgram ScatterFloat; // GL_NV_shader_atomic_float
+  ComputeProgram ScatterCAS;   // compare-and-swap fallback
+  ComputeProgram Clamp;
+  ComputeProgram Downsample;
+  std::vector<GLBuffer> Levels;
+  std::vector<std::array<int, 3>> Dims;
+  long long MaxBufferBytes = 0;
+};
+
+VoxelizerGPU::VoxelizerGPU()
+  : Impl(new Internals)
+{
+}
+
+VoxelizerGPU::~VoxelizerGPU() = default;
+
+namespace
+{
+void SetFrameUniforms(const ComputeProgram& program, const VoxelizeFrame& frame, int samples)
+{
+  const VoxelGridLayout& v = frame.Voxels;
+  glUniform3i(program.Uniform("uVoxelDims"), v.Dims[0], v.Dims[1], v.Dims[2]);
+  glUniform3f(program.Uniform("uVoxelOffset"), frame.VoxelOffset[0], frame.VoxelOffset[1],
+    frame.VoxelOffset[2]);
+  glUniform1f(program.Uniform("uVoxelSize"), frame.VoxelSize);
+  glUniform1i(program.Uniform("uSamplesPerAxis"), samples);
+}
+
+void CheckBuffer(std::size_t bytes, long long maxBytes, const VoxelGridLayout& v)
+{
+  if (maxBytes > 0 && bytes > static_cast<std::size_t>(maxBytes))
+  {
+    // Largest cubic-ish resolution whose level 0 fits: scale the longest axis down.
+    const double scale = std::cbrt(double(maxBytes) / double(bytes));
+    const int longest = std::max({ v.Dims[0], v.Dims[1], v.Dims[2] });
+    std::ostringstream s;
+    s << "the density grid " << v.Dims[0] << " x " << v.Dims[1] << " x " << v.Dims[2] << " needs "
+      << bytes << " bytes in one buffer, more than this GL context's "
+      << "GL_MAX_SHADER_STORAGE_BLOCK_SIZE (" << maxBytes << " bytes). Use a resolution of at "
+      << "most " << int(longest * scale) << ", or the CPU backend.";
+    throw std::runtime_error(s.str());
+  }
+}
+}
+
+void VoxelizerGPU::Voxelize(const HashGridGPU& grid, const VoxelizeFrame& frame,
+  const VoxelizeSettings& settings, Method method, bool atomicFloat, long long maxBufferBytes,
+  double& voxelizeMs)
+{
+  Internals& impl = *this->Impl;
+  const std::size_t voxels = frame.Voxels.NumberOfVoxels();
+  CheckBuffer(4 * voxels, maxBufferBytes, frame.Voxels);
+  impl.MaxBufferBytes = maxBufferBytes;
+  impl.Levels.resize(1);
+  impl.Dims = { { frame.Voxels.Dims[0], frame.Voxels.Dims[1], frame.Voxels.Dims[2] } };
+  GLBuffer& density = impl.Levels[0];
+  const double t0 = FinishAndNowMs();
+  if (method == Method::Gather)
+  {
+    impl.Gather.Build("VoxelizeGather", { CoverageExact, Coverage, VoxelizeGather }, 64);
+    density.Allocate(4 * voxels);
+    impl.Gather.Use();
+    SetFrameUniforms(impl.Gather, frame, settings.SamplesPerAxis);
+    glUniform1ui(impl.Gather.Uniform("uCount"), static_cast<GLuint>(voxels));
+    glUniform1f(impl.Gather.Uniform("uInvCellSize"), frame.Cells.InvCellSize);
+    glUniform3i(impl.Gather.Uniform("uCellDims"), frame.Cells.Dims[0], frame.Cells.Dims[1],
+      frame.Cells.Dims[2]);
+    glUniform1f(impl.Gather.Uniform("uMaxRadius"), frame.MaxRadius);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, grid.CellStartsBuffer());
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, grid.SortedParticlesBuffer());
+    density.Bind(2);
+    impl.Gather.DispatchLinear(voxels);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  }
+  else
+  {
+    ComputeProgram& scatter = atomicFloat ? impl.ScatterFloat : impl.ScatterCAS;
+    scatter.Build(atomicFloat ? "VoxelizeScatter (atomic float)" : "VoxelizeScatter (CAS)",
+      { CoverageExact, Coverage, VoxelizeScatter }, 64,
+      atomicFloat ? "#extension GL_NV_shader_atomic_float : require\n#define PARTICLEAO_ATOMIC_FLOAT 1\n"
+                  : "#define PARTICLEAO_ATOMIC_FLOAT 0\n");
+    impl.Clamp.Build("VoxelizeClamp", { VoxelizeClamp }, 256);
+    density.Allocate(4 * voxels);
+    density.Fill(0); // 0.0f has all bits zero
+    scatter.Use();
+    SetFrameUniforms(scatter, frame, settings.SamplesPerAxis);
+    const std::size_t count = grid.NumberOfParticles();
+    glUniform1ui(scatter.Uniform("uCount"), static_cast<GLuint>(count));
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0,
+      method == Method::ScatterSorted ? grid.SortedParticlesBuffer() : grid.ParticlesBuffer());
+    density.Bind(1);
+    scatter.DispatchLinear(count);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+    impl.Clamp.Use();
+    glUniform1ui(impl.Clamp.Uniform("uCount"), static_cast<GLuint>(voxels));
+    density.Bind(0);
+    impl.Clamp.DispatchLinear(voxels);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  }
+  CheckGL("voxelizing");
+  voxelizeMs = FinishAndNowMs() - t0;
+}
+
+void VoxelizerGPU::BuildPyramid(int levels, double& pyramidMs)
+{
+  Internals& impl = *this->Impl;
+  const double t0 = FinishAndNowMs();
+  impl.Downsample.Build("PyramidDownsample", { PyramidDownsample }, 64);
+  const int dims0[3] = { impl.Dims[0][0], impl.Dims[0][1], impl.Dims[0][2] };
+  impl.Dims = PyramidDims(dims0, levels);
+  impl.Levels.resize(impl.Dims.size());
+  impl.Downsample.Use();
+  for (std::size_t l = 1; l < impl.Dims.size(); ++l)
+  {
+    const std::array<int, 3>& f = impl.Dims[l - 1];
+    const std::array<int, 3>& c = impl.Dims[l];
+    const std::size_t count = std::size_t(c[0]) * c[1] * c[2];
+    impl.Levels[l].Allocate(4 * count);
+    glUniform1ui(impl.Downsample.Uniform("uCount"), static_cast<GLuint>(count));
+    glUniform3i(impl.Downsample.Uniform("uFineDims"), f[0], f[1], f[2]);
+    glUniform3i(impl.Downsample.Uniform("uCoarseDims"), c[0], c[1], c[2]);
+    impl.Levels[l - 1].Bind(0);
+    impl.Levels[l].Bind(1);
+    impl.Downsample.DispatchLinear(count);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  }
+  CheckGL("building the density pyramid");
+  pyramidMs = FinishAndNowMs() - t0;
+}
+
+std::vector<std::vector<float>> VoxelizerGPU::ReadLevels() const
+{
+  std::vector<std::vector<float>> out;
+  for (std::size_t l = 0; l < this->Impl->Levels.size(); ++l)
+  {
+    const std::array<int, 3>& d = this->Impl->Dims[l];
+    out.emplace_back(std::size_t(d[0]) * d[1] * d[2]);
+    this->Impl->Levels[l].Read(out.back().data(), 4 * out.back().size());
+  }
+  return out;
+}
+
+const std::vector<std::array<int, 3>>& VoxelizerGPU::LevelDims() const
+{
+  return this->Impl->Dims;
+}
+
+unsigned int VoxelizerGPU::LevelBuffer(std::size_t i) const
+{
+  return i < this->Impl->Levels.size() ? this->Impl->Levels[i].Name() : 0;
+}
+
+std::size_t VoxelizerGPU::GPUBytes() const
+{
+  std::size_t bytes = 0;
+  for (const GLBuffer& b : this->Impl->Levels)
+  {
+    bytes += b.Bytes();
+  }
+  return bytes;
+}
+
+void VoxelizerGPU::Release()
+{
+  this->Impl->Levels.clear();
+  this->Impl->Dims.clear();
+}
+
+}

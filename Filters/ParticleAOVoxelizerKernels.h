@@ -1,0 +1,122 @@
+/**
+ * @file ParticleAOVoxelizerKernels.h
+ * @brief Voxel density from spheres (gather or scatter), its clamp and its mip pyramid, on the CPU
+ * and on the GPU.
+ *
+ * Definitions (DESIGN.md): voxel (i,j,k) is the cube [o + (i,j,k)h, o + (i+1,j+1,k+1)h];
+ * c(p,v) = |sphere(p) ∩ cube(v)| / h³ (Exact) or the fraction of k³ sub-samples inside (Sampled);
+ * d(v) = min(1, Σ_p c(p,v)); level L+1 = mean of the 2×2×2 children of level L, a child outside
+ * an odd-sized level counting 0. The coverage formula is one text (glsl/Coverage*.glsl) compiled
+ * by both backends.
+ */
+#ifndef ParticleAOVoxelizerKernels_h
+#define ParticleAOVoxelizerKernels_h
+
+#include "ParticleAOHashGridKernels.h"
+
+#include <array>
+#include <cstddef>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace particleao
+{
+
+/// The voxel grid of DESIGN.md.
+struct VoxelGridLayout
+{
+  double Origin[3] = { 0, 0, 0 }; ///< min corner o of voxel (0,0,0)
+  double Spacing = 1.0;           ///< voxel edge h
+  int Dims[3] = { 1, 1, 1 };
+  std::size_t NumberOfVoxels() const
+  {
+    return std::size_t(this->Dims[0]) * std::size_t(this->Dims[1]) * std::size_t(this->Dims[2]);
+  }
+};
+
+/// h = longest edge / resolution, dims = max(1, ceil(edge / h)). Empty or degenerate bounds give a
+/// 1×1×1 grid of edge 1 at the bounds' minimum.
+VoxelGridLayout ComputeVoxelGrid(const double bounds[6], int resolution);
+
+/// Dimensions of each pyramid level, level 0 first, down to 1×1×1 or `levels` levels (0 = all).
+std::vector<std::array<int, 3>> PyramidDims(const int dims[3], int levels);
+
+/// What to compute: samplesPerAxis 0 = Exact coverage, k > 0 = Sampled(k).
+struct VoxelizeSettings
+{
+  int SamplesPerAxis = 0;
+};
+
+/// Where a voxel grid sits in a hash grid's frame: the voxel origin minus the hash-grid origin
+/// (computed in double, then float), the voxel edge, and the hash grid's cells.
+struct VoxelizeFrame
+{
+  float VoxelOffset[3] = { 0, 0, 0 };
+  float VoxelSize = 1.0f;
+  float MaxRadius = 0.0f;
+  VoxelGridLayout Voxels;
+  HashGridLayout Cells;
+};
+
+VoxelizeFrame MakeVoxelizeFrame(
+  const VoxelGridLayout& voxels, const HashGridLayout& cells, double maxRadius);
+
+/// CPU reference: gather through the CPU hash grid (vtkSMPTools over z-slabs). Returns d(v).
+std::vector<float> GatherCPU(
+  const HashGridCPU& grid, const VoxelizeFrame& frame, const VoxelizeSettings& settings);
+
+/// CPU pyramid: levels[0] = `level0` (moved in), then each coarser level.
+std::vector<std::vector<float>> BuildPyramidCPU(std::vector<float> level0, const int dims[3], int levels);
+
+/// The GPU voxelizer; call with the hash grid's GL context current. Throws std::runtime_error
+/// with the reason (GL error, a buffer beyond `maxBufferBytes`).
+class VoxelizerGPU
+{
+public:
+  enum class Method
+  {
+    Gather,
+    Scatter,       ///< particles in input order
+    ScatterSorted  ///< particles in hash-grid cell order
+  };
+
+  VoxelizerGPU();
+  ~VoxelizerGPU();
+  VoxelizerGPU(const VoxelizerGPU&) = delete;
+  VoxelizerGPU& operator=(const VoxelizerGPU&) = delete;
+
+  /// Level 0 density by `method`; `atomicFloat` picks the scatter's float atomics
+  /// (GL_NV_shader_atomic_float) over its compare-and-swap fallback. Times in ms.
+  void Voxelize(const HashGridGPU& grid, const VoxelizeFrame& frame,
+    const VoxelizeSettings& settings, Method method, bool atomicFloat, long long maxBufferBytes,
+    double& voxelizeMs);
+  /// The mip levels from level 0, on the GPU.
+  void BuildPyramid(int levels, double& pyramidMs);
+  /// Every level, read back.
+  std::vector<std::vector<float>> ReadLevels() const;
+  /// Dimensions of each level of the last BuildPyramid.
+  const std::vector<std::array<int, 3>>& LevelDims() const;
+  /// GL buffer of level `i` (float per voxel) for kernels that read it (the AO mapper).
+  unsigned int LevelBuffer(std::size_t i) const;
+  std::size_t GPUBytes() const;
+  void Release();
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+/// Bytes a GPU run needs for its largest single buffer and in all (hash grid + levels), planned
+/// before anything is allocated.
+struct VoxelizerMemoryPlan
+{
+  std::size_t LargestBuffer = 0;
+  std::size_t Total = 0;
+};
+VoxelizerMemoryPlan PlanVoxelizerMemory(
+  std::size_t particles, std::size_t cells, const VoxelGridLayout& voxels, int levels);
+
+}
+
+#endif

@@ -1,0 +1,413 @@
+#include "vtkParticleVoxelizer.h"
+
+#include "ParticleAOTimer.h"
+#include "ParticleAOVoxelizerKernels.h"
+#include "vtkParticleGLContext.h"
+#include "vtkParticleHashGrid.h"
+
+#include "vtkDataArray.h"
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkMultiBlockDataSet.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPointSet.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+#include "vtkStringArray.h"
+
+#include <cmath>
+#include <stdexcept>
+
+vtkStandardNewMacro(vtkParticleVoxelizer);
+
+struct vtkParticleVoxelizer::Internals
+{
+  vtkNew<vtkParticleHashGrid> Grid;
+  std::unique_ptr<particleao::VoxelizerGPU> GPU; // lives in Grid's context
+
+  void ReleaseGPU()
+  {
+    if (this->GPU)
+    {
+      this->Grid->GetContext()->Run([this] { this->GPU.reset(); });
+    }
+    this->GPU.reset();
+  }
+};
+
+vtkParticleVoxelizer::vtkParticleVoxelizer()
+  : Impl(new Internals)
+{
+  this->SetNumberOfInputPorts(1);
+  this->SetNumberOfOutputPorts(2);
+  this->SetRadiusArrayName("radius");
+}
+
+vtkParticleVoxelizer::~vtkParticleVoxelizer()
+{
+  this->Impl->ReleaseGPU();
+}
+
+void vtkParticleVoxelizer::SetRadiusArrayName(const char* name)
+{
+  this->SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name);
+}
+
+void vtkParticleVoxelizer::SetBounds(const double bounds[6])
+{
+  this->SetBounds(bounds[0], bounds[1], bounds[2], bounds[3], bounds[4], bounds[5]);
+}
+
+void vtkParticleVoxelizer::SetBounds(
+  double xmin, double xmax, double ymin, double ymax, double zmin, double zmax)
+{
+  const double b[6] = { xmin, xmax, ymin, ymax, zmin, zmax };
+  if (!this->UseBounds || !std::equal(b, b + 6, this->Bounds))
+  {
+    std::copy(b, b + 6, this->Bounds);
+    this->UseBounds = true;
+    this->Modified();
+  }
+}
+
+void vtkParticleVoxelizer::UnsetBounds()
+{
+  if (this->UseBounds)
+  {
+    this->UseBounds = false;
+    this->Modified();
+  }
+}
+
+void vtkParticleVoxelizer::SetContext(vtkParticleGLContext* context)
+{
+  if (context != this->Impl->Grid->GetContext())
+  {
+    this->Impl->ReleaseGPU();
+    this->Impl->Grid->SetContext(context);
+    this->Modified();
+  }
+}
+
+vtkParticleGLContext* vtkParticleVoxelizer::GetContext()
+{
+  return this->Impl->Grid->GetContext();
+}
+
+void vtkParticleVoxelizer::ReleaseResources()
+{
+  this->Impl->ReleaseGPU();
+  this->Impl->Grid->ReleaseResources();
+}
+
+int vtkParticleVoxelizer::FillInputPortInformation(int, vtkInformation* info)
+{
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPointSet");
+  return 1;
+}
+
+int vtkParticleVoxelizer::FillOutputPortInformation(int port, vtkInformation* info)
+{
+  info->Set(vtkDataObject::DATA_TYPE_NAME(), port == 0 ? "vtkImageData" : "vtkMultiBlockDataSet");
+  return 1;
+}
+
+int vtkParticleVoxelizer::RequestDataObject(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  // vtkImageAlgorithm would make every port an image: port 1 is a multiblock of levels.
+  for (int port = 0; port < 2; ++port)
+  {
+    vtkInformation* info = outputVector->GetInformationObject(port);
+    vtkDataObject* output = info->Get(vtkDataObject::DATA_OBJECT());
+    if (port == 0 && !vtkImageData::SafeDownCast(output))
+    {
+      info->Set(vtkDataObject::DATA_OBJECT(), vtkNew<vtkImageData>());
+    }
+    else if (port == 1 && !vtkMultiBlockDataSet::SafeDownCast(output))
+    {
+      info->Set(vtkDataObject::DATA_OBJECT(), vtkNew<vtkMultiBlockDataSet>());
+    }
+  }
+  return 1;
+}
+
+namespace
+{
+// The spheres' box of an input (or an empty box), without building anything.
+bool SphereBounds(vtkPointSet* input, vtkDataArray* radii, double radius, double b[6])
+{
+  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
+  b[0] = b[2] = b[4] = VTK_DOUBLE_MAX;
+  b[1] = b[3] = b[5] = -VTK_DOUBLE_MAX;
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    double p[3];
+    input->GetPoint(i, p);
+    const double r = radii ? radii->GetComponent(i, 0) : radius;
+    for (int a = 0; a < 3; ++a)
+    {
+      b[2 * a] = std::min(b[2 * a], p[a] - r);
+      b[2 * a + 1] = std::max(b[2 * a + 1], p[a] + r);
+    }
+  }
+  return n > 0 && std::isfinite(b[0] + b[1] + b[2] + b[3] + b[4] + b[5]);
+}
+
+void SetImageInformation(vtkInformation* info, const particleao::VoxelGridLayout& grid)
+{
+  const int extent[6] = { 0, grid.Dims[0] - 1, 0, grid.Dims[1] - 1, 0, grid.Dims[2] - 1 };
+  const double origin[3] = { grid.Origin[0] + grid.Spacing / 2, grid.Origin[1] + grid.Spacing / 2,
+    grid.Origin[2] + grid.Spacing / 2 };
+  const double spacing[3] = { grid.Spacing, grid.Spacing, grid.Spacing };
+  info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  info->Set(vtkDataObject::ORIGIN(), origin, 3);
+  info->Set(vtkDataObject::SPACING(), spacing, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_FLOAT, 1);
+}
+
+vtkSmartPointer<vtkImageData> MakeLevel(
+  const particleao::VoxelGridLayout& grid, int level, const std::array<int, 3>& dims,
+  std::vector<float>& values)
+{
+  // Level L's voxel edge is 2^L h; its point (i,j,k) is the centre of that bigger voxel.
+  const double h = grid.Spacing * std::ldexp(1.0, level);
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(dims[0], dims[1], dims[2]);
+  image->SetSpacing(h, h, h);
+  image->SetOrigin(grid.Origin[0] + h / 2, grid.Origin[1] + h / 2, grid.Origin[2] + h / 2);
+  vtkNew<vtkFloatArray> density;
+  density->SetName("density");
+  density->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), density->GetPointer(0));
+  image->GetPointData()->SetScalars(density);
+  return image;
+}
+
+void AddValue(vtkFieldData* fd, const char* name, double value)
+{
+  vtkNew<vtkDoubleArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+
+void AddString(vtkFieldData* fd, const char* name, const char* value)
+{
+  vtkNew<vtkStringArray> a;
+  a->SetName(name);
+  a->InsertNextValue(value);
+  fd->AddArray(a);
+}
+}
+
+int vtkParticleVoxelizer::RequestInformation(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  // The grid depends on the data's bounds. Advertise it when the input is already there (or the
+  // bounds are fixed); RequestData corrects the whole extent otherwise.
+  double b[6];
+  bool known = false;
+  if (this->UseBounds)
+  {
+    std::copy(this->Bounds, this->Bounds + 6, b);
+    known = true;
+  }
+  else if (vtkPointSet* input = vtkPointSet::GetData(inputVector[0]))
+  {
+    known = SphereBounds(input, this->GetInputArrayToProcess(0, input), this->Radius, b);
+  }
+  if (!known)
+  {
+    b[0] = b[2] = b[4] = 0.0;
+    b[1] = b[3] = b[5] = 1.0;
+  }
+  SetImageInformation(
+    outputVector->GetInformationObject(0), particleao::ComputeVoxelGrid(b, this->Resolution));
+  return 1;
+}
+
+int vtkParticleVoxelizer::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Every particle may touch any voxel: ask for the whole input.
+  vtkInformation* in = inputVector[0]->GetInformationObject(0);
+  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER(), 0);
+  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES(), 1);
+  in->Set(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  return 1;
+}
+
+int vtkParticleVoxelizer::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* output = vtkImageData::GetData(outInfo);
+  vtkMultiBlockDataSet* levels = vtkMultiBlockDataSet::GetData(outputVector, 1);
+  Internals& impl = *this->Impl;
+  const double t0 = particleao::NowMs();
+  this->UpdateProgress(0.0);
+
+  // 1. The hash grid (GPU or CPU) of the input.
+  vtkDataArray* radii = this->GetInputArrayToProcess(0, input);
+  vtkParticleHashGrid* grid = impl.Grid;
+  grid->SetDataSet(input);
+  grid->SetRadiusArrayName(radii && radii->GetName() ? radii->GetName() : "");
+  grid->SetRadius(this->Radius);
+  grid->SetBackend(this->Backend == BACKEND_GPU ? vtkParticleHashGrid::GPU
+      : this->Backend == BACKEND_CPU           ? vtkParticleHashGrid::CPU
+                                               : vtkParticleHashGrid::AUTO);
+  grid->Modified(); // the input's contents may have changed without its MTime on this object
+  // Forward the grid's errors and warnings as ours.
+  grid->SetDebug(this->GetDebug());
+  if (!grid->Build())
+  {
+    vtkErrorMacro(<< "Cannot voxelize: the hash grid could not be built (see the error above).");
+    return 0;
+  }
+  this->UpdateProgress(0.3);
+  const bool gpu = std::string(grid->GetBackendUsed()) == "GPU";
+
+  // 2. The voxel grid.
+  double b[6];
+  if (this->UseBounds)
+  {
+    std::copy(this->Bounds, this->Bounds + 6, b);
+  }
+  else
+  {
+    grid->GetParticleBounds(b);
+  }
+  const particleao::VoxelGridLayout voxels = particleao::ComputeVoxelGrid(b, this->Resolution);
+  SetImageInformation(outInfo, voxels);
+  const particleao::VoxelizeFrame frame =
+    particleao::MakeVoxelizeFrame(voxels, grid->GetLayout(), grid->GetMaxRadius());
+  particleao::VoxelizeSettings settings;
+  settings.SamplesPerAxis = this->Coverage == SAMPLED ? this->SamplesPerAxis : 0;
+
+  // 3. Method: Auto compares estimates of the work each does.
+  int method = this->Method;
+  if (method == AUTO)
+  {
+    const double n = static_cast<double>(grid->GetNumberOfParticles());
+    const double h = voxels.Spacing, cs = grid->GetCellSize(), rmax = grid->GetMaxRadius();
+    const double cellsPerAxis = (h + 2 * rmax) / cs + 1.0;
+    const double perCell = n / std::max<double>(1.0, double(grid->GetNumberOfCells()));
+    const double gatherWork = double(voxels.NumberOfVoxels()) * std::pow(cellsPerAxis, 3) * perCell;
+    const double scatterWork = n * std::pow(2 * rmax / h + 1.0, 3);
+    method = gatherWork <= this->AutoGatherFactor * scatterWork ? GATHER : SCATTER_SORTED;
+  }
+  const char* methodName = !gpu ? "Gather"
+    : method == GATHER          ? "Gather"
+    : method == SCATTER         ? "Scatter"
+                                : "ScatterSorted";
+
+  // 4. Density and pyramid.
+  double voxelizeMs = 0, pyramidMs = 0, readbackMs = 0;
+  std::vector<std::vector<float>> values;
+  std::vector<std::array<int, 3>> dims;
+  std::string atomics;
+  if (gpu)
+  {
+    vtkParticleGLContext* context = grid->GetContext();
+    const bool atomicFloat = context->HasAtomicFloat();
+    atomics = atomicFloat ? "GL_NV_shader_atomic_float" : "compare-and-swap";
+    const long long maxBytes = context->GetMaxStorageBlockSize();
+    const int numberOfLevels = this->NumberOfLevels;
+    try
+    {
+      context->Run([&] {
+        if (!impl.GPU)
+        {
+          impl.GPU.reset(new particleao::VoxelizerGPU);
+        }
+        const auto m = method == GATHER ? particleao::VoxelizerGPU::Method::Gather
+          : method == SCATTER           ? particleao::VoxelizerGPU::Method::Scatter
+                                        : particleao::VoxelizerGPU::Method::ScatterSorted;
+        impl.GPU->Voxelize(*grid->GetGPUGrid(), frame, settings, m, atomicFloat, maxBytes, voxelizeMs);
+        impl.GPU->BuildPyramid(numberOfLevels, pyramidMs);
+        const double r0 = particleao::NowMs();
+        values = impl.GPU->ReadLevels();
+        dims = impl.GPU->LevelDims();
+        readbackMs = particleao::NowMs() - r0;
+      });
+    }
+    catch (const std::exception& e)
+    {
+      vtkErrorMacro(<< "GPU voxelization failed: " << e.what());
+      impl.ReleaseGPU();
+      return 0;
+    }
+  }
+  else
+  {
+    impl.ReleaseGPU();
+    double v0 = particleao::NowMs();
+    std::vector<float> level0 = particleao::GatherCPU(*grid->GetCPUGrid(), frame, settings);
+    voxelizeMs = particleao::NowMs() - v0;
+    v0 = particleao::NowMs();
+    values = particleao::BuildPyramidCPU(std::move(level0), voxels.Dims, this->NumberOfLevels);
+    dims = particleao::PyramidDims(voxels.Dims, this->NumberOfLevels);
+    pyramidMs = particleao::NowMs() - v0;
+  }
+  this->UpdateProgress(0.9);
+
+  // 5. Outputs: level 0 on port 0, all levels on port 1, field data on both.
+  levels->SetNumberOfBlocks(static_cast<unsigned int>(values.size()));
+  for (std::size_t l = 0; l < values.size(); ++l)
+  {
+    vtkSmartPointer<vtkImageData> image = MakeLevel(voxels, int(l), dims[l], values[l]);
+    levels->SetBlock(static_cast<unsigned int>(l), image);
+    levels->GetMetaData(static_cast<unsigned int>(l))
+      ->Set(vtkCompositeDataSet::NAME(), l == 0 ? "density" : ("density_L" + std::to_string(l)).c_str());
+    if (l == 0)
+    {
+      output->ShallowCopy(image);
+    }
+  }
+  const double totalMs = particleao::NowMs() - t0;
+  for (vtkDataObject* out : { static_cast<vtkDataObject*>(output), static_cast<vtkDataObject*>(levels) })
+  {
+    vtkFieldData* fd = out->GetFieldData();
+    fd->Initialize();
+    AddValue(fd, "time_hash_ms", grid->GetUploadTime() + grid->GetHashTime());
+    AddValue(fd, "time_scan_ms", grid->GetScanTime());
+    AddValue(fd, "time_sort_ms", grid->GetSortTime());
+    AddValue(fd, "time_voxelize_ms", voxelizeMs);
+    AddValue(fd, "time_pyramid_ms", pyramidMs);
+    AddValue(fd, "time_readback_ms", readbackMs);
+    AddValue(fd, "time_total_ms", totalMs);
+    AddString(fd, "method_used", methodName);
+    AddString(fd, "backend_used", gpu ? "GPU" : "CPU");
+    AddString(fd, "coverage_used", settings.SamplesPerAxis > 0 ? "Sampled" : "Exact");
+    if (gpu && method != GATHER)
+    {
+      AddString(fd, "atomics_used", atomics.c_str());
+    }
+    AddValue(fd, "gpu_bytes",
+      gpu ? double(grid->GetGPUBytes()) + double(impl.GPU ? impl.GPU->GPUBytes() : 0) : 0.0);
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+void vtkParticleVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Radius: " << this->Radius << "\n";
+  os << indent << "Resolution: " << this->Resolution << "\n";
+  os << indent << "UseBounds: " << this->UseBounds << "\n";
+  os << indent << "Bounds: " << this->Bounds[0] << " " << this->Bounds[1] << " " << this->Bounds[2]
+     << " " << this->Bounds[3] << " " << this->Bounds[4] << " " << this->Bounds[5] << "\n";
+  os << indent << "Method: " << this->Method << "\n";
+  os << indent << "Backend: " << this->Backend << "\n";
+  os << indent << "Coverage: " << (this->Coverage == EXACT ? "Exact" : "Sampled") << "\n";
+  os << indent << "SamplesPerAxis: " << this->SamplesPerAxis << "\n";
+  os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
+  os << indent << "AutoGatherFactor: " << this->AutoGatherFactor << "\n";
+}

@@ -1,0 +1,224 @@
+/**
+ * @class   vtkParticleVoxelizer
+ * @brief   Voxel density of spheres on the GPU: gather or scatter, exact coverage, mip pyramid.
+ *
+ * vtkParticleVoxelizer turns particles (points = sphere centres, radii from a point-data array or
+ * one constant) into the voxel density d(v) = min(1, Σ_p |sphere(p) ∩ cube(v)| / h³) on a uniform
+ * grid, and its mip pyramid (each coarser voxel the mean of its 2×2×2 children). It first bins the
+ * particles in a vtkParticleHashGrid, then fills the voxels by one of:
+ * - Gather: one GPU invocation per voxel; it reads only the hash-grid cells that its cube grown by
+ *   the largest radius reaches. No atomics.
+ * - Scatter: one invocation per particle, in input order, adding to the voxels its sphere touches
+ *   with atomic float adds (GL_NV_shader_atomic_float where present, else a compare-and-swap loop).
+ * - ScatterSorted: the same over the hash grid's counting-sorted particles (coalesced writes).
+ * - Auto: the cheaper of gather and scatter by an estimate of the work each does (see
+ *   SetMethodToAuto).
+ * The CPU backend is the reference implementation (gather through the CPU hash grid, vtkSMPTools)
+ * and the fallback where no GL 4.3 context exists; both backends compile one coverage formula.
+ *
+ * Grid: bounds = box of all spheres unless SetBounds() is used; h = longest edge / Resolution;
+ * dims = ceil(edge / h). The output image's point (i,j,k) is the centre of voxel (i,j,k) (origin
+ * = bounds minimum + h/2, spacing h), so volume mappers and image filters use it directly.
+ *
+ * Outputs: port 0 = level 0 (vtkImageData, float point scalars "density"); port 1 = every level
+ * as a vtkMultiBlockDataSet (block i = level i). Field data on both: per-stage wall times in ms
+ * (`time_hash_ms` (includes preparing and uploading particles), `time_scan_ms`, `time_sort_ms`,
+ * `time_voxelize_ms`, `time_pyramid_ms`, `time_readback_ms`, `time_total_ms`), `method_used`,
+ * `backend_used`, `gpu_bytes`.
+ *
+ * @warning Empty input (no points) gives a 1×1×1 all-zero grid, not an error. Invalid particles
+ * (non-finite coordinates or radii, negative radii) are rejected with an error.
+ * @warning A level-0 grid larger than the GL context's largest storage buffer
+ * (GL_MAX_SHADER_STORAGE_BLOCK_SIZE; 128 MiB on llvmpipe, i.e. about 320³) fails with an error
+ * naming the resolution that fits; use it, or the CPU backend.
+ *
+ * @code{.py}
+ * vox = particleao.vtkParticleVoxelizer()
+ * vox.SetInputConnection(reader.GetOutputPort()); vox.SetResolution(128)
+ * vox.SetMethodToGather(); vox.SetCoverageToExact(); vox.Update()
+ * density = vox.GetOutput()            # level 0
+ * pyramid = vox.GetOutputDataObject(1) # all levels
+ * @endcode
+ *
+ * @sa vtkParticleHashGrid vtkPointDensityFilter
+ */
+#ifndef vtkParticleVoxelizer_h
+#define vtkParticleVoxelizer_h
+
+#include "particleaoFiltersModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+#include <memory> // For the private implementation
+
+class vtkParticleGLContext;
+
+class PARTICLEAOFILTERS_EXPORT vtkParticleVoxelizer : public vtkImageAlgorithm
+{
+public:
+  static vtkParticleVoxelizer* New();
+  vtkTypeMacro(vtkParticleVoxelizer, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Name of the point-data radius array (first component); same as
+   * SetInputArrayToProcess(0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, name).
+   * Default is "radius".
+   */
+  void SetRadiusArrayName(const char* name);
+
+  ///@{
+  /**
+   * Radius of every particle when the input has no radius array. Default is 1.0.
+   */
+  vtkSetClampMacro(Radius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(Radius, double);
+  ///@}
+
+  ///@{
+  /**
+   * Voxels along the longest edge of the bounds. Default is 128.
+   */
+  vtkSetClampMacro(Resolution, int, 1, 4096);
+  vtkGetMacro(Resolution, int);
+  ///@}
+
+  ///@{
+  /**
+   * Fixed bounds (xmin, xmax, ymin, ymax, zmin, zmax), e.g. one grid across time steps; spheres
+   * outside contribute only their part inside. Unset (the default) = the box of all spheres.
+   */
+  void SetBounds(const double bounds[6]);
+  void SetBounds(double xmin, double xmax, double ymin, double ymax, double zmin, double zmax);
+  void UnsetBounds();
+  vtkGetVector6Macro(Bounds, double);
+  vtkGetMacro(UseBounds, bool);
+  ///@}
+
+  enum Methods
+  {
+    AUTO = 0,
+    GATHER = 1,
+    SCATTER = 2,
+    SCATTER_SORTED = 3
+  };
+
+  ///@{
+  /**
+   * How voxels are filled on the GPU (see the class description). Auto estimates the work of
+   * each: gather visits voxels × (cells per voxel) × (particles per cell), scatter visits
+   * Σ_p (voxels the sphere's box touches) with an atomic each; it picks Gather when
+   * gather work ≤ AutoGatherFactor × scatter work. Default is AUTO.
+   */
+  vtkSetClampMacro(Method, int, AUTO, SCATTER_SORTED);
+  vtkGetMacro(Method, int);
+  void SetMethodToAuto() { this->SetMethod(AUTO); }
+  void SetMethodToGather() { this->SetMethod(GATHER); }
+  void SetMethodToScatter() { this->SetMethod(SCATTER); }
+  void SetMethodToScatterSorted() { this->SetMethod(SCATTER_SORTED); }
+  ///@}
+
+  enum Backends
+  {
+    BACKEND_AUTO = 0,
+    BACKEND_GPU = 1,
+    BACKEND_CPU = 2
+  };
+
+  ///@{
+  /**
+   * Where to compute: Auto = GPU when a GL 4.3 context can be made (else CPU, with a warning),
+   * GPU (error when impossible), CPU (the reference). Default is Auto.
+   */
+  vtkSetClampMacro(Backend, int, BACKEND_AUTO, BACKEND_CPU);
+  vtkGetMacro(Backend, int);
+  void SetBackendToAuto() { this->SetBackend(BACKEND_AUTO); }
+  void SetBackendToGPU() { this->SetBackend(BACKEND_GPU); }
+  void SetBackendToCPU() { this->SetBackend(BACKEND_CPU); }
+  ///@}
+
+  enum CoverageMethods
+  {
+    EXACT = 0,
+    SAMPLED = 1
+  };
+
+  ///@{
+  /**
+   * Coverage of a voxel by a sphere: Exact (closed-form intersection volume) or Sampled (fraction
+   * of SamplesPerAxis³ regular sub-samples inside the sphere). Default is Exact.
+   */
+  vtkSetClampMacro(Coverage, int, EXACT, SAMPLED);
+  vtkGetMacro(Coverage, int);
+  void SetCoverageToExact() { this->SetCoverage(EXACT); }
+  void SetCoverageToSampled() { this->SetCoverage(SAMPLED); }
+  ///@}
+
+  ///@{
+  /**
+   * Sub-samples per axis for Sampled coverage. Default is 4.
+   */
+  vtkSetClampMacro(SamplesPerAxis, int, 1, 16);
+  vtkGetMacro(SamplesPerAxis, int);
+  ///@}
+
+  ///@{
+  /**
+   * Number of pyramid levels (level 0 included); 0 = down to 1×1×1. Default is 0.
+   */
+  vtkSetClampMacro(NumberOfLevels, int, 0, 32);
+  vtkGetMacro(NumberOfLevels, int);
+  ///@}
+
+  ///@{
+  /**
+   * Auto's bias: Gather is chosen when its estimated work is at most this times the scatter's.
+   * Default is 1.0.
+   */
+  vtkSetClampMacro(AutoGatherFactor, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(AutoGatherFactor, double);
+  ///@}
+
+  ///@{
+  /**
+   * The GL context of the GPU backend. Default is vtkParticleGLContext::GetGlobal().
+   */
+  void SetContext(vtkParticleGLContext* context);
+  vtkParticleGLContext* GetContext();
+  ///@}
+
+  /**
+   * Release the GPU buffers of the last run.
+   */
+  void ReleaseResources();
+
+protected:
+  vtkParticleVoxelizer();
+  ~vtkParticleVoxelizer() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int FillOutputPortInformation(int port, vtkInformation* info) override;
+  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double Radius = 1.0;
+  int Resolution = 128;
+  double Bounds[6] = { 0, -1, 0, -1, 0, -1 };
+  bool UseBounds = false;
+  int Method = AUTO;
+  int Backend = BACKEND_AUTO;
+  int Coverage = EXACT;
+  int SamplesPerAxis = 4;
+  int NumberOfLevels = 0;
+  double AutoGatherFactor = 1.0;
+
+private:
+  vtkParticleVoxelizer(const vtkParticleVoxelizer&) = delete;
+  void operator=(const vtkParticleVoxelizer&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+#endif
