@@ -1,6 +1,7 @@
 set(classes
   vtkParticleGLContext
-  vtkParticleHashGrid)
+  vtkParticleHashGrid
+  vtkParticleVoxelizer)
 
 # Kernels and helpers behind the classes: plain C++ on plain arrays (STYLE.md: the algorithm is
 # separate from the pipeline class). Files that include the glad loader never include VTK's GL.
@@ -12,21 +13,35 @@ set(private_sources
   ParticleAOHeadlessGL.cxx
   ParticleAOParticles.cxx
   ParticleAOPrefixSum.cxx
-  ParticleAOTimer.cxx)
+  ParticleAOPyramid.cxx
+  ParticleAORadiusSplit.cxx
+  ParticleAOTimer.cxx
+  ParticleAOVoxelGrid.cxx
+  ParticleAOVoxelizeCPU.cxx
+  ParticleAOVoxelizeGPU.cxx)
 set(private_headers
   ParticleAOGLUtilities.h
   ParticleAOHashGridKernels.h
   ParticleAOHashGridLayout.h
   ParticleAOHeadlessGL.h
   ParticleAOParticles.h
-  ParticleAOTimer.h)
+  ParticleAOGLSLShim.h
+  ParticleAORadiusSplit.h
+  ParticleAOTimer.h
+  ParticleAOVoxelizerKernels.h)
 
 set(shaders
+  glsl/Coverage.glsl
+  glsl/CoverageExact.glsl
   glsl/HashGridHash.glsl
   glsl/HashGridSort.glsl
   glsl/ParticleAOCommon.glsl
   glsl/PrefixSumAddOffsets.glsl
-  glsl/PrefixSumBlocks.glsl)
+  glsl/PrefixSumBlocks.glsl
+  glsl/PyramidDownsample.glsl
+  glsl/VoxelizeClamp.glsl
+  glsl/VoxelizeGather.glsl
+  glsl/VoxelizeScatter.glsl)
 particleao_embed_shaders(shader_files ${shaders})
 
 vtk_module_add_module(ParticleAO::Filters
@@ -36,6 +51,7 @@ vtk_module_add_module(ParticleAO::Filters
 # Kernel headers (private) are used by Rendering and the tests from the build tree.
 vtk_module_include(ParticleAO::Filters
   INTERFACE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
-vtk_module_link(ParticleAO::Filters PRIVATE ${CMAKE_DL_LIBS})
+find_package(glm REQUIRED) # GLSL's types for the CPU side of the shared coverage formula
+vtk_module_link(ParticleAO::Filters PRIVATE ${CMAKE_DL_LIBS} glm::glm)
 vtk_module_include(ParticleAO::Filters
   PRIVATE "${CMAKE_CURRENT_BINARY_DIR}" "${PARTICLEAO_GLAD_INCLUDE_DIR}")

@@ -63,62 +63,109 @@ void CheckBuffer(std::size_t bytes, long long maxBytes, const VoxelGridLayout& v
 }
 }
 
+// The steps of a voxelization, each one dispatch on level 0 (impl.Levels[0]).
+namespace
+{
+using Internals = VoxelizerGPU::Internals;
+
+// Gather into level 0: write min(1, sum), or (accumulate) add the unclamped sum to it.
+void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
+  const VoxelizeFrame& frame, const VoxelizeSettings& settings, bool accumulate)
+{
+  impl.Gather.Build("VoxelizeGather", { CoverageExact, Coverage, VoxelizeGather }, 64);
+  const std::size_t voxels = frame.Voxels.NumberOfVoxels();
+  impl.Gather.Use();
+  SetFrameUniforms(impl.Gather, frame, settings.SamplesPerAxis);
+  glUniform1ui(impl.Gather.Uniform("uCount"), static_cast<GLuint>(voxels));
+  glUniform1f(impl.Gather.Uniform("uInvCellSize"), frame.Cells.InvCellSize);
+  glUniform3i(impl.Gather.Uniform("uCellDims"), frame.Cells.Dims[0], frame.Cells.Dims[1],
+    frame.Cells.Dims[2]);
+  glUniform1f(impl.Gather.Uniform("uMaxRadius"), frame.MaxRadius);
+  glUniform1i(impl.Gather.Uniform("uAccumulate"), accumulate ? 1 : 0);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, grid.CellStartsBuffer());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, grid.SortedParticlesBuffer());
+  impl.Levels[0].Bind(2);
+  impl.Gather.DispatchLinear(voxels);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+}
+
+// Scatter `particles` (a vec4 buffer of `count`) into level 0 with atomics.
+void ScatterStep(VoxelizerGPU::Internals& impl, GLuint particles, std::size_t count,
+  const VoxelizeFrame& frame, const VoxelizeSettings& settings, bool atomicFloat)
+{
+  ComputeProgram& scatter = atomicFloat ? impl.ScatterFloat : impl.ScatterCAS;
+  scatter.Build(atomicFloat ? "VoxelizeScatter (atomic float)" : "VoxelizeScatter (CAS)",
+    { CoverageExact, Coverage, VoxelizeScatter }, 64,
+    atomicFloat ? "#extension GL_NV_shader_atomic_float : require\n#define PARTICLEAO_ATOMIC_FLOAT 1\n"
+                : "#define PARTICLEAO_ATOMIC_FLOAT 0\n");
+  scatter.Use();
+  SetFrameUniforms(scatter, frame, settings.SamplesPerAxis);
+  glUniform1ui(scatter.Uniform("uCount"), static_cast<GLuint>(count));
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, particles);
+  impl.Levels[0].Bind(1);
+  scatter.DispatchLinear(count);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
+}
+
+// d = min(1, d) over level 0.
+void ClampStep(VoxelizerGPU::Internals& impl, std::size_t voxels)
+{
+  impl.Clamp.Build("VoxelizeClamp", { VoxelizeClamp }, 256);
+  impl.Clamp.Use();
+  glUniform1ui(impl.Clamp.Uniform("uCount"), static_cast<GLuint>(voxels));
+  impl.Levels[0].Bind(0);
+  impl.Clamp.DispatchLinear(voxels);
+  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+}
+
+// Level 0 allocated (and zeroed: 0.0f is all bits zero) for one voxel grid.
+void Begin(VoxelizerGPU::Internals& impl, const VoxelGridLayout& voxels, long long maxBytes)
+{
+  const std::size_t count = voxels.NumberOfVoxels();
+  CheckBuffer(4 * count, maxBytes, voxels);
+  impl.MaxBufferBytes = maxBytes;
+  impl.Levels.resize(1);
+  impl.Dims = { { voxels.Dims[0], voxels.Dims[1], voxels.Dims[2] } };
+  impl.Levels[0].Allocate(4 * count);
+  impl.Levels[0].Fill(0);
+}
+}
+
 void VoxelizerGPU::Voxelize(const HashGridGPU& grid, const VoxelizeFrame& frame,
   const VoxelizeSettings& settings, Method method, bool atomicFloat, long long maxBufferBytes,
   double& voxelizeMs)
 {
   Internals& impl = *this->Impl;
-  const std::size_t voxels = frame.Voxels.NumberOfVoxels();
-  CheckBuffer(4 * voxels, maxBufferBytes, frame.Voxels);
-  impl.MaxBufferBytes = maxBufferBytes;
-  impl.Levels.resize(1);
-  impl.Dims = { { frame.Voxels.Dims[0], frame.Voxels.Dims[1], frame.Voxels.Dims[2] } };
-  GLBuffer& density = impl.Levels[0];
+  Begin(impl, frame.Voxels, maxBufferBytes);
   const double t0 = FinishAndNowMs();
   if (method == Method::Gather)
   {
-    impl.Gather.Build("VoxelizeGather", { CoverageExact, Coverage, VoxelizeGather }, 64);
-    density.Allocate(4 * voxels);
-    impl.Gather.Use();
-    SetFrameUniforms(impl.Gather, frame, settings.SamplesPerAxis);
-    glUniform1ui(impl.Gather.Uniform("uCount"), static_cast<GLuint>(voxels));
-    glUniform1f(impl.Gather.Uniform("uInvCellSize"), frame.Cells.InvCellSize);
-    glUniform3i(impl.Gather.Uniform("uCellDims"), frame.Cells.Dims[0], frame.Cells.Dims[1],
-      frame.Cells.Dims[2]);
-    glUniform1f(impl.Gather.Uniform("uMaxRadius"), frame.MaxRadius);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, grid.CellStartsBuffer());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, grid.SortedParticlesBuffer());
-    density.Bind(2);
-    impl.Gather.DispatchLinear(voxels);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    GatherStep(impl, grid, frame, settings, false);
   }
   else
   {
-    ComputeProgram& scatter = atomicFloat ? impl.ScatterFloat : impl.ScatterCAS;
-    scatter.Build(atomicFloat ? "VoxelizeScatter (atomic float)" : "VoxelizeScatter (CAS)",
-      { CoverageExact, Coverage, VoxelizeScatter }, 64,
-      atomicFloat ? "#extension GL_NV_shader_atomic_float : require\n#define PARTICLEAO_ATOMIC_FLOAT 1\n"
-                  : "#define PARTICLEAO_ATOMIC_FLOAT 0\n");
-    impl.Clamp.Build("VoxelizeClamp", { VoxelizeClamp }, 256);
-    density.Allocate(4 * voxels);
-    density.Fill(0); // 0.0f has all bits zero
-    scatter.Use();
-    SetFrameUniforms(scatter, frame, settings.SamplesPerAxis);
-    const std::size_t count = grid.NumberOfParticles();
-    glUniform1ui(scatter.Uniform("uCount"), static_cast<GLuint>(count));
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0,
-      method == Method::ScatterSorted ? grid.SortedParticlesBuffer() : grid.ParticlesBuffer());
-    density.Bind(1);
-    scatter.DispatchLinear(count);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
-    impl.Clamp.Use();
-    glUniform1ui(impl.Clamp.Uniform("uCount"), static_cast<GLuint>(voxels));
-    density.Bind(0);
-    impl.Clamp.DispatchLinear(voxels);
-    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    ScatterStep(impl,
+      method == Method::ScatterSorted ? grid.SortedParticlesBuffer() : grid.ParticlesBuffer(),
+      grid.NumberOfParticles(), frame, settings, atomicFloat);
+    ClampStep(impl, frame.Voxels.NumberOfVoxels());
   }
   CheckGL("voxelizing");
-  voxelizeMs = FinishAndNowMs() - t0;
+  voxelizeMs += FinishAndNowMs() - t0;
+}
+
+void VoxelizerGPU::VoxelizeSplit(const HashGridGPU& small, const VoxelizeFrame& smallFrame,
+  const HashGridGPU& large, const VoxelizeFrame& largeFrame, const VoxelizeSettings& settings,
+  bool atomicFloat, long long maxBufferBytes, double& voxelizeMs)
+{
+  Internals& impl = *this->Impl;
+  Begin(impl, smallFrame.Voxels, maxBufferBytes);
+  const double t0 = FinishAndNowMs();
+  GatherStep(impl, small, smallFrame, settings, true);
+  ScatterStep(impl, large.SortedParticlesBuffer(), large.NumberOfParticles(),
+    largeFrame, settings, atomicFloat);
+  ClampStep(impl, smallFrame.Voxels.NumberOfVoxels());
+  CheckGL("voxelizing (split gather and scatter)");
+  voxelizeMs += FinishAndNowMs() - t0;
 }
 
 void VoxelizerGPU::BuildPyramid(int levels, double& pyramidMs)

@@ -86,11 +86,17 @@ public:
   VoxelizerGPU(const VoxelizerGPU&) = delete;
   VoxelizerGPU& operator=(const VoxelizerGPU&) = delete;
 
-  /// Level 0 density by `method`; `atomicFloat` picks the scatter's float atomics
-  /// (GL_NV_shader_atomic_float) over its compare-and-swap fallback. Times in ms.
+  /// Level 0 density by `method` (then clamped); `atomicFloat` picks the scatter's float
+  /// atomics (GL_NV_shader_atomic_float) over its compare-and-swap fallback. Adds the time to
+  /// `voxelizeMs`.
   void Voxelize(const HashGridGPU& grid, const VoxelizeFrame& frame,
     const VoxelizeSettings& settings, Method method, bool atomicFloat, long long maxBufferBytes,
     double& voxelizeMs);
+  /// Polydisperse input: gather the small particles through their own (fine) hash grid, scatter
+  /// the few large ones from theirs, then clamp. Both frames share one voxel grid.
+  void VoxelizeSplit(const HashGridGPU& small, const VoxelizeFrame& smallFrame,
+    const HashGridGPU& large, const VoxelizeFrame& largeFrame, const VoxelizeSettings& settings,
+    bool atomicFloat, long long maxBufferBytes, double& voxelizeMs);
   /// The mip levels from level 0, on the GPU.
   void BuildPyramid(int levels, double& pyramidMs);
   /// Every level, read back.
@@ -102,8 +108,9 @@ public:
   std::size_t GPUBytes() const;
   void Release();
 
+  struct Internals; // defined in ParticleAOVoxelizeGPU.cxx
+
 private:
-  struct Internals;
   std::unique_ptr<Internals> Impl;
 };
 

@@ -1,5 +1,6 @@
 #include "vtkParticleVoxelizer.h"
 
+#include "ParticleAORadiusSplit.h"
 #include "ParticleAOTimer.h"
 #include "ParticleAOVoxelizerKernels.h"
 #include "vtkParticleGLContext.h"
@@ -16,9 +17,12 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPointSet.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkStringArray.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -27,6 +31,8 @@ vtkStandardNewMacro(vtkParticleVoxelizer);
 struct vtkParticleVoxelizer::Internals
 {
   vtkNew<vtkParticleHashGrid> Grid;
+  vtkNew<vtkParticleHashGrid> SmallGrid; // polydisperse split: the gathered particles
+  vtkNew<vtkParticleHashGrid> LargeGrid; // polydisperse split: the scattered particles
   std::unique_ptr<particleao::VoxelizerGPU> GPU; // lives in Grid's context
 
   void ReleaseGPU()
@@ -116,26 +122,6 @@ int vtkParticleVoxelizer::FillOutputPortInformation(int port, vtkInformation* in
   return 1;
 }
 
-int vtkParticleVoxelizer::RequestDataObject(
-  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
-{
-  // vtkImageAlgorithm would make every port an image: port 1 is a multiblock of levels.
-  for (int port = 0; port < 2; ++port)
-  {
-    vtkInformation* info = outputVector->GetInformationObject(port);
-    vtkDataObject* output = info->Get(vtkDataObject::DATA_OBJECT());
-    if (port == 0 && !vtkImageData::SafeDownCast(output))
-    {
-      info->Set(vtkDataObject::DATA_OBJECT(), vtkNew<vtkImageData>());
-    }
-    else if (port == 1 && !vtkMultiBlockDataSet::SafeDownCast(output))
-    {
-      info->Set(vtkDataObject::DATA_OBJECT(), vtkNew<vtkMultiBlockDataSet>());
-    }
-  }
-  return 1;
-}
-
 namespace
 {
 // The spheres' box of an input (or an empty box), without building anything.
@@ -156,6 +142,62 @@ bool SphereBounds(vtkPointSet* input, vtkDataArray* radii, double radius, double
     }
   }
   return n > 0 && std::isfinite(b[0] + b[1] + b[2] + b[3] + b[4] + b[5]);
+}
+
+// Radii sorted ascending, but only when the set is polydisperse enough for a split to matter
+// (largest radius > 4 x the median); empty otherwise (and for one constant radius).
+std::vector<double> SortedRadiiIfPolydisperse(vtkPointSet* input, vtkDataArray* radii, double)
+{
+  std::vector<double> r;
+  if (!radii || !input)
+  {
+    return r;
+  }
+  const vtkIdType n = input->GetNumberOfPoints();
+  r.resize(static_cast<std::size_t>(n));
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    r[i] = radii->GetComponent(i, 0);
+  }
+  if (r.empty())
+  {
+    return r;
+  }
+  const double rmax = *std::max_element(r.begin(), r.end());
+  std::nth_element(r.begin(), r.begin() + r.size() / 2, r.end());
+  if (!(rmax > 4.0 * r[r.size() / 2]))
+  {
+    r.clear();
+    return r;
+  }
+  std::sort(r.begin(), r.end());
+  return r;
+}
+
+// Two point sets with a "radius" array: radius <= split, and the rest.
+void SplitByRadius(vtkPointSet* input, vtkDataArray* radii, double radius, double split,
+  vtkSmartPointer<vtkPolyData>& small, vtkSmartPointer<vtkPolyData>& large)
+{
+  vtkNew<vtkPoints> pts[2];
+  vtkNew<vtkDoubleArray> r[2];
+  for (int s = 0; s < 2; ++s)
+  {
+    pts[s]->SetDataTypeToDouble();
+    r[s]->SetName("radius");
+  }
+  for (vtkIdType i = 0; i < input->GetNumberOfPoints(); ++i)
+  {
+    const double ri = radii ? radii->GetComponent(i, 0) : radius;
+    const int s = ri <= split ? 0 : 1;
+    pts[s]->InsertNextPoint(input->GetPoint(i));
+    r[s]->InsertNextValue(ri);
+  }
+  small = vtkSmartPointer<vtkPolyData>::New();
+  large = vtkSmartPointer<vtkPolyData>::New();
+  small->SetPoints(pts[0]);
+  small->GetPointData()->AddArray(r[0]);
+  large->SetPoints(pts[1]);
+  large->GetPointData()->AddArray(r[1]);
 }
 
 void SetImageInformation(vtkInformation* info, const particleao::VoxelGridLayout& grid)
@@ -217,8 +259,18 @@ int vtkParticleVoxelizer::RequestInformation(
     std::copy(this->Bounds, this->Bounds + 6, b);
     known = true;
   }
-  else if (vtkPointSet* input = vtkPointSet::GetData(inputVector[0]))
+  else if (vtkPointSet::GetData(inputVector[0]))
   {
+    // The grid's extent depends on the particles' bounds, which only the data knows: bring the
+    // input up to date now (the pipeline would do it right after this pass anyway, and then
+    // finds it current), so that downstream filters see the true whole extent.
+    if (vtkAlgorithm* upstream = this->GetNumberOfInputConnections(0) > 0
+          ? this->GetInputAlgorithm(0, 0)
+          : nullptr)
+    {
+      upstream->UpdatePiece(0, 1, 0);
+    }
+    vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
     known = SphereBounds(input, this->GetInputArrayToProcess(0, input), this->Radius, b);
   }
   if (!known)
@@ -290,19 +342,58 @@ int vtkParticleVoxelizer::RequestData(
   particleao::VoxelizeSettings settings;
   settings.SamplesPerAxis = this->Coverage == SAMPLED ? this->SamplesPerAxis : 0;
 
-  // 3. Method: Auto compares estimates of the work each does.
+  // 3. Method. Auto, and Gather on polydisperse data, compare work estimates
+  // (ParticleAORadiusSplit.h): gather all, gather the small and scatter the large, scatter all.
   int method = this->Method;
-  if (method == AUTO)
+  particleao::RadiusSplit split;
+  bool useSplit = false;
+  if (gpu && (method == AUTO || method == GATHER))
   {
-    const double n = static_cast<double>(grid->GetNumberOfParticles());
-    const double h = voxels.Spacing, cs = grid->GetCellSize(), rmax = grid->GetMaxRadius();
-    const double cellsPerAxis = (h + 2 * rmax) / cs + 1.0;
-    const double perCell = n / std::max<double>(1.0, double(grid->GetNumberOfCells()));
-    const double gatherWork = double(voxels.NumberOfVoxels()) * std::pow(cellsPerAxis, 3) * perCell;
-    const double scatterWork = n * std::pow(2 * rmax / h + 1.0, 3);
-    method = gatherWork <= this->AutoGatherFactor * scatterWork ? GATHER : SCATTER_SORTED;
+    const std::vector<double> sortedRadii = SortedRadiiIfPolydisperse(input, radii, this->Radius);
+    const double edges[3] = { b[1] - b[0], b[3] - b[2], b[5] - b[4] };
+    const double scatterCost = 1.0 / std::max(this->AutoGatherFactor, 1e-12);
+    if (!sortedRadii.empty())
+    {
+      split = particleao::ChooseRadiusSplit(sortedRadii, voxels, edges, scatterCost);
+      useSplit = split.Large > 0 && this->SplitLargeParticles;
+    }
+    if (method == AUTO)
+    {
+      const double n = static_cast<double>(grid->GetNumberOfParticles());
+      const double h = voxels.Spacing, cs = grid->GetCellSize(), rmax = grid->GetMaxRadius();
+      double gatherWork = useSplit ? split.Work() : 0.0;
+      if (!useSplit)
+      {
+        const double cellsPerAxis = (h + 2 * rmax) / cs + 1.0;
+        const double perCell = n / std::max<double>(1.0, double(grid->GetNumberOfCells()));
+        gatherWork = double(voxels.NumberOfVoxels()) * std::pow(cellsPerAxis, 3) * perCell;
+      }
+      const double scatterWork = scatterCost * n * std::pow(2 * rmax / h + 1.0, 3);
+      method = gatherWork <= scatterWork ? GATHER : SCATTER_SORTED;
+      useSplit = useSplit && method == GATHER;
+    }
+  }
+  if (useSplit)
+  {
+    // Two grids: the small particles (fine cells) and the large ones.
+    vtkSmartPointer<vtkPolyData> small, large;
+    SplitByRadius(input, radii, this->Radius, split.SplitRadius, small, large);
+    for (vtkParticleHashGrid* g : { impl.SmallGrid.Get(), impl.LargeGrid.Get() })
+    {
+      g->SetContext(grid->GetContext());
+      g->SetBackendToGPU();
+      g->SetRadiusArrayName("radius");
+    }
+    impl.SmallGrid->SetDataSet(small);
+    impl.LargeGrid->SetDataSet(large);
+    if (!impl.SmallGrid->Build() || !impl.LargeGrid->Build())
+    {
+      vtkErrorMacro(<< "Cannot voxelize: the split hash grids could not be built.");
+      return 0;
+    }
   }
   const char* methodName = !gpu ? "Gather"
+    : useSplit                  ? "Gather+ScatterLarge"
     : method == GATHER          ? "Gather"
     : method == SCATTER         ? "Scatter"
                                 : "ScatterSorted";
@@ -329,7 +420,19 @@ int vtkParticleVoxelizer::RequestData(
         const auto m = method == GATHER ? particleao::VoxelizerGPU::Method::Gather
           : method == SCATTER           ? particleao::VoxelizerGPU::Method::Scatter
                                         : particleao::VoxelizerGPU::Method::ScatterSorted;
-        impl.GPU->Voxelize(*grid->GetGPUGrid(), frame, settings, m, atomicFloat, maxBytes, voxelizeMs);
+        if (useSplit)
+        {
+          const particleao::VoxelizeFrame smallFrame = particleao::MakeVoxelizeFrame(
+            voxels, impl.SmallGrid->GetLayout(), impl.SmallGrid->GetMaxRadius());
+          const particleao::VoxelizeFrame largeFrame = particleao::MakeVoxelizeFrame(
+            voxels, impl.LargeGrid->GetLayout(), impl.LargeGrid->GetMaxRadius());
+          impl.GPU->VoxelizeSplit(*impl.SmallGrid->GetGPUGrid(), smallFrame,
+            *impl.LargeGrid->GetGPUGrid(), largeFrame, settings, atomicFloat, maxBytes, voxelizeMs);
+        }
+        else
+        {
+          impl.GPU->Voxelize(*grid->GetGPUGrid(), frame, settings, m, atomicFloat, maxBytes, voxelizeMs);
+        }
         impl.GPU->BuildPyramid(numberOfLevels, pyramidMs);
         const double r0 = particleao::NowMs();
         values = impl.GPU->ReadLevels();
@@ -385,9 +488,14 @@ int vtkParticleVoxelizer::RequestData(
     AddString(fd, "method_used", methodName);
     AddString(fd, "backend_used", gpu ? "GPU" : "CPU");
     AddString(fd, "coverage_used", settings.SamplesPerAxis > 0 ? "Sampled" : "Exact");
-    if (gpu && method != GATHER)
+    if (gpu && (method != GATHER || useSplit))
     {
       AddString(fd, "atomics_used", atomics.c_str());
+    }
+    if (useSplit)
+    {
+      AddValue(fd, "split_radius", split.SplitRadius);
+      AddValue(fd, "large_particles", double(split.Large));
     }
     AddValue(fd, "gpu_bytes",
       gpu ? double(grid->GetGPUBytes()) + double(impl.GPU ? impl.GPU->GPUBytes() : 0) : 0.0);
@@ -410,4 +518,5 @@ void vtkParticleVoxelizer::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SamplesPerAxis: " << this->SamplesPerAxis << "\n";
   os << indent << "NumberOfLevels: " << this->NumberOfLevels << "\n";
   os << indent << "AutoGatherFactor: " << this->AutoGatherFactor << "\n";
+  os << indent << "SplitLargeParticles: " << this->SplitLargeParticles << "\n";
 }

@@ -180,6 +180,20 @@ public:
 
   ///@{
   /**
+   * Polydisperse input on the GPU: when Gather is used (or Auto picks it) and a few particles are
+   * much larger than the rest (largest radius > 4 x the median), gather the small particles
+   * through a hash grid of their own (cells of twice the split radius) and scatter the large
+   * ones, at the split radius with the least estimated work (ParticleAORadiusSplit.h). The
+   * result is the same density; method_used says "Gather+ScatterLarge" and field data
+   * split_radius and large_particles tell where it split. Default is on.
+   */
+  vtkSetMacro(SplitLargeParticles, bool);
+  vtkGetMacro(SplitLargeParticles, bool);
+  vtkBooleanMacro(SplitLargeParticles, bool);
+  ///@}
+
+  ///@{
+  /**
    * The GL context of the GPU backend. Default is vtkParticleGLContext::GetGlobal().
    */
   void SetContext(vtkParticleGLContext* context);
@@ -197,7 +211,6 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int FillOutputPortInformation(int port, vtkInformation* info) override;
-  int RequestDataObject(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
@@ -212,6 +225,7 @@ protected:
   int SamplesPerAxis = 4;
   int NumberOfLevels = 0;
   double AutoGatherFactor = 1.0;
+  bool SplitLargeParticles = true;
 
 private:
   vtkParticleVoxelizer(const vtkParticleVoxelizer&) = delete;

@@ -1,6 +1,6 @@
-"""ParticleAO demo on bundled real data: the hashed uniform grid of a membrane protein system
-(Data/rho.pdb) built on the GPU (headless GL) and with the CPU reference, with grid statistics
-and per-stage timings."""
+"""ParticleAO demo on bundled real data (Data/rho.pdb, a membrane protein system): its hashed
+uniform grid and its voxel density pyramid, built on the GPU (headless GL) and with the CPU
+reference, with grid statistics and per-stage timings."""
 import argparse
 import os
 import statistics
@@ -51,11 +51,51 @@ def hash_grid_demo(atoms, runs):
              statistics.mean(occupied), max(occupied)))
 
 
+STAGES = ("hash", "scan", "sort", "voxelize", "pyramid", "readback", "total")
+
+
+def voxelizer_demo(atoms, resolution):
+    print("\nvoxel density at resolution %d (exact coverage), per-stage ms:" % resolution)
+    print("%-22s" % "" + "".join("%10s" % s for s in STAGES) + "   mean density")
+    runs = [("GPU", "Gather"), ("GPU", "Scatter"), ("GPU", "ScatterSorted"), ("GPU", "Auto"),
+            ("CPU", "Gather")]
+    for backend, method in runs:
+        vox = particleao.vtkParticleVoxelizer()
+        vox.SetInputData(atoms)
+        vox.SetResolution(resolution)
+        getattr(vox, "SetBackendTo" + backend)()
+        getattr(vox, "SetMethodTo" + method)()
+        vox.Update()
+        if backend == "GPU":  # the first run compiled the shaders: time the second
+            vox.Modified()
+            vox.Update()
+        image = vox.GetOutput()
+        fd = image.GetFieldData()
+        used = fd.GetAbstractArray("method_used").GetValue(0)
+        label = "%s %s" % (fd.GetAbstractArray("backend_used").GetValue(0),
+                           used if method != "Auto" else "Auto->" + used)
+        times = "".join("%10.1f" % fd.GetArray("time_%s_ms" % s).GetValue(0) for s in STAGES)
+        rng = image.GetPointData().GetScalars()
+        mean = sum(rng.GetValue(i) for i in range(rng.GetNumberOfValues())) / rng.GetNumberOfValues()
+        print("%-22s%s   %.4f" % (label, times, mean))
+        if backend == "GPU" and method == "Gather":
+            gather = vox
+    image = gather.GetOutput()
+    fd = image.GetFieldData()
+    dims = image.GetDimensions()
+    levels = gather.GetOutputDataObject(1)
+    print("grid %d x %d x %d, voxel %.3f A; pyramid of %d levels down to %s; GPU memory (Gather) %.1f MiB"
+          % (dims + (image.GetSpacing()[0], levels.GetNumberOfBlocks(),
+                     levels.GetBlock(levels.GetNumberOfBlocks() - 1).GetDimensions(),
+                     fd.GetArray("gpu_bytes").GetValue(0) / 2 ** 20)))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--data", default="Data", help="folder with the bundled data")
     parser.add_argument("--out", default="out", help="folder for the demo's output files")
     parser.add_argument("--runs", type=int, default=5, help="builds per backend (median)")
+    parser.add_argument("--resolution", type=int, default=96, help="voxels along the longest edge")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     path = os.path.join(args.data, "rho.pdb")
@@ -64,6 +104,7 @@ def main():
     print("%s: %d atoms, bounds %.1f..%.1f x %.1f..%.1f x %.1f..%.1f A"
           % ((path, atoms.GetNumberOfPoints()) + bounds))
     hash_grid_demo(atoms, args.runs)
+    voxelizer_demo(atoms, args.resolution)
 
 
 if __name__ == "__main__":

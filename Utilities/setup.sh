@@ -45,7 +45,7 @@ build="${PARTICLEAO_BUILD_DIR:-$top/build}"
 if [ ! -f "$build/build.ninja" ]; then
   echo "== configuring $build"
   cmake -S "$top" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release \
-    -DPython3_EXECUTABLE=/usr/bin/python3 -DPARTICLEAO_GLAD_PYTHON="$top/.venv/bin/python"
+    -DPython3_EXECUTABLE=/usr/bin/python3 -DPARTICLEAO_VENV_PYTHON="$top/.venv/bin/python"
 fi
 echo "== building"
 cmake --build "$build" -j "$(nproc)"

@@ -2,7 +2,7 @@
 // its cube grown by the largest radius reaches, and sums the coverage of their particles.
 layout(std430, binding = 0) readonly buffer CellStarts { uint cellStarts[]; };
 layout(std430, binding = 1) readonly buffer SortedParticles { vec4 sortedParticles[]; };
-layout(std430, binding = 2) writeonly buffer Density { float density[]; };
+layout(std430, binding = 2) buffer Density { float density[]; };
 
 uniform uint uCount;          // voxels
 uniform ivec3 uVoxelDims;
@@ -12,6 +12,7 @@ uniform float uInvCellSize;
 uniform ivec3 uCellDims;
 uniform float uMaxRadius;
 uniform int uSamplesPerAxis;  // 0 = exact
+uniform int uAccumulate;      // 1: add the unclamped sum (a scatter and the clamp follow)
 
 void main()
 {
@@ -42,5 +43,12 @@ void main()
       }
     }
   }
-  density[v] = min(sum, 1.0); // the clamp of DESIGN.md, before any mip level
+  if (uAccumulate != 0)
+  {
+    density[v] += sum;
+  }
+  else
+  {
+    density[v] = min(sum, 1.0); // the clamp of DESIGN.md, before any mip level
+  }
 }

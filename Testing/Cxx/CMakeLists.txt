@@ -22,7 +22,8 @@ endfunction ()
 
 set(filters_deps ParticleAO::Filters VTK::IOChemistry VTK::CommonCore VTK::CommonDataModel)
 foreach (exe IN ITEMS TestHashGridBackends TestHashGridScan TestHashGridSizes
-                      TestHashGridInvalidInput TestHashGridOutlier TestGLContextFallback)
+                      TestHashGridInvalidInput TestHashGridOutlier TestGLContextFallback
+                      TestVoxelizerMethods TestVoxelizerHandCases)
   particleao_add_test_executable(${exe} ${filters_deps})
 endforeach ()
 particleao_add_test_executable(TestGLContextInsideVTK ${filters_deps}
@@ -41,6 +42,13 @@ endforeach ()
 particleao_add_gl_test(HashGrid.InvalidInput TestHashGridInvalidInput)
 particleao_add_gl_test(HashGrid.Outlier TestHashGridOutlier)
 particleao_add_gl_test(GLContext.InsideVTKRenderWindow TestGLContextInsideVTK)
+
+foreach (data IN ITEMS drum.lammpstrj rho.pdb)
+  particleao_add_gl_test(Voxelizer.Methods.${data} TestVoxelizerMethods ${data} 64)
+endforeach ()
+foreach (case IN ITEMS centre corner face empty)
+  particleao_add_gl_test(Voxelizer.HandCase.${case} TestVoxelizerHandCases ${case})
+endforeach ()
 
 add_test(NAME GLContext.FallbackToCPU COMMAND TestGLContextFallback)
 set_tests_properties(GLContext.FallbackToCPU PROPERTIES

@@ -17,6 +17,8 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <fstream>
+#include <sstream>
 #include <iostream>
 #include <random>
 #include <string>
@@ -75,6 +77,59 @@ inline vtkSmartPointer<vtkPolyData> ReadPDB(const char* name)
   reader->SetFileName(DataFile(name).c_str());
   reader->Update();
   return reader->GetOutput();
+}
+
+/// The last frame of a LAMMPS dump with columns x y z and radius (or diameter), "radius" array.
+/// A test helper only: enough for the bundled drum.lammpstrj (the readers are the product's).
+inline vtkSmartPointer<vtkPolyData> ReadLAMMPSDumpLastFrame(const char* name)
+{
+  std::ifstream in(DataFile(name));
+  std::string line;
+  std::vector<double> xyzr;
+  while (std::getline(in, line))
+  {
+    if (line.rfind("ITEM: ATOMS", 0) != 0)
+    {
+      continue;
+    }
+    std::istringstream header(line.substr(11));
+    std::vector<std::string> columns;
+    for (std::string c; header >> c;)
+    {
+      columns.push_back(c);
+    }
+    auto col = [&](const char* n) {
+      return int(std::find(columns.begin(), columns.end(), n) - columns.begin());
+    };
+    const int x = col("x"), y = col("y"), z = col("z"), r = col("radius"), d = col("diameter");
+    xyzr.clear();
+    while (in.peek() != 'I' && std::getline(in, line))
+    {
+      std::istringstream row(line);
+      std::vector<double> v;
+      for (double value; row >> value;)
+      {
+        v.push_back(value);
+      }
+      if (v.size() == columns.size())
+      {
+        xyzr.insert(xyzr.end(), { v[x], v[y], v[z], r < int(v.size()) ? v[r] : 0.5 * v[d] });
+      }
+    }
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> radius;
+  radius->SetName("radius");
+  for (std::size_t i = 0; i < xyzr.size(); i += 4)
+  {
+    points->InsertNextPoint(xyzr[i], xyzr[i + 1], xyzr[i + 2]);
+    radius->InsertNextValue(xyzr[i + 3]);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->GetPointData()->AddArray(radius);
+  return poly;
 }
 
 /// Counts errors and warnings an object reports, and keeps the last message.

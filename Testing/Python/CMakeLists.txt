@@ -8,11 +8,16 @@ set(fail_on_vtk_messages "ERR\\|;WARN\\|;Traceback")
 
 add_test(NAME Python.HashGrid
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestHashGrid.py")
+add_test(NAME Python.VoxelizerDensity
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelizerDensity.py")
+# `overlap` is PyPI-only: the venv made by Utilities/setup.sh (it sees Debian's vtk).
+add_test(NAME Python.CoverageExactVsOverlap
+  COMMAND "${PARTICLEAO_VENV_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCoverageExact.py")
 find_program(PVBATCH pvbatch REQUIRED)
 find_program(PVPYTHON pvpython REQUIRED)
 add_test(NAME ParaView.PluginLoad.pvbatch
   COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLoad.py")
 add_test(NAME ParaView.PluginLoad.pvpython
   COMMAND "${PVPYTHON}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLoad.py")
-set_tests_properties(Python.HashGrid ParaView.PluginLoad.pvbatch ParaView.PluginLoad.pvpython
+set_tests_properties(Python.HashGrid Python.VoxelizerDensity Python.CoverageExactVsOverlap ParaView.PluginLoad.pvbatch ParaView.PluginLoad.pvpython
   PROPERTIES ENVIRONMENT "${python_env}" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
