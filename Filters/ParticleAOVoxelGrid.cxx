@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 namespace particleao
 {
@@ -69,6 +70,27 @@ VoxelizerMemoryPlan PlanVoxelizerMemory(
   plan.LargestBuffer = std::max({ 16 * particles, 4 * (cells + 1), 4 * voxels.NumberOfVoxels() });
   plan.Total = hashBytes + levelBytes;
   return plan;
+}
+
+unsigned int CoverageLoopIterations(int k)
+{
+  // A loop entered once with n iterations counts n + 1 against llvmpipe's limit (the exit test).
+  if (k > 0)
+  {
+    return unsigned(2 * (k * k * k + k * k + k + 1));
+  }
+  return 6 * (4 * (6 * 17 + 7) + 5) + 4;
+}
+
+unsigned int LoopBudgetFor(const std::string& renderer)
+{
+  if (const char* env = std::getenv("PARTICLEAO_LOOP_BUDGET"))
+  {
+    return static_cast<unsigned int>(std::strtoul(env, nullptr, 10));
+  }
+  const bool softwareMesa =
+    renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
+  return softwareMesa ? 30000u : 0u;
 }
 
 }

@@ -65,4 +65,51 @@ std::vector<float> GatherCPU(
   return density;
 }
 
+std::vector<float> ScatterCPU(const float* particles, std::size_t count, const VoxelizeFrame& frame,
+  const VoxelizeSettings& settings)
+{
+  const VoxelGridLayout& vox = frame.Voxels;
+  std::vector<float> density(vox.NumberOfVoxels(), 0.0f);
+  const glm::vec3 offset(frame.VoxelOffset[0], frame.VoxelOffset[1], frame.VoxelOffset[2]);
+  const float h = frame.VoxelSize;
+  const float invH = 1.0f / h;
+  const std::size_t nx = vox.Dims[0], ny = vox.Dims[1];
+  for (std::size_t p = 0; p < count; ++p)
+  {
+    const glm::vec4 q(particles[4 * p], particles[4 * p + 1], particles[4 * p + 2], particles[4 * p + 3]);
+    // The voxel box of the sphere, as VoxelizeScatter.glsl computes it.
+    const glm::vec3 rel = (glm::vec3(q) - offset) * invH;
+    const float r = q.w * invH;
+    int v0[3], v1[3];
+    bool outside = false;
+    for (int a = 0; a < 3; ++a)
+    {
+      outside = outside || rel[a] + r < 0.0f || rel[a] - r >= float(vox.Dims[a]);
+      v0[a] = std::min(std::max(int(std::floor(rel[a] - r)), 0), vox.Dims[a] - 1);
+      v1[a] = std::min(std::max(int(std::floor(rel[a] + r)), 0), vox.Dims[a] - 1);
+    }
+    if (outside)
+    {
+      continue;
+    }
+    for (int z = v0[2]; z <= v1[2]; ++z)
+    {
+      for (int y = v0[1]; y <= v1[1]; ++y)
+      {
+        for (int x = v0[0]; x <= v1[0]; ++x)
+        {
+          const glm::vec3 lo = offset + glm::vec3(float(x), float(y), float(z)) * h;
+          density[x + nx * (y + ny * std::size_t(z))] +=
+            pao_glsl::paoVoxelCoverage(q, lo, invH, settings.SamplesPerAxis);
+        }
+      }
+    }
+  }
+  for (float& d : density)
+  {
+    d = std::min(d, 1.0f);
+  }
+  return density;
+}
+
 }

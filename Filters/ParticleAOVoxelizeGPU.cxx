@@ -9,6 +9,8 @@
 #include "VoxelizeGather.h"    // embedded glsl/VoxelizeGather.glsl
 #include "VoxelizeScatter.h"   // embedded glsl/VoxelizeScatter.glsl
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <stdexcept>
 
@@ -24,6 +26,8 @@ struct VoxelizerGPU::Internals
   ComputeProgram Downsample;
   std::vector<GLBuffer> Levels;
   std::vector<std::array<int, 3>> Dims;
+  GLBuffer More;          // gather: set when a voxel has candidates left for another pass
+  int GatherPasses = 0;
   long long MaxBufferBytes = 0;
 };
 
@@ -68,12 +72,22 @@ namespace
 {
 using Internals = VoxelizerGPU::Internals;
 
-// Gather into level 0: write min(1, sum), or (accumulate) add the unclamped sum to it.
+// Gather into level 0: its sum, or (accumulate) add it, in passes of bounded work.
 void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
   const VoxelizeFrame& frame, const VoxelizeSettings& settings, bool accumulate)
 {
   impl.Gather.Build("VoxelizeGather", { CoverageExact, Coverage, VoxelizeGather }, 64);
   const std::size_t voxels = frame.Voxels.NumberOfVoxels();
+  // Candidates per pass: the budget less the row loop's iterations, over the cost of one.
+  GLuint budget = 0;
+  if (settings.LoopBudget > 0)
+  {
+    const double cellsPerAxis =
+      std::ceil((frame.VoxelSize + 2.0 * frame.MaxRadius) * frame.Cells.InvCellSize) + 2.0;
+    const double rows = cellsPerAxis * cellsPerAxis;
+    const double perCandidate = 1.0 + CoverageLoopIterations(settings.SamplesPerAxis);
+    budget = static_cast<GLuint>(std::max(1.0, (settings.LoopBudget - rows) / perCandidate));
+  }
   impl.Gather.Use();
   SetFrameUniforms(impl.Gather, frame, settings.SamplesPerAxis);
   glUniform1ui(impl.Gather.Uniform("uCount"), static_cast<GLuint>(voxels));
@@ -82,11 +96,33 @@ void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
     frame.Cells.Dims[2]);
   glUniform1f(impl.Gather.Uniform("uMaxRadius"), frame.MaxRadius);
   glUniform1i(impl.Gather.Uniform("uAccumulate"), accumulate ? 1 : 0);
+  glUniform1ui(impl.Gather.Uniform("uBudget"), budget);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, grid.CellStartsBuffer());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, grid.SortedParticlesBuffer());
   impl.Levels[0].Bind(2);
-  impl.Gather.DispatchLinear(voxels);
-  glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  if (!impl.More.Name())
+  {
+    impl.More.Allocate(4);
+  }
+  impl.More.Bind(3);
+  impl.GatherPasses = 0;
+  for (GLuint skip = 0;; skip += budget)
+  {
+    impl.More.Fill(0);
+    glUniform1ui(impl.Gather.Uniform("uSkip"), skip);
+    impl.Gather.DispatchLinear(voxels);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+    impl.GatherPasses++;
+    GLuint more = 0;
+    if (budget > 0)
+    {
+      impl.More.Read(&more, 4);
+    }
+    if (!more)
+    {
+      break;
+    }
+  }
 }
 
 // Scatter `particles` (a vec4 buffer of `count`) into level 0 with atomics.
@@ -98,12 +134,31 @@ void ScatterStep(VoxelizerGPU::Internals& impl, GLuint particles, std::size_t co
     { CoverageExact, Coverage, VoxelizeScatter }, 64,
     atomicFloat ? "#extension GL_NV_shader_atomic_float : require\n#define PARTICLEAO_ATOMIC_FLOAT 1\n"
                 : "#define PARTICLEAO_ATOMIC_FLOAT 0\n");
+  // Tiles of each particle's voxel box, so that no invocation runs more loop iterations than the
+  // budget; the largest box (of the largest radius, clipped to the grid) sets the tile count.
+  GLuint tileSize = 0, tiles = 1;
+  if (settings.LoopBudget > 0)
+  {
+    tileSize = std::max(1u, settings.LoopBudget / (1u + CoverageLoopIterations(settings.SamplesPerAxis)));
+    double box = 1.0;
+    for (int a = 0; a < 3; ++a)
+    {
+      box *= std::min(double(frame.Voxels.Dims[a]), std::floor(2.0 * frame.MaxRadius / frame.VoxelSize) + 2.0);
+    }
+    tiles = static_cast<GLuint>(std::ceil(box / tileSize));
+  }
+  if (double(count) * tiles >= 4294967295.0)
+  {
+    throw std::runtime_error("the scatter needs more than 2^32 invocations; use Gather");
+  }
   scatter.Use();
   SetFrameUniforms(scatter, frame, settings.SamplesPerAxis);
-  glUniform1ui(scatter.Uniform("uCount"), static_cast<GLuint>(count));
+  glUniform1ui(scatter.Uniform("uCount"), static_cast<GLuint>(count * tiles));
+  glUniform1ui(scatter.Uniform("uTiles"), tiles);
+  glUniform1ui(scatter.Uniform("uTileSize"), tileSize);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, particles);
   impl.Levels[0].Bind(1);
-  scatter.DispatchLinear(count);
+  scatter.DispatchLinear(count * tiles);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 }
 
@@ -141,6 +196,7 @@ void VoxelizerGPU::Voxelize(const HashGridGPU& grid, const VoxelizeFrame& frame,
   if (method == Method::Gather)
   {
     GatherStep(impl, grid, frame, settings, false);
+    ClampStep(impl, frame.Voxels.NumberOfVoxels());
   }
   else
   {

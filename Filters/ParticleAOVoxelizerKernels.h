@@ -42,11 +42,26 @@ VoxelGridLayout ComputeVoxelGrid(const double bounds[6], int resolution);
 /// Dimensions of each pyramid level, level 0 first, down to 1×1×1 or `levels` levels (0 = all).
 std::vector<std::array<int, 3>> PyramidDims(const int dims[3], int levels);
 
-/// What to compute: samplesPerAxis 0 = Exact coverage, k > 0 = Sampled(k).
+/// What to compute: samplesPerAxis 0 = Exact coverage, k > 0 = Sampled(k). LoopBudget: the most
+/// loop iterations one shader invocation may run (0 = no limit). Mesa's llvmpipe stops all loops
+/// of an invocation after 65,535 iterations in total, silently; with a budget the GPU kernels
+/// split their work (gather: passes over each voxel's candidates; scatter: tiles of each
+/// particle's voxel box) so that no invocation comes near it.
 struct VoxelizeSettings
 {
   int SamplesPerAxis = 0;
+  unsigned int LoopBudget = 0;
 };
+
+/// Worst-case loop iterations of one coverage evaluation, each loop's exit test counted as one:
+/// Exact (CoverageExact.glsl: 6 faces x up to 4 chords x the thin-segment series' 6 x (16 + 1),
+/// plus the edge and axis loops) and Sampled(k) (k^3 + k^2 + k + 1 iterations, doubled).
+unsigned int CoverageLoopIterations(int samplesPerAxis);
+
+/// The loop budget for a GL renderer: 30,000 for llvmpipe and softpipe (half their 65,535:
+/// measured, 60,000 was not safe: the count includes iterations this estimate cannot see),
+/// 0 (none) otherwise; PARTICLEAO_LOOP_BUDGET in the environment overrides it.
+unsigned int LoopBudgetFor(const std::string& renderer);
 
 /// Where a voxel grid sits in a hash grid's frame: the voxel origin minus the hash-grid origin
 /// (computed in double, then float), the voxel edge, and the hash grid's cells.
@@ -65,6 +80,12 @@ VoxelizeFrame MakeVoxelizeFrame(
 /// CPU reference: gather through the CPU hash grid (vtkSMPTools over z-slabs). Returns d(v).
 std::vector<float> GatherCPU(
   const HashGridCPU& grid, const VoxelizeFrame& frame, const VoxelizeSettings& settings);
+
+/// CPU scatter: each particle (float4 relative to the hash-grid origin, as in `frame`) adds its
+/// coverage to the voxels its box touches; one thread, input order. Cheap where gathering is not:
+/// a few huge particles. Returns d(v) (clamped).
+std::vector<float> ScatterCPU(const float* particles, std::size_t count, const VoxelizeFrame& frame,
+  const VoxelizeSettings& settings);
 
 /// CPU pyramid: levels[0] = `level0` (moved in), then each coarser level.
 std::vector<std::vector<float>> BuildPyramidCPU(std::vector<float> level0, const int dims[3], int levels);

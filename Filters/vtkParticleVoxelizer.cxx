@@ -24,6 +24,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkParticleVoxelizer);
@@ -339,7 +340,7 @@ int vtkParticleVoxelizer::RequestData(
   SetImageInformation(outInfo, voxels);
   const particleao::VoxelizeFrame frame =
     particleao::MakeVoxelizeFrame(voxels, grid->GetLayout(), grid->GetMaxRadius());
-  particleao::VoxelizeSettings settings;
+  particleao::VoxelizeSettings settings; // LoopBudget set below for the GPU
   settings.SamplesPerAxis = this->Coverage == SAMPLED ? this->SamplesPerAxis : 0;
 
   // 3. Method. Auto, and Gather on polydisperse data, compare work estimates
@@ -347,7 +348,7 @@ int vtkParticleVoxelizer::RequestData(
   int method = this->Method;
   particleao::RadiusSplit split;
   bool useSplit = false;
-  if (gpu && (method == AUTO || method == GATHER))
+  if (method == AUTO || (gpu && method == GATHER))
   {
     const std::vector<double> sortedRadii = SortedRadiiIfPolydisperse(input, radii, this->Radius);
     const double edges[3] = { b[1] - b[0], b[3] - b[2], b[5] - b[4] };
@@ -355,7 +356,7 @@ int vtkParticleVoxelizer::RequestData(
     if (!sortedRadii.empty())
     {
       split = particleao::ChooseRadiusSplit(sortedRadii, voxels, edges, scatterCost);
-      useSplit = split.Large > 0 && this->SplitLargeParticles;
+      useSplit = split.Large > 0 && this->SplitLargeParticles && gpu;
     }
     if (method == AUTO)
     {
@@ -392,8 +393,7 @@ int vtkParticleVoxelizer::RequestData(
       return 0;
     }
   }
-  const char* methodName = !gpu ? "Gather"
-    : useSplit                  ? "Gather+ScatterLarge"
+  const char* methodName = useSplit ? "Gather+ScatterLarge"
     : method == GATHER          ? "Gather"
     : method == SCATTER         ? "Scatter"
                                 : "ScatterSorted";
@@ -406,9 +406,10 @@ int vtkParticleVoxelizer::RequestData(
   if (gpu)
   {
     vtkParticleGLContext* context = grid->GetContext();
-    const bool atomicFloat = context->HasAtomicFloat();
+    const bool atomicFloat = context->HasAtomicFloat() && !std::getenv("PARTICLEAO_NO_ATOMIC_FLOAT");
     atomics = atomicFloat ? "GL_NV_shader_atomic_float" : "compare-and-swap";
     const long long maxBytes = context->GetMaxStorageBlockSize();
+    settings.LoopBudget = particleao::LoopBudgetFor(context->GetRendererString());
     const int numberOfLevels = this->NumberOfLevels;
     try
     {
@@ -451,7 +452,12 @@ int vtkParticleVoxelizer::RequestData(
   {
     impl.ReleaseGPU();
     double v0 = particleao::NowMs();
-    std::vector<float> level0 = particleao::GatherCPU(*grid->GetCPUGrid(), frame, settings);
+    // The CPU reference gathers, or scatters when asked to (either scatter; order is irrelevant
+    // on one thread) or when Auto estimates scattering to be cheaper.
+    const particleao::HashGridCPU& cpuGrid = *grid->GetCPUGrid();
+    std::vector<float> level0 = method == GATHER
+      ? particleao::GatherCPU(cpuGrid, frame, settings)
+      : particleao::ScatterCPU(cpuGrid.SortedParticles.data(), cpuGrid.SortedIds.size(), frame, settings);
     voxelizeMs = particleao::NowMs() - v0;
     v0 = particleao::NowMs();
     values = particleao::BuildPyramidCPU(std::move(level0), voxels.Dims, this->NumberOfLevels);

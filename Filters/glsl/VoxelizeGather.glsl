@@ -1,8 +1,15 @@
 // Gather: one invocation per voxel, no atomics. The voxel reads only the hash-grid cells that
 // its cube grown by the largest radius reaches, and sums the coverage of their particles.
+//
+// Bounded work per invocation: some GL implementations cap the loop iterations of one shader
+// invocation (Mesa's llvmpipe: 65,535 for all loops together, after which loops silently stop).
+// With uBudget > 0 a pass reads at most uBudget candidates of each voxel, starting after the
+// first uSkip, adds their sum to the voxel, and raises `more` when candidates remain; the host
+// runs passes until none remain (usually one). uBudget 0 reads everything in one pass.
 layout(std430, binding = 0) readonly buffer CellStarts { uint cellStarts[]; };
 layout(std430, binding = 1) readonly buffer SortedParticles { vec4 sortedParticles[]; };
 layout(std430, binding = 2) buffer Density { float density[]; };
+layout(std430, binding = 3) writeonly buffer More { uint more; };
 
 uniform uint uCount;          // voxels
 uniform ivec3 uVoxelDims;
@@ -12,7 +19,9 @@ uniform float uInvCellSize;
 uniform ivec3 uCellDims;
 uniform float uMaxRadius;
 uniform int uSamplesPerAxis;  // 0 = exact
-uniform int uAccumulate;      // 1: add the unclamped sum (a scatter and the clamp follow)
+uniform int uAccumulate;      // 0: the first pass writes the voxel; 1: passes add to it
+uniform uint uSkip;           // candidates read by earlier passes
+uniform uint uBudget;         // candidates per pass, 0 = all
 
 void main()
 {
@@ -29,26 +38,41 @@ void main()
   ivec3 c1 = ParticleAOCellOf(lo + vec3(uVoxelSize) + reach, vec3(uInvCellSize), uCellDims);
   float invVoxelSize = 1.0 / uVoxelSize;
   float sum = 0.0;
-  for (int z = c0.z; z <= c1.z; ++z)
+  uint seen = 0u;  // candidates before the current row
+  uint done = 0u;  // candidates read by this pass
+  bool full = false;
+  for (int z = c0.z; z <= c1.z && !full; ++z)
   {
-    for (int y = c0.y; y <= c1.y; ++y)
+    for (int y = c0.y; y <= c1.y && !full; ++y)
     {
       // Cells along x are contiguous, and so are their particles: one run per row.
       uint rowStart = ParticleAOCellIndex(ivec3(c0.x, y, z), uCellDims);
       uint first = cellStarts[rowStart];
       uint last = cellStarts[rowStart + uint(c1.x - c0.x) + 1u];
-      for (uint k = first; k < last; ++k)
+      uint k = first + (uSkip > seen ? min(uSkip - seen, last - first) : 0u);
+      seen += last - first;
+      for (; k < last; ++k)
       {
+        if (uBudget != 0u && done == uBudget)
+        {
+          full = true;
+          break;
+        }
         sum += paoVoxelCoverage(sortedParticles[k], lo, invVoxelSize, uSamplesPerAxis);
+        done += 1u;
       }
     }
   }
-  if (uAccumulate != 0)
+  if (full)
+  {
+    more = 1u; // every writer writes the same value
+  }
+  if (uAccumulate != 0 || uSkip > 0u)
   {
     density[v] += sum;
   }
   else
   {
-    density[v] = min(sum, 1.0); // the clamp of DESIGN.md, before any mip level
+    density[v] = sum;
   }
 }

@@ -1,5 +1,5 @@
-// Scatter: one invocation per particle; it adds its coverage to every voxel its sphere's box
-// touches, with atomics. The same shader serves unsorted input (Scatter) and the counting-sorted
+// Scatter: one invocation per particle (per tile of its voxel box, see below); it adds its
+// coverage to every voxel its sphere's box touches, with atomics. The same shader serves unsorted input (Scatter) and the counting-sorted
 // particles (ScatterSorted: neighbours write neighbouring voxels, so writes coalesce).
 // PARTICLEAO_ATOMIC_FLOAT 1: GL_NV_shader_atomic_float (its #extension line comes with the define,
 // before any code); 0: a compare-and-swap loop on the float's bits.
@@ -10,7 +10,10 @@ layout(std430, binding = 1) buffer Accumulated { uint accumulated[]; };
 #endif
 layout(std430, binding = 0) readonly buffer Particles { vec4 particles[]; };
 
-uniform uint uCount;          // particles
+uniform uint uCount;          // particles x uTiles invocations
+uniform uint uTiles;          // tiles per particle (1 when uTileSize is 0)
+uniform uint uTileSize;       // voxels of the box per invocation, 0 = the whole box. Bounded work
+                              // per invocation: llvmpipe stops loops after 65,535 iterations.
 uniform ivec3 uVoxelDims;
 uniform vec3 uVoxelOffset;
 uniform float uVoxelSize;
@@ -37,11 +40,13 @@ void AddTo(uint v, float value)
 
 void main()
 {
-  uint i = ParticleAOLinearIndex();
-  if (i >= uCount)
+  uint invocation = ParticleAOLinearIndex();
+  if (invocation >= uCount)
   {
     return;
   }
+  uint i = invocation / uTiles;
+  uint tile = invocation % uTiles;
   vec4 p = particles[i];
   float invVoxelSize = 1.0 / uVoxelSize;
   vec3 rel = (p.xyz - uVoxelOffset) * invVoxelSize;
@@ -52,19 +57,19 @@ void main()
   {
     return; // outside user bounds
   }
-  for (int z = v0.z; z <= v1.z; ++z)
+  // One loop over the box's voxels (x fastest).
+  ivec3 box = v1 - v0 + ivec3(1);
+  int total = box.x * box.y * box.z;
+  int begin = uTileSize == 0u ? 0 : int(tile * uTileSize);
+  int end = uTileSize == 0u ? total : min(total, begin + int(uTileSize));
+  for (int n = begin; n < end; ++n)
   {
-    for (int y = v0.y; y <= v1.y; ++y)
+    ivec3 v = v0 + ivec3(n % box.x, (n / box.x) % box.y, n / (box.x * box.y));
+    vec3 lo = uVoxelOffset + vec3(v) * uVoxelSize;
+    float c = paoVoxelCoverage(p, lo, invVoxelSize, uSamplesPerAxis);
+    if (c > 0.0)
     {
-      for (int x = v0.x; x <= v1.x; ++x)
-      {
-        vec3 lo = uVoxelOffset + vec3(x, y, z) * uVoxelSize;
-        float c = paoVoxelCoverage(p, lo, invVoxelSize, uSamplesPerAxis);
-        if (c > 0.0)
-        {
-          AddTo(uint(x) + uint(uVoxelDims.x) * (uint(y) + uint(uVoxelDims.y) * uint(z)), c);
-        }
-      }
+      AddTo(uint(v.x) + uint(uVoxelDims.x) * (uint(v.y) + uint(uVoxelDims.y) * uint(v.z)), c);
     }
   }
 }

@@ -43,10 +43,10 @@ particleao_add_gl_test(HashGrid.InvalidInput TestHashGridInvalidInput)
 particleao_add_gl_test(HashGrid.Outlier TestHashGridOutlier)
 particleao_add_gl_test(GLContext.InsideVTKRenderWindow TestGLContextInsideVTK)
 
-foreach (data IN ITEMS drum.lammpstrj rho.pdb)
+foreach (data IN ITEMS drum.lammpstrj rho.pdb data.powerlaw)
   particleao_add_gl_test(Voxelizer.Methods.${data} TestVoxelizerMethods ${data} 64)
 endforeach ()
-foreach (case IN ITEMS centre corner face empty)
+foreach (case IN ITEMS centre corner face empty large)
   particleao_add_gl_test(Voxelizer.HandCase.${case} TestVoxelizerHandCases ${case})
 endforeach ()
 

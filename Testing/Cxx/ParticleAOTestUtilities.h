@@ -132,6 +132,40 @@ inline vtkSmartPointer<vtkPolyData> ReadLAMMPSDumpLastFrame(const char* name)
   return poly;
 }
 
+/// Spheres of a LAMMPS data file, atom style sphere ("Atoms # sphere": id type diameter density
+/// x y z ...), "radius" array. A test helper only, for the bundled data.powerlaw.
+inline vtkSmartPointer<vtkPolyData> ReadLAMMPSDataSpheres(const char* name)
+{
+  std::ifstream in(DataFile(name));
+  std::string line;
+  while (std::getline(in, line) && line.rfind("Atoms", 0) != 0)
+  {
+  }
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  vtkNew<vtkDoubleArray> radius;
+  radius->SetName("radius");
+  while (std::getline(in, line))
+  {
+    std::istringstream row(line);
+    double id, type, diameter, density, x, y, z;
+    if (line.empty() || !(row >> id >> type >> diameter >> density >> x >> y >> z))
+    {
+      if (points->GetNumberOfPoints() > 0)
+      {
+        break; // the next section
+      }
+      continue;
+    }
+    points->InsertNextPoint(x, y, z);
+    radius->InsertNextValue(0.5 * diameter);
+  }
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->GetPointData()->AddArray(radius);
+  return poly;
+}
+
 /// Counts errors and warnings an object reports, and keeps the last message.
 class MessageCounter : public vtkCommand
 {

@@ -2,7 +2,10 @@
 // (that voxel holds pi/6, no other voxel anything), centred on a voxel corner (each of the 8
 // voxels around it holds pi/48), centred on a face (2 voxels, pi/12 each); empty input gives a
 // 1x1x1 all-zero grid. Bounds are fixed to [0,4]^3 with resolution 4, so h = 1.
-// Usage: TestVoxelizerHandCases centre|corner|face|empty
+// "large": one sphere of radius 30 h (a 61^3 voxel box for a single scatter invocation, far
+// beyond llvmpipe's 65,535 loop iterations per invocation unless the kernels split the work):
+// sum d h^3 = 4/3 pi r^3 within 1e-5 relative, and voxels deep inside hold exactly 1.
+// Usage: TestVoxelizerHandCases centre|corner|face|empty|large
 #include "ParticleAOTestUtilities.h"
 
 #include "vtkFieldData.h"
@@ -43,6 +46,10 @@ int main(int argc, char* argv[])
     expected[index(1, 1, 3)] = pi / 12;
     expected[index(2, 1, 3)] = pi / 12;
   }
+  else if (which == "large")
+  {
+    points->InsertNextPoint(32, 32, 32);
+  }
   vtkNew<vtkPolyData> input;
   input->SetPoints(points);
   int failures = 0;
@@ -55,10 +62,15 @@ int main(int argc, char* argv[])
       vtkNew<paotest::MessageCounter> messages;
       messages->Observe(vox);
       vox->SetInputData(input);
-      vox->SetRadius(0.5);
+      vox->SetRadius(which == "large" ? 30.0 : 0.5);
       vox->SetBackend(backend);
       vox->SetMethod(method);
-      if (which != "empty")
+      if (which == "large")
+      {
+        vox->SetBounds(0, 64, 0, 64, 0, 64);
+        vox->SetResolution(64);
+      }
+      else if (which != "empty")
       {
         vox->SetBounds(0, 4, 0, 4, 0, 4);
         vox->SetResolution(4);
@@ -80,6 +92,21 @@ int main(int argc, char* argv[])
         image->GetDimensions(dims);
         failures += paotest::Check(dims[0] == 1 && dims[1] == 1 && dims[2] == 1 &&
             density->GetValue(0) == 0.0f, label + ": 1x1x1 zero grid");
+        continue;
+      }
+      if (which == "large")
+      {
+        double mass = 0.0;
+        for (vtkIdType v = 0; v < density->GetNumberOfValues(); ++v)
+        {
+          mass += density->GetValue(v);
+        }
+        const double ball = 4.0 / 3.0 * pi * 30.0 * 30.0 * 30.0;
+        const double rel = std::abs(mass - ball) / ball;
+        failures += paotest::Check(rel <= 1e-5, label + ": mass error " + std::to_string(rel));
+        failures += paotest::Check(density->GetValue(32 + 64 * (32 + 64 * 32)) == 1.0f &&
+            density->GetValue(10 + 64 * (32 + 64 * 32)) == 1.0f, label + ": inside is 1");
+        std::cout << label << ": relative mass error " << rel << "\n";
         continue;
       }
       failures += paotest::Check(density->GetNumberOfValues() == 64, label + ": 4^3 voxels");

@@ -1,6 +1,9 @@
 // Gather = Scatter = ScatterSorted (GPU) = CPU reference, within 1e-5 per voxel, for Exact and
 // Sampled coverage, on real data; and every level of the GPU pyramid equals the CPU pyramid.
-// Usage: TestVoxelizerMethods drum.lammpstrj|rho.pdb [resolution]  (PARTICLEAO_GL: egl, osmesa)
+// On data.powerlaw (radii 0.5..82) the GPU Gather splits (gathers the small, scatters the large)
+// and the CPU reference scatters (gathering would read every particle for every voxel).
+// Usage: TestVoxelizerMethods drum.lammpstrj|rho.pdb|data.powerlaw [resolution]
+// (PARTICLEAO_GL: egl, osmesa)
 #include "ParticleAOTestUtilities.h"
 
 #include "vtkFieldData.h"
@@ -75,22 +78,28 @@ int main(int argc, char* argv[])
 {
   const char* which = argc > 1 ? argv[1] : "drum.lammpstrj";
   const int resolution = argc > 2 ? std::atoi(argv[2]) : 64;
+  const bool polydisperse = std::strstr(which, "data.") == which;
   vtkSmartPointer<vtkPolyData> input = std::strstr(which, ".lammpstrj")
     ? paotest::ReadLAMMPSDumpLastFrame(which)
-    : paotest::ReadPDB(which);
+    : polydisperse ? paotest::ReadLAMMPSDataSpheres(which)
+                   : paotest::ReadPDB(which);
   std::cout << which << ": " << input->GetNumberOfPoints() << " particles, resolution "
             << resolution << "\n";
   int failures = paotest::Check(input->GetNumberOfPoints() > 1000, "data read");
   for (int coverage : { vtkParticleVoxelizer::EXACT, vtkParticleVoxelizer::SAMPLED })
   {
     const Run cpu = Voxelize(input, resolution, vtkParticleVoxelizer::BACKEND_CPU,
-      vtkParticleVoxelizer::GATHER, coverage);
-    failures += paotest::Check(cpu.Label == "CPU/Gather", "CPU run: " + cpu.Label);
+      polydisperse ? vtkParticleVoxelizer::SCATTER : vtkParticleVoxelizer::GATHER, coverage);
+    failures += paotest::Check(cpu.Label == (polydisperse ? "CPU/Scatter" : "CPU/Gather"), "CPU run: " + cpu.Label);
     for (int method : { vtkParticleVoxelizer::GATHER, vtkParticleVoxelizer::SCATTER,
            vtkParticleVoxelizer::SCATTER_SORTED })
     {
       const Run gpu = Voxelize(input, resolution, vtkParticleVoxelizer::BACKEND_GPU, method, coverage);
       failures += paotest::Check(gpu.Label.rfind("GPU/", 0) == 0, "GPU run: " + gpu.Label);
+      if (polydisperse && method == vtkParticleVoxelizer::GATHER)
+      {
+        failures += paotest::Check(gpu.Label == "GPU/Gather+ScatterLarge", "split used: " + gpu.Label);
+      }
       failures += Compare(gpu, cpu, 1e-5);
     }
   }
