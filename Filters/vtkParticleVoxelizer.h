@@ -13,8 +13,14 @@
  * - ScatterSorted: the same over the hash grid's counting-sorted particles (coalesced writes).
  * - Auto: the cheaper of gather and scatter by an estimate of the work each does (see
  *   SetMethodToAuto).
- * The CPU backend is the reference implementation (gather through the CPU hash grid, vtkSMPTools)
- * and the fallback where no GL 4.3 context exists; both backends compile one coverage formula.
+ * The CPU backend is the reference implementation (gather through the CPU hash grid with
+ * vtkSMPTools, or a one-thread scatter when Scatter is asked for or Auto estimates it cheaper) and
+ * the fallback where no GL 4.3 context exists; both backends compile one coverage formula.
+ *
+ * Work per GPU invocation is bounded where the GL implementation needs it: Mesa's llvmpipe stops
+ * every loop of an invocation after 65,535 iterations in total, silently. There, gather runs in
+ * passes over each voxel's candidates and scatter in tiles of each particle's voxel box, so the
+ * result is exact whatever the particle sizes (PARTICLEAO_LOOP_BUDGET overrides the budget).
  *
  * Grid: bounds = box of all spheres unless SetBounds() is used; h = longest edge / Resolution;
  * dims = ceil(edge / h). The output image's point (i,j,k) is the centre of voxel (i,j,k) (origin
