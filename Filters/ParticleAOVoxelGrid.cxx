@@ -1,4 +1,4 @@
-// The voxel grid, the pyramid's level sizes, the frame shared by both backends, memory planning.
+// The voxel grid, the pyramid's level sizes, the frame shared by both backends, loop budgets.
 #include "ParticleAOVoxelizerKernels.h"
 
 #include <algorithm>
@@ -54,22 +54,6 @@ VoxelizeFrame MakeVoxelizeFrame(
   frame.Voxels = voxels;
   frame.Cells = cells;
   return frame;
-}
-
-VoxelizerMemoryPlan PlanVoxelizerMemory(
-  std::size_t particles, std::size_t cells, const VoxelGridLayout& voxels, int levels)
-{
-  VoxelizerMemoryPlan plan;
-  // Hash grid: particles twice (input order and sorted, vec4), ids, cell/slot scratch, starts.
-  const std::size_t hashBytes = particles * (16 + 16 + 4 + 8) + 4 * (cells + 1);
-  std::size_t levelBytes = 0;
-  for (const auto& d : PyramidDims(voxels.Dims, levels))
-  {
-    levelBytes += 4 * std::size_t(d[0]) * d[1] * d[2];
-  }
-  plan.LargestBuffer = std::max({ 16 * particles, 4 * (cells + 1), 4 * voxels.NumberOfVoxels() });
-  plan.Total = hashBytes + levelBytes;
-  return plan;
 }
 
 unsigned int CoverageLoopIterations(int k)

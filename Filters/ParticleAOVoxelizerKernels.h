@@ -135,16 +135,6 @@ private:
   std::unique_ptr<Internals> Impl;
 };
 
-/// Bytes a GPU run needs for its largest single buffer and in all (hash grid + levels), planned
-/// before anything is allocated.
-struct VoxelizerMemoryPlan
-{
-  std::size_t LargestBuffer = 0;
-  std::size_t Total = 0;
-};
-VoxelizerMemoryPlan PlanVoxelizerMemory(
-  std::size_t particles, std::size_t cells, const VoxelGridLayout& voxels, int levels);
-
 }
 
 #endif

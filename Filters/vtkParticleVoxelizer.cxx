@@ -6,6 +6,7 @@
 #include "vtkParticleGLContext.h"
 #include "vtkParticleHashGrid.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"
 #include "vtkFieldData.h"
@@ -35,6 +36,47 @@ struct vtkParticleVoxelizer::Internals
   vtkNew<vtkParticleHashGrid> SmallGrid; // polydisperse split: the gathered particles
   vtkNew<vtkParticleHashGrid> LargeGrid; // polydisperse split: the scattered particles
   std::unique_ptr<particleao::VoxelizerGPU> GPU; // lives in Grid's context
+
+  // The hash grids' errors and warnings, caught so that they reach the user as the voxelizer's.
+  vtkNew<vtkCallbackCommand> Catcher;
+  std::string GridError;
+  std::vector<std::string> GridWarnings;
+
+  static void Catch(vtkObject*, unsigned long event, void* clientData, void* callData)
+  {
+    auto* self = static_cast<Internals*>(clientData);
+    std::string text = callData ? static_cast<const char*>(callData) : "";
+    // Drop VTK's "ERROR: In file, line N\nvtkClass (0x...): " header; keep the message.
+    const std::size_t header = text.find("): ");
+    if (header != std::string::npos)
+    {
+      text = text.substr(header + 3);
+    }
+    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
+    {
+      text.pop_back();
+    }
+    if (event == vtkCommand::ErrorEvent)
+    {
+      self->GridError = text;
+    }
+    else
+    {
+      self->GridWarnings.push_back(text);
+    }
+  }
+
+  Internals()
+  {
+    this->Catcher->SetCallback(&Internals::Catch);
+    this->Catcher->SetClientData(this);
+    for (vtkParticleHashGrid* g : { this->Grid.Get(), this->SmallGrid.Get(), this->LargeGrid.Get() })
+    {
+      g->AddObserver(vtkCommand::ErrorEvent, this->Catcher);
+      g->AddObserver(vtkCommand::WarningEvent, this->Catcher);
+    }
+  }
+
 
   void ReleaseGPU()
   {
@@ -316,11 +358,16 @@ int vtkParticleVoxelizer::RequestData(
       : this->Backend == BACKEND_CPU           ? vtkParticleHashGrid::CPU
                                                : vtkParticleHashGrid::AUTO);
   grid->Modified(); // the input's contents may have changed without its MTime on this object
-  // Forward the grid's errors and warnings as ours.
-  grid->SetDebug(this->GetDebug());
-  if (!grid->Build())
+  impl.GridError.clear();
+  impl.GridWarnings.clear();
+  const bool built = grid->Build();
+  for (const std::string& warning : impl.GridWarnings)
   {
-    vtkErrorMacro(<< "Cannot voxelize: the hash grid could not be built (see the error above).");
+    vtkWarningMacro(<< warning);
+  }
+  if (!built)
+  {
+    vtkErrorMacro(<< "Cannot voxelize: " << impl.GridError);
     return 0;
   }
   this->UpdateProgress(0.3);
@@ -389,7 +436,7 @@ int vtkParticleVoxelizer::RequestData(
     impl.LargeGrid->SetDataSet(large);
     if (!impl.SmallGrid->Build() || !impl.LargeGrid->Build())
     {
-      vtkErrorMacro(<< "Cannot voxelize: the split hash grids could not be built.");
+      vtkErrorMacro(<< "Cannot voxelize (split into small and large particles): " << impl.GridError);
       return 0;
     }
   }

@@ -15,6 +15,10 @@ if (OpenVDB_FOUND AND TARGET OpenVDB::openvdb)
   add_executable(OpenVDBRasterize EXCLUDE_FROM_ALL OpenVDBRasterize.cxx)
   target_link_libraries(OpenVDBRasterize PRIVATE OpenVDB::openvdb)
   target_compile_features(OpenVDBRasterize PRIVATE cxx_std_17)
+  # Default visibility: with the project's hidden visibility, openvdb::initialize() crashes
+  # (segfault registering the grid types, OpenVDB 10.0.1).
   set_target_properties(OpenVDBRasterize PROPERTIES
+    CXX_VISIBILITY_PRESET default
+    VISIBILITY_INLINES_HIDDEN OFF
     RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 endif ()

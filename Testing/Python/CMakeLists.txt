@@ -10,6 +10,8 @@ add_test(NAME Python.HashGrid
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestHashGrid.py")
 add_test(NAME Python.VoxelizerDensity
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelizerDensity.py")
+add_test(NAME Python.VoxelizerErrors
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelizerErrors.py")
 # `overlap` is PyPI-only: the venv made by Utilities/setup.sh (it sees Debian's vtk).
 add_test(NAME Python.CoverageExactVsOverlap
   COMMAND "${PARTICLEAO_VENV_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCoverageExact.py")
@@ -19,5 +21,7 @@ add_test(NAME ParaView.PluginLoad.pvbatch
   COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLoad.py")
 add_test(NAME ParaView.PluginLoad.pvpython
   COMMAND "${PVPYTHON}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLoad.py")
+set_tests_properties(Python.VoxelizerErrors PROPERTIES ENVIRONMENT "${python_env}"
+  FAIL_REGULAR_EXPRESSION "Traceback")
 set_tests_properties(Python.HashGrid Python.VoxelizerDensity Python.CoverageExactVsOverlap ParaView.PluginLoad.pvbatch ParaView.PluginLoad.pvpython
   PROPERTIES ENVIRONMENT "${python_env}" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
