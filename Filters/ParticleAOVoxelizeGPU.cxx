@@ -27,6 +27,7 @@ struct VoxelizerGPU::Internals
   std::vector<GLBuffer> Levels;
   std::vector<std::array<int, 3>> Dims;
   GLBuffer More;          // gather: set when a voxel has candidates left for another pass
+  GLBuffer Progress;      // gather: per voxel, where the next pass starts
   int GatherPasses = 0;
   long long MaxBufferBytes = 0;
 };
@@ -78,15 +79,15 @@ void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
 {
   impl.Gather.Build("VoxelizeGather", { CoverageExact, Coverage, VoxelizeGather }, 64);
   const std::size_t voxels = frame.Voxels.NumberOfVoxels();
-  // Candidates per pass: the budget less the row loop's iterations, over the cost of one.
+  // Work units per voxel and pass: the budget less the row loop's own iterations.
   GLuint budget = 0;
   if (settings.LoopBudget > 0)
   {
     const double cellsPerAxis =
       std::ceil((frame.VoxelSize + 2.0 * frame.MaxRadius) * frame.Cells.InvCellSize) + 2.0;
-    const double rows = cellsPerAxis * cellsPerAxis;
-    const double perCandidate = 1.0 + CoverageLoopIterations(settings.SamplesPerAxis);
-    budget = static_cast<GLuint>(std::max(1.0, (settings.LoopBudget - rows) / perCandidate));
+    const double rows = 2.0 * cellsPerAxis * cellsPerAxis;
+    budget = static_cast<GLuint>(std::max(1.0 + CoverageLoopIterations(settings.SamplesPerAxis),
+      settings.LoopBudget - rows));
   }
   impl.Gather.Use();
   SetFrameUniforms(impl.Gather, frame, settings.SamplesPerAxis);
@@ -97,6 +98,7 @@ void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
   glUniform1f(impl.Gather.Uniform("uMaxRadius"), frame.MaxRadius);
   glUniform1i(impl.Gather.Uniform("uAccumulate"), accumulate ? 1 : 0);
   glUniform1ui(impl.Gather.Uniform("uBudget"), budget);
+  glUniform1ui(impl.Gather.Uniform("uPerCall"), 1 + CoverageLoopIterations(settings.SamplesPerAxis));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, grid.CellStartsBuffer());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, grid.SortedParticlesBuffer());
   impl.Levels[0].Bind(2);
@@ -105,11 +107,20 @@ void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
     impl.More.Allocate(4);
   }
   impl.More.Bind(3);
+  if (budget > 0)
+  {
+    impl.Progress.Allocate(4 * voxels);
+    impl.Progress.Bind(4);
+  }
+  else
+  {
+    impl.More.Bind(4); // bound but never read
+  }
   impl.GatherPasses = 0;
-  for (GLuint skip = 0;; skip += budget)
+  for (GLuint pass = 0;; ++pass)
   {
     impl.More.Fill(0);
-    glUniform1ui(impl.Gather.Uniform("uSkip"), skip);
+    glUniform1ui(impl.Gather.Uniform("uPass"), pass);
     impl.Gather.DispatchLinear(voxels);
     glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
     impl.GatherPasses++;
@@ -206,6 +217,7 @@ void VoxelizerGPU::Voxelize(const HashGridGPU& grid, const VoxelizeFrame& frame,
     ClampStep(impl, frame.Voxels.NumberOfVoxels());
   }
   CheckGL("voxelizing");
+  impl.Progress.Release();
   voxelizeMs += FinishAndNowMs() - t0;
 }
 
@@ -221,6 +233,7 @@ void VoxelizerGPU::VoxelizeSplit(const HashGridGPU& small, const VoxelizeFrame& 
     largeFrame, settings, atomicFloat);
   ClampStep(impl, smallFrame.Voxels.NumberOfVoxels());
   CheckGL("voxelizing (split gather and scatter)");
+  impl.Progress.Release();
   voxelizeMs += FinishAndNowMs() - t0;
 }
 
@@ -271,6 +284,11 @@ const std::vector<std::array<int, 3>>& VoxelizerGPU::LevelDims() const
 unsigned int VoxelizerGPU::LevelBuffer(std::size_t i) const
 {
   return i < this->Impl->Levels.size() ? this->Impl->Levels[i].Name() : 0;
+}
+
+int VoxelizerGPU::GatherPasses() const
+{
+  return this->Impl->GatherPasses;
 }
 
 std::size_t VoxelizerGPU::GPUBytes() const

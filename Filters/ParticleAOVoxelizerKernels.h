@@ -127,6 +127,8 @@ public:
   /// GL buffer of level `i` (float per voxel) for kernels that read it (the AO mapper).
   unsigned int LevelBuffer(std::size_t i) const;
   std::size_t GPUBytes() const;
+  /// Passes the last gather needed (1 unless a loop budget split it; 0 for a scatter).
+  int GatherPasses() const;
   void Release();
 
   struct Internals; // defined in ParticleAOVoxelizeGPU.cxx

@@ -545,6 +545,10 @@ int vtkParticleVoxelizer::RequestData(
     {
       AddString(fd, "atomics_used", atomics.c_str());
     }
+    if (gpu && impl.GPU && (method == GATHER || useSplit))
+    {
+      AddValue(fd, "gather_passes", impl.GPU->GatherPasses());
+    }
     if (useSplit)
     {
       AddValue(fd, "split_radius", split.SplitRadius);

@@ -3,13 +3,15 @@
 //
 // Bounded work per invocation: some GL implementations cap the loop iterations of one shader
 // invocation (Mesa's llvmpipe: 65,535 for all loops together, after which loops silently stop).
-// With uBudget > 0 a pass reads at most uBudget candidates of each voxel, starting after the
-// first uSkip, adds their sum to the voxel, and raises `more` when candidates remain; the host
-// runs passes until none remain (usually one). uBudget 0 reads everything in one pass.
+// With uBudget > 0 each pass spends at most uBudget units per voxel (a candidate that misses the
+// voxel or contains it costs 1, one that cuts it uPerCall: the worst-case loop count of the
+// coverage formula), records where it stopped in `progress`, and raises `more`; the host runs
+// passes until no voxel has candidates left (usually one). uBudget 0 reads all in one pass.
 layout(std430, binding = 0) readonly buffer CellStarts { uint cellStarts[]; };
 layout(std430, binding = 1) readonly buffer SortedParticles { vec4 sortedParticles[]; };
 layout(std430, binding = 2) buffer Density { float density[]; };
 layout(std430, binding = 3) writeonly buffer More { uint more; };
+layout(std430, binding = 4) buffer Progress { uint progress[]; }; // next candidate, or ~0u: done
 
 uniform uint uCount;          // voxels
 uniform ivec3 uVoxelDims;
@@ -20,8 +22,9 @@ uniform ivec3 uCellDims;
 uniform float uMaxRadius;
 uniform int uSamplesPerAxis;  // 0 = exact
 uniform int uAccumulate;      // 0: the first pass writes the voxel; 1: passes add to it
-uniform uint uSkip;           // candidates read by earlier passes
-uniform uint uBudget;         // candidates per pass, 0 = all
+uniform uint uPass;           // 0 for the first pass
+uniform uint uBudget;         // work units per voxel and pass, 0 = unlimited
+uniform uint uPerCall;        // units of a candidate that cuts the voxel
 
 void main()
 {
@@ -37,9 +40,19 @@ void main()
   ivec3 c0 = ParticleAOCellOf(lo - reach, vec3(uInvCellSize), uCellDims);
   ivec3 c1 = ParticleAOCellOf(lo + vec3(uVoxelSize) + reach, vec3(uInvCellSize), uCellDims);
   float invVoxelSize = 1.0 / uVoxelSize;
+  uint start = 0u;
+  if (uPass > 0u)
+  {
+    start = progress[v];
+    if (start == 0xFFFFFFFFu)
+    {
+      return;
+    }
+  }
   float sum = 0.0;
-  uint seen = 0u;  // candidates before the current row
-  uint done = 0u;  // candidates read by this pass
+  uint seen = 0u; // candidates before the current row
+  uint used = 0u; // work units spent by this pass
+  uint stop = 0u; // where this pass stopped, when full
   bool full = false;
   for (int z = c0.z; z <= c1.z && !full; ++z)
   {
@@ -49,25 +62,41 @@ void main()
       uint rowStart = ParticleAOCellIndex(ivec3(c0.x, y, z), uCellDims);
       uint first = cellStarts[rowStart];
       uint last = cellStarts[rowStart + uint(c1.x - c0.x) + 1u];
-      uint k = first + (uSkip > seen ? min(uSkip - seen, last - first) : 0u);
-      seen += last - first;
+      uint k = first + (start > seen ? min(start - seen, last - first) : 0u);
       for (; k < last; ++k)
       {
-        if (uBudget != 0u && done == uBudget)
+        vec4 particle = sortedParticles[k];
+        vec3 c = (particle.xyz - lo) * invVoxelSize;
+        float r = particle.w * invVoxelSize;
+        vec3 nearest = clamp(c, vec3(0.0), vec3(1.0)) - c;
+        if (dot(nearest, nearest) >= r * r)
+        {
+          used += 1u; // misses the voxel: coverage 0, no formula
+          continue;
+        }
+        vec3 farthest = max(abs(c), abs(c - vec3(1.0)));
+        uint cost = dot(farthest, farthest) <= r * r ? 1u : uPerCall;
+        if (uBudget != 0u && used + cost > uBudget)
         {
           full = true;
+          stop = seen + (k - first);
           break;
         }
-        sum += paoVoxelCoverage(sortedParticles[k], lo, invVoxelSize, uSamplesPerAxis);
-        done += 1u;
+        used += cost;
+        sum += paoVoxelCoverage(particle, lo, invVoxelSize, uSamplesPerAxis);
       }
+      seen += last - first;
     }
+  }
+  if (uBudget != 0u)
+  {
+    progress[v] = full ? stop : 0xFFFFFFFFu;
   }
   if (full)
   {
     more = 1u; // every writer writes the same value
   }
-  if (uAccumulate != 0 || uSkip > 0u)
+  if (uAccumulate != 0 || uPass > 0u)
   {
     density[v] += sum;
   }
