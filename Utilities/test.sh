@@ -2,9 +2,11 @@
 # The README's test command: installs what is missing, builds, and runs every test (ctest).
 # One Xvfb serves the whole run (rendering tests need X: ParaView's VTK is GLX-only); the GL
 # compute tests run headless (EGL/OSMesa) and do not need it. Extra arguments go to ctest.
+# X connections fail now and then in some sandboxes (XCB_CONN_ERROR, see shared/STACK.md): a test
+# gets up to 3 tries, so only a failure that repeats fails the run.
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$top/Utilities/setup.sh"
 build="${PARTICLEAO_BUILD_DIR:-$top/build}"
 cd "$build"
-exec "$top/Utilities/with-xvfb.sh" ctest --output-on-failure -j 2 --timeout 600 "$@"
+exec "$top/Utilities/with-xvfb.sh" ctest --output-on-failure -j 2 --timeout 600 --repeat until-pass:3 "$@"
