@@ -44,6 +44,26 @@ set(shaders
   glsl/VoxelizeScatter.glsl)
 particleao_embed_shaders(shader_files ${shaders})
 
+# OpenVDB export (vtkParticleVDBWriter), only where OpenVDB is found; the module builds without
+# it. OpenVDB stays private to one source file: each file that includes it takes ~30 s to build.
+# Debian ships FindOpenVDB.cmake but no config file (libopenvdb-dev, libboost-iostreams-dev, libtbb-dev).
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB QUIET)
+if (OpenVDB_FOUND AND TARGET OpenVDB::openvdb)
+  message(STATUS "ParticleAO: OpenVDB ${OpenVDB_VERSION} found: building vtkParticleVDBWriter")
+  list(APPEND classes vtkParticleVDBWriter)
+  list(APPEND private_sources ParticleAOVDBFile.cxx)
+  list(APPEND private_headers ParticleAOVDBFile.h)
+  # Default visibility for this file: built with -fvisibility=hidden, code using OpenVDB 10.0.1
+  # segfaults in openvdb::initialize() (grid-type registration; also seen by OpenVDBRasterize).
+  set_source_files_properties(ParticleAOVDBFile.cxx PROPERTIES
+    COMPILE_OPTIONS "-fvisibility=default;-fno-visibility-inlines-hidden")
+  set(particleao_openvdb OpenVDB::openvdb)
+else ()
+  message(STATUS "ParticleAO: OpenVDB not found: vtkParticleVDBWriter is not built")
+  set(particleao_openvdb)
+endif ()
+
 vtk_module_add_module(ParticleAO::Filters
   CLASSES ${classes}
   SOURCES ${private_sources} ${shader_files} "${PARTICLEAO_GLAD_SOURCE}"
@@ -52,6 +72,6 @@ vtk_module_add_module(ParticleAO::Filters
 vtk_module_include(ParticleAO::Filters
   INTERFACE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 find_package(glm REQUIRED) # GLSL's types for the CPU side of the shared coverage formula
-vtk_module_link(ParticleAO::Filters PRIVATE ${CMAKE_DL_LIBS} glm::glm)
+vtk_module_link(ParticleAO::Filters PRIVATE ${CMAKE_DL_LIBS} glm::glm ${particleao_openvdb})
 vtk_module_include(ParticleAO::Filters
   PRIVATE "${CMAKE_CURRENT_BINARY_DIR}" "${PARTICLEAO_GLAD_INCLUDE_DIR}")

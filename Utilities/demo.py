@@ -90,6 +90,36 @@ def voxelizer_demo(atoms, resolution):
                      fd.GetArray("gpu_bytes").GetValue(0) / 2 ** 20)))
 
 
+def vdb_export_demo(atoms, source, out_dir, resolution):
+    """Writes the density pyramid (one sparse grid per level) to out/rho_density.vdb."""
+    if not hasattr(particleao, "vtkParticleVDBWriter"):
+        print("\nOpenVDB export skipped: particleao was built without OpenVDB "
+              "(install libopenvdb-dev, reconfigure and rebuild)")
+        return
+    vox = particleao.vtkParticleVoxelizer()
+    vox.SetInputData(atoms)
+    vox.SetResolution(resolution)
+    writer = particleao.vtkParticleVDBWriter()
+    writer.SetInputConnection(vox.GetOutputPort(1))  # port 1: every pyramid level
+    path = os.path.join(out_dir, "rho_density.vdb")
+    writer.SetFileName(path)
+    writer.SetSource(source)
+    if not writer.Write():
+        print("\nOpenVDB export to %s failed (see the error above)" % path)
+        return
+    print("\nOpenVDB export: %s, %.1f KiB, %d grids, %d active voxels"
+          % (path, os.path.getsize(path) / 1024.0, writer.GetNumberOfGrids(),
+             writer.GetNumberOfActiveVoxels()))
+    try:
+        import pyopenvdb
+    except ImportError:
+        print("  (pyopenvdb not importable: not read back; Debian package python3-openvdb)")
+        return
+    grids = pyopenvdb.readAll(path)[0]
+    print("  read back with pyopenvdb: " + ", ".join(
+        "%s (%d active)" % (g.name, g.activeVoxelCount()) for g in grids))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--data", default="Data", help="folder with the bundled data")
@@ -105,6 +135,7 @@ def main():
           % ((path, atoms.GetNumberOfPoints()) + bounds))
     hash_grid_demo(atoms, args.runs)
     voxelizer_demo(atoms, args.resolution)
+    vdb_export_demo(atoms, path, args.out, args.resolution)
 
 
 if __name__ == "__main__":

@@ -10,6 +10,7 @@ debian_packages=(
   paraview paraview-dev python3-paraview   # one VTK (ParaView 5.11's) for C++, Python, plugin
   libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri  # headless GL (EGL, OSMesa, llvmpipe)
   libglm-dev                                # GLSL types for the CPU reference
+  libopenvdb-dev libboost-iostreams-dev libtbb-dev python3-openvdb  # .vdb export; pyopenvdb for its tests
   xvfb xauth                                # an X server for rendering tests
   # ParaView's VTK CMake config looks for the development files of its dependencies:
   libopenmpi-dev python3-dev python3-mpi4py libdouble-conversion-dev libutfcpp-dev liblz4-dev

@@ -15,6 +15,12 @@ add_test(NAME Python.VoxelizerErrors
 # `overlap` is PyPI-only: the venv made by Utilities/setup.sh (it sees Debian's vtk).
 add_test(NAME Python.CoverageExactVsOverlap
   COMMAND "${PARTICLEAO_VENV_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCoverageExact.py")
+# OpenVDB export, read back with pyopenvdb (python3-openvdb); 125 = skipped where particleao was
+# built without OpenVDB or pyopenvdb is missing.
+add_test(NAME Python.VDBWriter
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestVDBWriter.py")
+set_tests_properties(Python.VDBWriter PROPERTIES ENVIRONMENT "${python_env}"
+  FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}" SKIP_RETURN_CODE 125)
 find_program(PVBATCH pvbatch REQUIRED)
 find_program(PVPYTHON pvpython REQUIRED)
 add_test(NAME ParaView.PluginLoad.pvbatch
@@ -25,3 +31,13 @@ set_tests_properties(Python.VoxelizerErrors PROPERTIES ENVIRONMENT "${python_env
   FAIL_REGULAR_EXPRESSION "Traceback")
 set_tests_properties(Python.HashGrid Python.VoxelizerDensity Python.CoverageExactVsOverlap ParaView.PluginLoad.pvbatch ParaView.PluginLoad.pvpython
   PROPERTIES ENVIRONMENT "${python_env}" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+
+# Stress cases (ctest -L stress): each its own entry, checked against the CPU reference or an
+# exact value (TestStress.py lists them).
+foreach (case IN ITEMS offset flat line radii_span resolution_1 bounds_smaller boundaries
+                       coincident zero_radius repeated)
+  add_test(NAME Stress.${case}
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestStress.py" ${case})
+  set_tests_properties(Stress.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "stress"
+    FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+endforeach ()
