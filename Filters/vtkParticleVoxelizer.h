@@ -97,7 +97,15 @@ public:
   void SetBounds(double xmin, double xmax, double ymin, double ymax, double zmin, double zmax);
   void UnsetBounds();
   vtkGetVector6Macro(Bounds, double);
+  ///@}
+
+  ///@{
+  /**
+   * Whether the Bounds above are used (SetBounds turns it on, UnsetBounds off). Default is off.
+   */
+  vtkSetMacro(UseBounds, bool);
   vtkGetMacro(UseBounds, bool);
+  vtkBooleanMacro(UseBounds, bool);
   ///@}
 
   enum Methods

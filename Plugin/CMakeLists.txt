@@ -1,7 +1,11 @@
 # The ParaView plugin `ParticleAO`: the module libraries that Python uses too (no second copy),
 # plus the server-manager XML. Added by paraview_plugin_build() in the top-level CMakeLists.txt.
+set(xml ParticleAO.xml)
+if (PARTICLEAO_HAVE_OPENVDB)
+  list(APPEND xml ParticleAOWriters.xml)
+endif ()
 paraview_add_plugin(ParticleAO
   VERSION "${PROJECT_VERSION}"
   MODULES ParticleAO::Filters ParticleAO::Rendering
-  SERVER_MANAGER_XML ParticleAO.xml
+  SERVER_MANAGER_XML ${xml}
   XML_DOCUMENTATION OFF)

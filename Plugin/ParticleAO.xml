@@ -1,4 +1,124 @@
 <ServerManagerConfiguration>
-  <!-- ParticleAO's proxies. The voxelizer filter, VDB writer and AO representation are added by
-       the issues that build them; the plugin already carries the modules and their wrapping. -->
+  <!-- ParticleAO's filters. The writer is in ParticleAOWriters.xml (only when OpenVDB is found);
+       the AO representation comes with the AO mapper. -->
+  <ProxyGroup name="filters">
+    <SourceProxy name="ParticleVoxelizer" class="vtkParticleVoxelizer" label="Particle Voxelizer">
+      <Documentation
+        short_help="Voxel density of spheres (particles) on the GPU, with its mip pyramid."
+        long_help="Voxel density of particles given as points (sphere centres) with a radius array.">
+        Turns particles into the voxel density d = min(1, sum of |sphere ∩ voxel| / h³) on a
+        uniform grid, and its mip pyramid (each coarser voxel the mean of its 2×2×2 children).
+        The particles are binned in a hashed uniform grid on the GPU; voxels are filled by
+        gathering (one GPU thread per voxel, no atomics) or scattering (one per particle, atomic
+        adds). Output port 0 is the finest level (point scalars "density", the point (i,j,k) at
+        the centre of voxel (i,j,k)); port 1 holds every level as a multiblock. Field data carries
+        per-stage times, the method and the backend used.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkPointSet"/>
+        </DataTypeDomain>
+        <InputArrayDomain name="input_array" attribute_type="point" number_of_components="1"
+          optional="1"/>
+        <Documentation>Particles: points are the sphere centres.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="RadiusArray" label="Radius Array" command="SetInputArrayToProcess"
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="0 0 0 0 radius">
+        <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array"
+          none_string="(constant radius)">
+          <RequiredProperties>
+            <Property name="Input" function="Input"/>
+          </RequiredProperties>
+        </ArrayListDomain>
+        <Documentation>Point array with each particle's radius. Without one, every particle has
+          the constant Radius.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1"
+        default_values="1.0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Radius of every particle when there is no radius array.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="Resolution" command="SetResolution" number_of_elements="1"
+        default_values="128">
+        <IntRangeDomain name="range" min="1" max="1024"/>
+        <Documentation>Voxels along the longest edge of the bounds.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Method" command="SetMethod" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto"/>
+          <Entry value="1" text="Gather"/>
+          <Entry value="2" text="Scatter"/>
+          <Entry value="3" text="Scatter (sorted)"/>
+        </EnumerationDomain>
+        <Documentation>How voxels are filled on the GPU. Auto picks the one with less estimated
+          work; Gather on very polydisperse data gathers the small particles and scatters the
+          few large ones.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Coverage" command="SetCoverage" number_of_elements="1"
+        default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Exact"/>
+          <Entry value="1" text="Sampled"/>
+        </EnumerationDomain>
+        <Documentation>Exact: the closed-form volume of sphere ∩ voxel. Sampled: the fraction of
+          SamplesPerAxis³ sub-samples inside the sphere.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SamplesPerAxis" command="SetSamplesPerAxis"
+        number_of_elements="1" default_values="4">
+        <IntRangeDomain name="range" min="1" max="16"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="Coverage"
+            value="1"/>
+        </Hints>
+        <Documentation>Sub-samples per axis for Sampled coverage.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="NumberOfLevels" command="SetNumberOfLevels"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="32"/>
+        <Documentation>Pyramid levels including level 0; 0 = down to 1×1×1.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="Bounds" command="SetBounds" number_of_elements="6"
+        default_values="0 1 0 1 0 1" panel_visibility="advanced">
+        <Documentation>Fixed bounds (used when UseBounds is on), e.g. one grid for all time
+          steps.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="UseBounds" command="SetUseBounds" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Use the fixed Bounds instead of the particles' bounds.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="Backend" command="SetBackend" number_of_elements="1"
+        default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Auto"/>
+          <Entry value="1" text="GPU"/>
+          <Entry value="2" text="CPU (reference)"/>
+        </EnumerationDomain>
+        <Documentation>Auto uses the GPU (headless OpenGL 4.3) when it can, else the CPU with a
+          warning.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="SplitLargeParticles" command="SetSplitLargeParticles"
+        number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>On polydisperse data, gather the small particles and scatter the few
+          large ones.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="AutoGatherFactor" command="SetAutoGatherFactor"
+        number_of_elements="1" default_values="1.0" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Auto picks Gather when its estimated work is at most this times the
+          scatter's.</Documentation>
+      </DoubleVectorProperty>
+      <OutputPort name="Density" index="0"/>
+      <OutputPort name="Pyramid" index="1"/>
+      <Hints>
+        <ShowInMenu category="ParticleAO"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
 </ServerManagerConfiguration>

@@ -41,3 +41,13 @@ foreach (case IN ITEMS offset flat line radii_span resolution_1 bounds_smaller b
   set_tests_properties(Stress.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "stress"
     FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 endforeach ()
+
+# The plugin as a ParaView user walks it (pvbatch and pvpython).
+foreach (exe IN ITEMS pvbatch pvpython)
+  string(TOUPPER "${exe}" exe_var)
+  add_test(NAME ParaView.Voxelizer.${exe}
+    COMMAND "${${exe_var}}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginVoxelizer.py")
+  set_tests_properties(ParaView.Voxelizer.${exe} PROPERTIES ENVIRONMENT "${python_env}"
+    FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+endforeach ()
