@@ -19,6 +19,13 @@ if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
 endif ()
 
+# `cmake --install` puts ParticleAO beside Debian's ParaView (as a Debian package would), where
+# /usr/bin/python3 (/usr/lib/python3/dist-packages) and ParaView
+# (/usr/lib/x86_64-linux-gnu/paraview-5.11/plugins) find it. -DCMAKE_INSTALL_PREFIX=... for
+# elsewhere (then set PYTHONPATH and PV_PLUGIN_PATH).
+if (CMAKE_INSTALL_PREFIX_INITIALIZED_TO_DEFAULT)
+  set(CMAKE_INSTALL_PREFIX "/usr" CACHE PATH "Install prefix" FORCE)
+endif ()
 include(GNUInstallDirs)
 include(CTest)
 
@@ -33,7 +40,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/Utilities/CMake")
 include(ParticleAOGlad)      # generates the GL 4.5 core loader (PyPI glad2)
 include(ParticleAOShaders)   # particleao_embed_shaders(): .glsl -> C strings
 
-# Debian's /usr/bin/python3 searches <prefix>/lib/python3/dist-packages for /usr and /usr/local.
+# Debian's /usr/bin/python3 searches /usr/lib/python3/dist-packages.
 set(particleao_python_destination "lib/python3/dist-packages" CACHE STRING
   "Where the `particleao` package is installed, relative to the install prefix")
 
@@ -78,6 +85,7 @@ paraview_plugin_build(
   PLUGINS              ${particleao_plugins}
   LIBRARY_SUBDIRECTORY "paraview-5.11/plugins"
   TARGET               ParticleAO_plugins
+  INSTALL_HEADERS      OFF
   INSTALL_EXPORT       ParticleAOPlugins
   CMAKE_DESTINATION    "${CMAKE_INSTALL_LIBDIR}/cmake/particleao"
   ADD_INSTALL_RPATHS   ON)
