@@ -1,16 +1,25 @@
 set(classes
+  vtkParticleFileReader
   vtkParticleGLContext
+  vtkParticleGROReader
   vtkParticleHashGrid
-  vtkParticleVoxelizer)
+  vtkParticleLAMMPSDataReader
+  vtkParticleLAMMPSDumpReader
+  vtkParticlePDBReader
+  vtkParticlePQRReader
+  vtkParticleVoxelizer
+  vtkParticleXYZReader)
 
 # Kernels and helpers behind the classes: plain C++ on plain arrays (STYLE.md: the algorithm is
 # separate from the pipeline class). Files that include the glad loader never include VTK's GL.
 set(private_sources
+  ParticleAOElementRadii.cxx
   ParticleAOGLUtilities.cxx
   ParticleAOHashGridCPU.cxx
   ParticleAOHashGridGPU.cxx
   ParticleAOHashGridLayout.cxx
   ParticleAOHeadlessGL.cxx
+  ParticleAOLineReader.cxx
   ParticleAOParticles.cxx
   ParticleAOPrefixSum.cxx
   ParticleAOPyramid.cxx
@@ -20,10 +29,12 @@ set(private_sources
   ParticleAOVoxelizeCPU.cxx
   ParticleAOVoxelizeGPU.cxx)
 set(private_headers
+  ParticleAOElementRadii.h
   ParticleAOGLUtilities.h
   ParticleAOHashGridKernels.h
   ParticleAOHashGridLayout.h
   ParticleAOHeadlessGL.h
+  ParticleAOLineReader.h
   ParticleAOParticles.h
   ParticleAOGLSLShim.h
   ParticleAORadiusSplit.h

@@ -9,4 +9,8 @@ top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$top/Utilities/setup.sh"
 build="${PARTICLEAO_BUILD_DIR:-$top/build}"
 cd "$build"
-exec "$top/Utilities/with-xvfb.sh" ctest --output-on-failure -j 2 --timeout 600 --repeat until-pass:3 "$@"
+"$top/Utilities/with-xvfb.sh" ctest --output-on-failure -j 2 --timeout 600 --repeat until-pass:3 "$@"
+# Second stage: the C++ tests again, built with ASan + UBSan (skip: PARTICLEAO_SANITIZE=0).
+if [ "${PARTICLEAO_SANITIZE:-1}" != 0 ] && [ $# -eq 0 ]; then
+  "$top/Utilities/sanitize.sh"
+fi

@@ -8,6 +8,7 @@ set(fail_on_vtk_messages "ERR\\|;WARN\\|")
 function (particleao_add_test_executable name)
   add_executable(${name} ${name}.cxx)
   target_link_libraries(${name} PRIVATE ${ARGN})
+  set_property(GLOBAL APPEND PROPERTY particleao_cxx_tests ${name})
 endfunction ()
 
 # particleao_add_test(<test name> <executable> [args...]) under both headless APIs.
@@ -42,6 +43,13 @@ endforeach ()
 particleao_add_gl_test(HashGrid.InvalidInput TestHashGridInvalidInput)
 particleao_add_gl_test(HashGrid.Outlier TestHashGridOutlier)
 particleao_add_gl_test(GLContext.InsideVTKRenderWindow TestGLContextInsideVTK)
+# Under the sanitizer stage: Mesa's GLX driver is unloaded at exit with allocations that
+# LeakSanitizer then cannot attribute (an "<unknown module>"), so leak checking is off for this
+# one test; address and undefined-behaviour checks stay on.
+foreach (api IN ITEMS egl osmesa)
+  set_property(TEST GLContext.InsideVTKRenderWindow.${api} APPEND PROPERTY ENVIRONMENT
+    "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+endforeach ()
 
 foreach (data IN ITEMS drum.lammpstrj rho.pdb data.powerlaw)
   particleao_add_gl_test(Voxelizer.Methods.${data} TestVoxelizerMethods ${data} 64)
@@ -54,3 +62,7 @@ add_test(NAME GLContext.FallbackToCPU COMMAND TestGLContextFallback)
 set_tests_properties(GLContext.FallbackToCPU PROPERTIES
   ENVIRONMENT "${test_env};PARTICLEAO_GL=egl;__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"
   FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+
+# All C++ test programs: what the sanitizer stage (Utilities/sanitize.sh) builds.
+get_property(cxx_tests GLOBAL PROPERTY particleao_cxx_tests)
+add_custom_target(particleao_cxx_tests DEPENDS ${cxx_tests})

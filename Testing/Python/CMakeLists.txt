@@ -51,3 +51,17 @@ foreach (exe IN ITEMS pvbatch pvpython)
   set_tests_properties(ParaView.Voxelizer.${exe} PROPERTIES ENVIRONMENT "${python_env}"
     FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 endforeach ()
+
+# Particle readers (ctest -R Reader): each reader on the bundled real files, checked against the
+# files' own counts and columns, and on broken copies (each error, with its line number, caught
+# by an observer so nothing prints; a failed check or a Python exception fails the entry).
+# TestReaders.py lists the cases.
+foreach (case IN ITEMS pdb_il2 pdb_rho pdb_1tii pdb_models vtk_pdb_reader pqr_adk gro_bigbox
+                       gro_frames xyz xyz_frames lammps_dump lammps_dump_columns lammps_data crlf
+                       broken_pdb broken_pqr broken_gro broken_xyz broken_dump broken_data
+                       broken_files voxelizer)
+  add_test(NAME Reader.${case}
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestReaders.py" ${case})
+  set_tests_properties(Reader.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "reader"
+    FAIL_REGULAR_EXPRESSION "Traceback")
+endforeach ()

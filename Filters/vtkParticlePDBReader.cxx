@@ -1,0 +1,246 @@
+#include "vtkParticlePDBReader.h"
+
+#include "ParticleAOElementRadii.h"
+#include "ParticleAOLineReader.h"
+
+#include "vtkDoubleArray.h"
+#include "vtkFieldData.h"
+#include "vtkIntArray.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkStringArray.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cctype>
+#include <string>
+#include <vector>
+
+using particleao::LineReader;
+
+vtkStandardNewMacro(vtkParticlePDBReader);
+
+vtkParticlePDBReader::vtkParticlePDBReader() = default;
+
+vtkParticlePDBReader::~vtkParticlePDBReader() = default;
+
+namespace
+{
+std::string Upper(std::string_view text)
+{
+  std::string s(LineReader::Trim(text));
+  for (auto& c : s)
+  {
+    c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+  }
+  return s;
+}
+
+int LenientInteger(std::string_view token)
+{
+  long long value = 0;
+  return LineReader::ParseInteger(token, value) ? static_cast<int>(value) : -1;
+}
+
+double LenientDouble(std::string_view token)
+{
+  double value = 0.0;
+  return LineReader::ParseDouble(token, value) ? value : 0.0;
+}
+}
+
+void vtkParticlePDBReader::ReadFrame(LineReader& reader, const Frame&, vtkPolyData* output)
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  auto named = [](auto* array, const char* name) {
+    array->SetName(name);
+    return array;
+  };
+  vtkNew<vtkDoubleArray> radius;
+  vtkNew<vtkIntArray> element, id, residue;
+  vtkNew<vtkUnsignedCharArray> chain, hetatm;
+  vtkNew<vtkStringArray> atomName, residueName;
+  vtkNew<vtkDoubleArray> occupancy, bfactor, charge;
+  named(radius.Get(), "radius");
+  named(element.Get(), "element");
+  named(id.Get(), "id");
+  named(residue.Get(), "residue");
+  named(chain.Get(), "chain");
+  named(hetatm.Get(), "ishetatm");
+  named(atomName.Get(), "atom_name");
+  named(residueName.Get(), "residue_name");
+  named(occupancy.Get(), "occupancy");
+  named(bfactor.Get(), "bfactor");
+  named(charge.Get(), "charge");
+
+  std::vector<std::string_view> tokens;
+  bool inModel = false;
+  while (reader.Next())
+  {
+    const std::string& line = reader.Line();
+    // PDB: the record name is columns 1-6. PQR: the first field (a serial can be glued to
+    // HETATM when it has 5 digits, as in PDB).
+    std::string record = Upper(reader.Columns(1, 6));
+    std::string_view glued;
+    if (this->PQR)
+    {
+      LineReader::Split(line, tokens);
+      record = tokens.empty() ? std::string() : Upper(tokens[0]);
+      if (record.size() > 6 && record.compare(0, 6, "HETATM") == 0)
+      {
+        glued = tokens[0].substr(6);
+        record = "HETATM";
+      }
+    }
+    if (record == "END" || record == "ENDMDL")
+    {
+      break; // the first model (or the whole file) is done
+    }
+    if (record == "MODEL")
+    {
+      if (inModel)
+      {
+        break; // a second MODEL without ENDMDL
+      }
+      inModel = true;
+      continue;
+    }
+    if (record == "CRYST1" && !this->PQR)
+    {
+      vtkNew<vtkDoubleArray> cell;
+      cell->SetName("cell");
+      const std::size_t columns[6][2] = { { 7, 15 }, { 16, 24 }, { 25, 33 }, { 34, 40 },
+        { 41, 47 }, { 48, 54 } };
+      for (const auto& c : columns)
+      {
+        cell->InsertNextValue(LenientDouble(reader.Columns(c[0], c[1])));
+      }
+      output->GetFieldData()->AddArray(cell);
+      continue;
+    }
+    if (record != "ATOM" && record != "HETATM")
+    {
+      continue;
+    }
+
+    double x[3];
+    double r = 0.0;
+    int serial = -1;
+    int resSeq = -1;
+    char chainId = ' ';
+    std::string name;
+    std::string resName;
+    int z = 0;
+    if (this->PQR)
+    {
+      // PQR: "ATOM serial name resName [chainID] resSeq x y z charge radius", any spacing.
+      if (glued.empty())
+      {
+        tokens.erase(tokens.begin()); // the record name
+      }
+      else
+      {
+        tokens[0] = glued; // the serial
+      }
+      const std::size_t n = tokens.size();
+      if (n != 9 && n != 10)
+      {
+        reader.Fail("found " + std::to_string(n) + " fields after " + record +
+          "; expected 9 or 10 (serial name resName [chainID] resSeq x y z charge radius)");
+      }
+      const char* axes[3] = { "x", "y", "z" };
+      for (int k = 0; k < 3; ++k)
+      {
+        x[k] = reader.ToDouble(tokens[n - 5 + k], [&] {
+          return std::string("the ") + axes[k] + " coordinate (field " +
+            std::to_string(n - 4 + k) + " of " + std::to_string(n) + " after " + record + ")";
+        });
+      }
+      charge->InsertNextValue(
+        reader.ToDouble(tokens[n - 2], "the charge (the next-to-last field)"));
+      r = reader.ToDouble(tokens[n - 1], "the radius in Å (the last field)");
+      if (r < 0.0)
+      {
+        reader.Fail("negative radius " + std::string(tokens[n - 1]) +
+          "; expected a radius >= 0 in the last field");
+      }
+      serial = LenientInteger(tokens[0]);
+      name = tokens[1];
+      resName = tokens[2];
+      chainId = n == 10 ? tokens[3][0] : ' ';
+      resSeq = LenientInteger(tokens[n - 6]);
+      z = particleao::ElementFromAtomName(name, resName);
+    }
+    else
+    {
+      if (line.size() < 54)
+      {
+        reader.Fail("the " + record + " record has " + std::to_string(line.size()) +
+          " characters; expected at least 54 (x, y, z in columns 31-54)");
+      }
+      const char* what[3] = { "the x coordinate in columns 31-38 (PDB: real(8.3), Å)",
+        "the y coordinate in columns 39-46 (PDB: real(8.3), Å)",
+        "the z coordinate in columns 47-54 (PDB: real(8.3), Å)" };
+      for (int k = 0; k < 3; ++k)
+      {
+        x[k] = reader.ToDouble(reader.Columns(31 + 8 * k, 38 + 8 * k), what[k]);
+      }
+      serial = LenientInteger(reader.Columns(7, 11));
+      const std::string_view nameField = reader.Columns(13, 16);
+      name = LineReader::Trim(nameField);
+      resName = LineReader::Trim(reader.Columns(18, 21));
+      chainId = line.size() >= 22 ? line[21] : ' ';
+      resSeq = LenientInteger(reader.Columns(23, 26));
+      occupancy->InsertNextValue(LenientDouble(reader.Columns(55, 60)));
+      bfactor->InsertNextValue(LenientDouble(reader.Columns(61, 66)));
+      const std::string_view symbol = LineReader::Trim(reader.Columns(77, 78));
+      z = symbol.empty() ? particleao::ElementFromPDBAtomName(nameField, resName)
+                         : particleao::ElementFromSymbol(symbol);
+      r = particleao::VdWRadius(z);
+    }
+    points->InsertNextPoint(x);
+    radius->InsertNextValue(r);
+    element->InsertNextValue(z);
+    id->InsertNextValue(serial);
+    residue->InsertNextValue(resSeq);
+    chain->InsertNextValue(static_cast<unsigned char>(chainId));
+    hetatm->InsertNextValue(record == "HETATM" ? 1 : 0);
+    atomName->InsertNextValue(name);
+    residueName->InsertNextValue(resName);
+  }
+
+  if (points->GetNumberOfPoints() == 0)
+  {
+    reader.Fail(std::string("no ATOM or HETATM record") + (inModel ? " in the first MODEL" : "") +
+      "; expected a " + (this->PQR ? "PQR" : "PDB") + " file with at least one atom");
+  }
+  output->SetPoints(points);
+  auto* pd = output->GetPointData();
+  pd->AddArray(radius);
+  pd->AddArray(element);
+  pd->AddArray(id);
+  pd->AddArray(residue);
+  pd->AddArray(chain);
+  pd->AddArray(hetatm);
+  pd->AddArray(atomName);
+  pd->AddArray(residueName);
+  if (this->PQR)
+  {
+    pd->AddArray(charge);
+  }
+  else
+  {
+    pd->AddArray(occupancy);
+    pd->AddArray(bfactor);
+  }
+}
+
+void vtkParticlePDBReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Format: " << (this->PQR ? "PQR" : "PDB") << "\n";
+}
