@@ -10,7 +10,7 @@ import particleao
 
 
 def read_pdb(path):
-    reader = vtk.vtkPDBReader()
+    reader = particleao.vtkParticlePDBReader()  # every atom, Bondi radii (vtkPDBReader drops H)
     reader.SetFileName(path)
     reader.Update()
     return reader.GetOutput()
@@ -125,7 +125,7 @@ def main():
     parser.add_argument("--data", default="Data", help="folder with the bundled data")
     parser.add_argument("--out", default="out", help="folder for the demo's output files")
     parser.add_argument("--runs", type=int, default=5, help="builds per backend (median)")
-    parser.add_argument("--resolution", type=int, default=96, help="voxels along the longest edge")
+    parser.add_argument("--resolution", type=int, default=64, help="voxels along the longest edge")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     path = os.path.join(args.data, "rho.pdb")
