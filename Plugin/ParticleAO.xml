@@ -1,6 +1,90 @@
 <ServerManagerConfiguration>
-  <!-- ParticleAO's filters. The writer is in ParticleAOWriters.xml (only when OpenVDB is found);
-       the AO representation comes with the AO mapper. -->
+  <!-- ParticleAO's readers and filters. The writer is in ParticleAOWriters.xml (only when
+       OpenVDB is found); the AO representation comes with the AO mapper. -->
+  <ProxyGroup name="sources">
+    <!-- Particle readers: File > Open by extension. Each makes points with one vertex
+         each and a "radius" array. -->
+    <SourceProxy name="ParticlePDBReader" class="vtkParticlePDBReader" label="ParticleAO PDB Reader">
+      <Documentation short_help="Reads PDB (ParticleAO: all atoms, van der Waals radii) files as particles.">Points with one vertex each, point array "radius" (from the file, else Bondi van der Waals radii by element) and the file's other columns. A bad file gives an error with its line number.</Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="pdb ent" file_description="PDB (ParticleAO: all atoms, van der Waals radii)"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="ParticlePQRReader" class="vtkParticlePQRReader" label="ParticleAO PQR Reader">
+      <Documentation short_help="Reads PQR (ParticleAO: radii and charges from the file) files as particles.">Points with one vertex each, point array "radius" (from the file, else Bondi van der Waals radii by element) and the file's other columns. A bad file gives an error with its line number.</Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="pqr" file_description="PQR (ParticleAO: radii and charges from the file)"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="ParticleGROReader" class="vtkParticleGROReader" label="ParticleAO GRO Reader">
+      <Documentation short_help="Reads GROMACS GRO (ParticleAO, nm) files as particles.">Points with one vertex each, point array "radius" (from the file, else Bondi van der Waals radii by element) and the file's other columns. A bad file gives an error with its line number.</Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The file to read.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="gro" file_description="GROMACS GRO (ParticleAO, nm)"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="ParticleXYZReader" class="vtkParticleXYZReader" label="ParticleAO XYZ Reader">
+      <Documentation short_help="Reads XYZ (ParticleAO) files as particles.">Points with one vertex each, point array "radius" (from the file, else Bondi van der Waals radii by element) and the file's other columns. A bad file gives an error with its line number.</Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The file to read.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="xyz" file_description="XYZ (ParticleAO)"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="ParticleLAMMPSDumpReader" class="vtkParticleLAMMPSDumpReader" label="ParticleAO LAMMPS Dump Reader">
+      <Documentation short_help="Reads LAMMPS dump (ParticleAO) files as particles.">Points with one vertex each, point array "radius" (from the file, else Bondi van der Waals radii by element) and the file's other columns. A bad file gives an error with its line number.</Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The file to read.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="DefaultRadius" command="SetDefaultRadius"
+        number_of_elements="1" default_values="0.5">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Radius of every particle when the dump has no radius or diameter column.</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="lammpstrj dump" filename_patterns="dump.*" file_description="LAMMPS dump (ParticleAO)"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="ParticleLAMMPSDataReader" class="vtkParticleLAMMPSDataReader" label="ParticleAO LAMMPS Data Reader">
+      <Documentation short_help="Reads LAMMPS data, atom style sphere (ParticleAO) files as particles.">Points with one vertex each, point array "radius" (from the file, else Bondi van der Waals radii by element) and the file's other columns. A bad file gives an error with its line number.</Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The file to read.</Documentation>
+      </StringVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="data lmp" filename_patterns="data.*" file_description="LAMMPS data, atom style sphere (ParticleAO)"/>
+      </Hints>
+    </SourceProxy>
+  </ProxyGroup>
   <ProxyGroup name="filters">
     <SourceProxy name="ParticleVoxelizer" class="vtkParticleVoxelizer" label="Particle Voxelizer">
       <Documentation

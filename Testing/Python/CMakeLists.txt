@@ -65,3 +65,8 @@ foreach (case IN ITEMS pdb_il2 pdb_rho pdb_1tii pdb_models vtk_pdb_reader pqr_ad
   set_tests_properties(Reader.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "reader"
     FAIL_REGULAR_EXPRESSION "Traceback")
 endforeach ()
+
+add_test(NAME ParaView.Readers.pvbatch
+  COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginReaders.py")
+set_tests_properties(ParaView.Readers.pvbatch PROPERTIES ENVIRONMENT "${python_env}"
+  FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
