@@ -70,3 +70,8 @@ add_test(NAME ParaView.Readers.pvbatch
   COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginReaders.py")
 set_tests_properties(ParaView.Readers.pvbatch PROPERTIES ENVIRONMENT "${python_env}"
   FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+
+add_test(NAME Python.CommandLine
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestCommandLine.py")
+set_tests_properties(Python.CommandLine PROPERTIES ENVIRONMENT "${python_env}"
+  FAIL_REGULAR_EXPRESSION "Traceback")

@@ -1,0 +1,214 @@
+"""The ParticleAO command line: ``/usr/bin/python3 -m particleao <command> ...``.
+
+  voxelize FILE -o OUT.vdb|OUT.vti   voxel density (and its pyramid, for .vdb) of a particle file
+  bench FILE                         per-stage times of every method on this machine, as a table
+
+Particle files are read by extension: .pdb .ent .pqr .gro .xyz .lammpstrj .dump, and LAMMPS data
+files (.data, .lmp, or named data.*). Run ``python3 -m particleao <command> --help`` for options.
+"""
+import argparse
+import os
+import sys
+import time
+
+
+def _fail(message):
+    print("particleao: error: " + message, file=sys.stderr)
+    sys.exit(2)
+
+
+def reader_for(path):
+    """The ParticleAO reader class for a file name, or a clear error."""
+    import particleao
+    name = os.path.basename(path).lower()
+    ext = os.path.splitext(name)[1]
+    table = {".pdb": "vtkParticlePDBReader", ".ent": "vtkParticlePDBReader",
+             ".pqr": "vtkParticlePQRReader", ".gro": "vtkParticleGROReader",
+             ".xyz": "vtkParticleXYZReader", ".lammpstrj": "vtkParticleLAMMPSDumpReader",
+             ".dump": "vtkParticleLAMMPSDumpReader", ".data": "vtkParticleLAMMPSDataReader",
+             ".lmp": "vtkParticleLAMMPSDataReader"}
+    cls = table.get(ext)
+    if cls is None and name.startswith("data."):
+        cls = "vtkParticleLAMMPSDataReader"
+    if cls is None and name.startswith("dump."):
+        cls = "vtkParticleLAMMPSDumpReader"
+    if cls is None:
+        _fail("cannot tell the format of '%s' from its name; known: %s, and LAMMPS data.* / dump.*"
+              % (path, " ".join(sorted(table))))
+    if not os.path.isfile(path):
+        _fail("no such file: '%s'" % path)
+    reader = getattr(particleao, cls)()
+    reader.SetFileName(path)
+    return reader
+
+
+class _Errors:
+    """Collects a VTK object's error messages instead of printing them."""
+
+    def __init__(self, obj):
+        import vtk
+        self.messages = []
+
+        def on_error(caller, event, calldata):
+            self.messages.append(str(calldata).split("): ", 1)[-1].strip())
+        on_error.CallDataType = vtk.VTK_STRING
+        obj.AddObserver("ErrorEvent", on_error)
+
+
+def _progress(label):
+    """A one-line progress bar on stderr for a VTK algorithm's ProgressEvent."""
+    def show(caller, event):
+        done = caller.GetProgress()
+        bar = "#" * int(30 * done)
+        sys.stderr.write("\r%-12s [%-30s] %3d%%" % (label, bar, 100 * done))
+        if done >= 1.0:
+            sys.stderr.write("\n")
+        sys.stderr.flush()
+    return show
+
+
+def read(path, time_step=None):
+    reader = reader_for(path)
+    errors = _Errors(reader)
+    reader.UpdateInformation()
+    if time_step is not None:
+        reader.UpdateTimeStep(time_step)
+    else:
+        reader.Update()
+    if errors.messages:
+        _fail(errors.messages[0])
+    return reader
+
+
+def voxelizer(args, reader):
+    import particleao
+    vox = particleao.vtkParticleVoxelizer()
+    vox.SetInputConnection(reader.GetOutputPort())
+    vox.SetResolution(args.resolution)
+    getattr(vox, "SetMethodTo" + {"auto": "Auto", "gather": "Gather", "scatter": "Scatter",
+                                   "scatter-sorted": "ScatterSorted"}[args.method])()
+    getattr(vox, "SetBackendTo" + {"auto": "Auto", "gpu": "GPU", "cpu": "CPU"}[args.backend])()
+    if args.samples:
+        vox.SetCoverageToSampled()
+        vox.SetSamplesPerAxis(args.samples)
+    return vox
+
+
+def cmd_voxelize(args):
+    import vtk
+    import particleao
+    out = args.output
+    kind = os.path.splitext(out)[1].lower()
+    if kind not in (".vdb", ".vti"):
+        _fail("the output must end in .vdb (OpenVDB, all pyramid levels) or .vti (VTK image, "
+              "level 0): got '%s'" % out)
+    if kind == ".vdb" and not hasattr(particleao, "vtkParticleVDBWriter"):
+        _fail("this build has no OpenVDB support (install libopenvdb-dev and rebuild); "
+              "write a .vti instead")
+    reader = read(args.file, args.time)
+    vox = voxelizer(args, reader)
+    errors = _Errors(vox)
+    vox.AddObserver("ProgressEvent", _progress("voxelizing"))
+    start = time.perf_counter()
+    vox.Update()
+    if errors.messages:
+        _fail(errors.messages[0])
+    if kind == ".vdb":
+        writer = particleao.vtkParticleVDBWriter()
+        writer.SetInputConnection(vox.GetOutputPort(1))
+    else:
+        writer = vtk.vtkXMLImageDataWriter()
+        writer.SetInputConnection(vox.GetOutputPort(0))
+        # Inline binary, not the default appended section: Debian 12's ParaView 5.11 VTK cannot
+        # read appended .vti files back ("junk after document element", its XML parser with
+        # expat 2.5), not even ones it wrote itself.
+        writer.SetDataModeToBinary()
+    werrors = _Errors(writer)
+    writer.SetFileName(out)
+    if not writer.Write() or werrors.messages:
+        _fail(werrors.messages[0] if werrors.messages else "could not write '%s'" % out)
+    image = vox.GetOutput()
+    fd = image.GetFieldData()
+    print("%s: %d particles -> %s grid %s, voxel %.4g, %s on %s, %.0f ms; wrote %s (%.1f KiB)"
+          % (args.file, reader.GetOutput().GetNumberOfPoints(),
+             fd.GetAbstractArray("coverage_used").GetValue(0), "x".join(map(str, image.GetDimensions())),
+             image.GetSpacing()[0], fd.GetAbstractArray("method_used").GetValue(0),
+             fd.GetAbstractArray("backend_used").GetValue(0), 1000 * (time.perf_counter() - start),
+             out, os.path.getsize(out) / 1024))
+
+
+def cmd_bench(args):
+    import statistics
+    reader = read(args.file, args.time)
+    n = reader.GetOutput().GetNumberOfPoints()
+    stages = ("hash", "scan", "sort", "voxelize", "pyramid", "readback", "total")
+    print("%s: %d particles, resolution %d, %s coverage; median of %d runs, ms\n"
+          % (args.file, n, args.resolution, "Sampled(%d)" % args.samples if args.samples else "Exact",
+             args.runs))
+    print("| backend/method | " + " | ".join(stages) + " |")
+    print("|---" * (len(stages) + 1) + "|")
+    for backend, method in (("gpu", "gather"), ("gpu", "scatter"), ("gpu", "scatter-sorted"),
+                            ("gpu", "auto"), ("cpu", "gather")):
+        args.backend, args.method = backend, method
+        vox = voxelizer(args, reader)
+        errors = _Errors(vox)
+        vox.Update()  # warm-up: shader compilation
+        samples = []
+        for _ in range(args.runs):
+            vox.Modified()
+            vox.Update()
+            fd = vox.GetOutput().GetFieldData()
+            samples.append([fd.GetArray("time_%s_ms" % s).GetValue(0) for s in stages])
+        if errors.messages:
+            _fail(errors.messages[0])
+        fd = vox.GetOutput().GetFieldData()
+        label = "%s/%s" % (fd.GetAbstractArray("backend_used").GetValue(0),
+                           fd.GetAbstractArray("method_used").GetValue(0))
+        med = [statistics.median(s[i] for s in samples) for i in range(len(stages))]
+        print("| %s | %s |" % (label, " | ".join("%.1f" % m for m in med)))
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(
+        prog="python3 -m particleao",
+        description="ParticleAO: voxel density of particle files on the GPU (headless OpenGL; "
+                    "Mesa's llvmpipe on machines without a GPU).",
+        epilog="Example: python3 -m particleao voxelize Data/il2.pdb -o il2.vdb --resolution 128")
+    sub = parser.add_subparsers(dest="command", metavar="command")
+    sub.required = True
+
+    def common(p):
+        p.add_argument("file", help="particle file (.pdb .pqr .gro .xyz .lammpstrj, LAMMPS data)")
+        p.add_argument("--resolution", type=int, default=128, metavar="N",
+                       help="voxels along the longest edge (default 128)")
+        p.add_argument("--method", choices=("auto", "gather", "scatter", "scatter-sorted"),
+                       default="auto", help="how voxels are filled on the GPU (default auto)")
+        p.add_argument("--backend", choices=("auto", "gpu", "cpu"), default="auto",
+                       help="auto: the GPU when a GL 4.3 context can be made (default)")
+        p.add_argument("--samples", type=int, default=0, metavar="K",
+                       help="Sampled coverage with K^3 sub-samples (default: Exact)")
+        p.add_argument("--time", type=float, default=None, metavar="T",
+                       help="time step of a multi-frame file (default: the first)")
+
+    p = sub.add_parser("voxelize", help="write the voxel density of a particle file",
+                       description="Voxelize a particle file: .vdb gets every pyramid level as "
+                                   "sparse OpenVDB grids, .vti the finest level.")
+    common(p)
+    p.add_argument("-o", "--output", required=True, help="OUT.vdb or OUT.vti")
+    p.set_defaults(run=cmd_voxelize)
+    p = sub.add_parser("bench", help="time every method on a particle file",
+                       description="Per-stage times of Gather, Scatter, ScatterSorted, Auto (GPU) "
+                                   "and the CPU reference, as a markdown table.")
+    common(p)
+    p.add_argument("--runs", type=int, default=3, help="timed runs per method (median)")
+    p.set_defaults(run=cmd_bench)
+    args = parser.parse_args(argv)
+    if args.resolution < 1:
+        _fail("--resolution must be at least 1")
+    if args.samples < 0 or args.samples > 16:
+        _fail("--samples must be between 1 and 16 (or 0 for Exact)")
+    args.run(args)
+
+
+if __name__ == "__main__":
+    main()
