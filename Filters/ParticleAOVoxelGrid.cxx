@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cctype>
 #include <cstdlib>
 
 namespace particleao
@@ -75,6 +76,29 @@ unsigned int LoopBudgetFor(const std::string& renderer)
   const bool softwareMesa =
     renderer.find("llvmpipe") != std::string::npos || renderer.find("softpipe") != std::string::npos;
   return softwareMesa ? 30000u : 0u;
+}
+
+unsigned int SimdLanesFor(const std::string& renderer)
+{
+  if (renderer.find("llvmpipe") == std::string::npos && renderer.find("softpipe") == std::string::npos)
+  {
+    return 1;
+  }
+  const std::size_t bits = renderer.find(" bits)");
+  if (bits != std::string::npos)
+  {
+    std::size_t begin = bits;
+    while (begin > 0 && std::isdigit(static_cast<unsigned char>(renderer[begin - 1])))
+    {
+      --begin;
+    }
+    const unsigned long width = std::strtoul(renderer.c_str() + begin, nullptr, 10);
+    if (width >= 32)
+    {
+      return static_cast<unsigned int>(width / 32);
+    }
+  }
+  return 16; // unknown width: assume the widest (AVX-512)
 }
 
 }

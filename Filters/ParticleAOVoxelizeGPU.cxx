@@ -86,8 +86,9 @@ void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
     const double cellsPerAxis =
       std::ceil((frame.VoxelSize + 2.0 * frame.MaxRadius) * frame.Cells.InvCellSize) + 2.0;
     const double rows = 2.0 * cellsPerAxis * cellsPerAxis;
+    const double lanes = std::max(1u, settings.SimdLanes);
     budget = static_cast<GLuint>(std::max(1.0 + CoverageLoopIterations(settings.SamplesPerAxis),
-      settings.LoopBudget - rows));
+      (settings.LoopBudget - rows) / lanes));
   }
   impl.Gather.Use();
   SetFrameUniforms(impl.Gather, frame, settings.SamplesPerAxis);

@@ -51,6 +51,10 @@ struct VoxelizeSettings
 {
   int SamplesPerAxis = 0;
   unsigned int LoopBudget = 0;
+  /// Invocations that llvmpipe runs in lockstep (its vector width / 32 bits). A gather charges
+  /// each candidate by what it costs its own voxel, but lanes in lockstep pay for the dearest
+  /// lane at every candidate, so the gather's budget is LoopBudget / SimdLanes.
+  unsigned int SimdLanes = 1;
 };
 
 /// Worst-case loop iterations of one coverage evaluation, each loop's exit test counted as one:
@@ -62,6 +66,10 @@ unsigned int CoverageLoopIterations(int samplesPerAxis);
 /// measured, 60,000 was not safe: the count includes iterations this estimate cannot see),
 /// 0 (none) otherwise; PARTICLEAO_LOOP_BUDGET in the environment overrides it.
 unsigned int LoopBudgetFor(const std::string& renderer);
+
+/// Lanes in lockstep for a GL renderer: llvmpipe's "(LLVM x, 256 bits)" gives 256 / 32 = 8;
+/// 1 for anything else.
+unsigned int SimdLanesFor(const std::string& renderer);
 
 /// Where a voxel grid sits in a hash grid's frame: the voxel origin minus the hash-grid origin
 /// (computed in double, then float), the voxel edge, and the hash grid's cells.

@@ -457,6 +457,7 @@ int vtkParticleVoxelizer::RequestData(
     atomics = atomicFloat ? "GL_NV_shader_atomic_float" : "compare-and-swap";
     const long long maxBytes = context->GetMaxStorageBlockSize();
     settings.LoopBudget = particleao::LoopBudgetFor(context->GetRendererString());
+    settings.SimdLanes = particleao::SimdLanesFor(context->GetRendererString());
     const int numberOfLevels = this->NumberOfLevels;
     try
     {

@@ -7,6 +7,8 @@
 // voxel or contains it costs 1, one that cuts it uPerCall: the worst-case loop count of the
 // coverage formula), records where it stopped in `progress`, and raises `more`; the host runs
 // passes until no voxel has candidates left (usually one). uBudget 0 reads all in one pass.
+// Lanes in lockstep pay for the dearest lane at each candidate: the host divides the budget by
+// the lanes (VoxelizeSettings::SimdLanes).
 layout(std430, binding = 0) readonly buffer CellStarts { uint cellStarts[]; };
 layout(std430, binding = 1) readonly buffer SortedParticles { vec4 sortedParticles[]; };
 layout(std430, binding = 2) buffer Density { float density[]; };
@@ -69,13 +71,9 @@ void main()
         vec3 c = (particle.xyz - lo) * invVoxelSize;
         float r = particle.w * invVoxelSize;
         vec3 nearest = clamp(c, vec3(0.0), vec3(1.0)) - c;
-        if (dot(nearest, nearest) >= r * r)
-        {
-          used += 1u; // misses the voxel: coverage 0, no formula
-          continue;
-        }
+        bool misses = dot(nearest, nearest) >= r * r; // coverage 0: no formula, cost 1
         vec3 farthest = max(abs(c), abs(c - vec3(1.0)));
-        uint cost = dot(farthest, farthest) <= r * r ? 1u : uPerCall;
+        uint cost = (misses || dot(farthest, farthest) <= r * r) ? 1u : uPerCall;
         if (uBudget != 0u && used + cost > uBudget)
         {
           full = true;
@@ -83,7 +81,10 @@ void main()
           break;
         }
         used += cost;
-        sum += paoVoxelCoverage(particle, lo, invVoxelSize, uSamplesPerAxis);
+        if (!misses)
+        {
+          sum += paoVoxelCoverage(particle, lo, invVoxelSize, uSamplesPerAxis);
+        }
       }
       seen += last - first;
     }

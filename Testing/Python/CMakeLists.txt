@@ -35,7 +35,7 @@ set_tests_properties(Python.HashGrid Python.VoxelizerDensity Python.CoverageExac
 # Stress cases (ctest -L stress): each its own entry, checked against the CPU reference or an
 # exact value (TestStress.py lists them).
 foreach (case IN ITEMS offset flat line radii_span resolution_1 bounds_smaller boundaries
-                       coincident zero_radius repeated)
+                       coincident zero_radius repeated polydisperse)
   add_test(NAME Stress.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestStress.py" ${case})
   set_tests_properties(Stress.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "stress"

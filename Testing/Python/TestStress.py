@@ -200,6 +200,36 @@ def case_repeated():
     return failures + any(len(v) > 2 for v in grow.values())
 
 
+def case_polydisperse():
+    """data.powerlaw (radii 0.5..82, flat): GPU Gather with and without the small/large split,
+    and Scatter, against the CPU scatter. Without the split every voxel reads every particle:
+    on llvmpipe that runs in many bounded passes (lanes in lockstep pay for the dearest lane),
+    which must not lose any contribution."""
+    import os
+    reader = particleao.vtkParticleLAMMPSDataReader()
+    reader.SetFileName(os.path.join(os.environ.get("PARTICLEAO_DATA", "Data"), "data.powerlaw"))
+    reader.Update()
+    poly = reader.GetOutput()
+    ref, _ = voxelize(poly, "CPU", "Scatter", resolution=12)
+    failures = 0
+    for split in (True, False):
+        vox = particleao.vtkParticleVoxelizer()
+        vox.SetInputData(poly)
+        vox.SetResolution(12)
+        vox.SetBackendToGPU()
+        vox.SetMethodToGather()
+        vox.SetSplitLargeParticles(split)
+        vox.Update()
+        fd = vox.GetOutput().GetFieldData()
+        d = vtk_to_numpy(vox.GetOutput().GetPointData().GetArray("density")).astype(float)
+        err = float(np.max(np.abs(d - ref)))
+        print("%s: passes %d, voxelize %.0f ms, max diff vs CPU %g"
+              % (fd.GetAbstractArray("method_used").GetValue(0),
+                 fd.GetArray("gather_passes").GetValue(0), fd.GetArray("time_voxelize_ms").GetValue(0), err))
+        failures += err > TOL
+    return failures
+
+
 CASES = {name[5:]: fn for name, fn in globals().items() if name.startswith("case_")}
 
 if __name__ == "__main__":
