@@ -19,6 +19,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 import particleao
+from particleao_testing import observe  # noqa: E402  (Testing/Python)
 
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 TMP = tempfile.mkdtemp(prefix="particleao_readers_")
@@ -50,20 +51,6 @@ def write(name, lines):
     with open(path, "w") as f:
         f.write("\n".join(lines) + "\n")
     return path
-
-
-def observe(obj):
-    log = {"errors": [], "warnings": []}
-
-    def on(kind):
-        def callback(caller, event, calldata):
-            log[kind].append(calldata)
-        callback.CallDataType = vtk.VTK_STRING
-        return callback
-
-    obj.AddObserver("ErrorEvent", on("errors"))
-    obj.AddObserver("WarningEvent", on("warnings"))
-    return log
 
 
 def read(cls, path, time=None, reader=None):

@@ -26,6 +26,7 @@ import vtk
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 import particleao
+from particleao_testing import observe  # noqa: E402  (Testing/Python)
 
 try:
     import pyopenvdb
@@ -41,20 +42,6 @@ def check(ok, what):
     if not ok:
         failures.append(what)
     return ok
-
-
-def observe(obj):
-    log = {"errors": [], "warnings": []}
-
-    def on(kind):
-        def callback(caller, event, calldata):
-            log[kind].append(calldata)
-        callback.CallDataType = vtk.VTK_STRING
-        return callback
-
-    obj.AddObserver("ErrorEvent", on("errors"))
-    obj.AddObserver("WarningEvent", on("warnings"))
-    return log
 
 
 def write(data, path, **settings):

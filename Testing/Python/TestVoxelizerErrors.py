@@ -14,6 +14,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 import particleao
+from particleao_testing import observe  # noqa: E402  (Testing/Python)
 
 
 def particles(n, seed=1):
@@ -29,20 +30,6 @@ def particles(n, seed=1):
     poly.SetPoints(pts)
     poly.GetPointData().AddArray(radius)
     return poly
-
-
-def observe(obj):
-    log = {"errors": [], "warnings": []}
-
-    def on(kind):
-        def callback(caller, event, calldata):
-            log[kind].append(calldata)
-        callback.CallDataType = vtk.VTK_STRING
-        return callback
-
-    obj.AddObserver("ErrorEvent", on("errors"))
-    obj.AddObserver("WarningEvent", on("warnings"))
-    return log
 
 
 def main():
