@@ -71,7 +71,6 @@ void CheckBuffer(std::size_t bytes, long long maxBytes, const VoxelGridLayout& v
 // The steps of a voxelization, each one dispatch on level 0 (impl.Levels[0]).
 namespace
 {
-using Internals = VoxelizerGPU::Internals;
 
 // Gather into level 0: its sum, or (accumulate) add it, in passes of bounded work.
 void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
