@@ -74,6 +74,7 @@ import particleao
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, HERE)
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 import BenchmarkHashGrid as hashbench  # noqa: E402  (ReadGRO, Tile, SubsetCube, MakePolyData)
 
 DEFAULT_BUILD = os.path.normpath(os.path.join(HERE, "..", "..", "build"))
@@ -322,6 +323,7 @@ class Bench:
         self.args = args
         self.lines = []
         self.problems = []
+        self.checks = 0  # density comparisons made
         self.context = particleao.vtkParticleGLContext.GetGlobal()
         if not self.context.Initialize():
             sys.exit("no headless GL 4.3 context: " + self.context.GetFailureReason())
@@ -439,6 +441,7 @@ class Bench:
                         ref, refName = byLabel["GPU Gather"][3], " G"
                     for label, med, runs, d, pred in results:
                         diff = float(np.max(np.abs(d - ref))) if ref is not None else None
+                        self.checks += diff is not None
                         if diff is not None and diff > a.tolerance:
                             self.problems.append("%s N=%d %d^3 %s: max |density - reference%s| = %.3g"
                                                  % (kind, len(xyz), res, label, refName, diff))
@@ -517,6 +520,7 @@ class Bench:
                     if "Gather" in dens:
                         diffs = [float(np.max(np.abs(dens[m] - dens["Gather"]))) for m in dens if m != "Gather"]
                         diff = max(diffs) if diffs else None
+                        self.checks += len(diffs)
                         if diff is not None and diff > a.tolerance:
                             self.problems.append("crossover %d^3 N=%d r=%gh: max |scatter - gather| = %.3g"
                                                  % (res, n, rOverH, diff))
@@ -686,12 +690,23 @@ class Bench:
         self.Emit("\n### Target: Exact Gather, %s water atoms, %d^3, GPU path, against "
                   "vtkPointDensityFilter\n" % (format(n, ","), res))
         results = {}
+        first = None
         for method in a.target_methods:
             v = MakeVoxelizer(poly, res, "GPU", method)
             med, samples = TimeVoxelizer(v, a.target_runs, warmup=False)
             results[method] = (med, samples)
             self.Log("target %s: %s" % (method, ", ".join("%.0f ms" % s["wall"] for s in samples)))
-            del v
+            d = Density(v)
+            self.checks += 1
+            if first is None:
+                first = (method, d)
+            else:
+                diff = float(np.max(np.abs(d - first[1])))
+                self.Log("target: max |%s - %s| = %.2g" % (method, first[0], diff))
+                if diff > a.tolerance:
+                    self.problems.append("target: max |density(%s) - density(%s)| = %.3g"
+                                         % (method, first[0], diff))
+            del v, d
         v = MakeVoxelizer(poly, res, "GPU", "ScatterSorted", samples=1)
         v.Update()
         image = v.GetOutput()
@@ -838,7 +853,7 @@ class Bench:
                 scene[0], format(scene[1], ","), scene[2]))
             ax.set_ylabel("%s vs overlap (%d spheres, %d^3)" % (title, nspheres, res))
             ax.set_title(title)
-            ax.legend(fontsize=8)
+            ax.legend(fontsize=8, loc="lower left")
         fig.suptitle("vtkParticleVoxelizer: time against error, Exact vs Sampled(k) (llvmpipe, 2 cores)")
         fig.tight_layout()
         path = os.path.join(self.args.plots, "voxelizer_time_vs_error.png")
@@ -932,8 +947,9 @@ def main():
             run()
             E("\n(%s: %.1f min; load average %s at its start, %s at its end)" % (
                 name, (time.perf_counter() - t) / 60, load, LoadAverage()))
-    E("\nCorrectness (densities of every method and backend against each other, tolerance %g): %s"
-      % (args.tolerance, "all agree" if not bench.problems else
+    E("\nCorrectness (density comparisons between methods and backends, tolerance %g): %s"
+      % (args.tolerance, "none made in these parts" if not bench.checks and not bench.problems else
+         ("all %d agree" % bench.checks) if not bench.problems else
          "PROBLEMS:\n" + "\n".join("- " + p for p in bench.problems)))
     E("\nTotal run time %.1f min; load average at the end %s." % ((time.perf_counter() - start) / 60,
                                                                  LoadAverage()))
