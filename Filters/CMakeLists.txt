@@ -24,6 +24,7 @@ set(private_sources
   ParticleAOPrefixSum.cxx
   ParticleAOPyramid.cxx
   ParticleAORadiusSplit.cxx
+  ParticleAOSceneGPU.cxx
   ParticleAOTimer.cxx
   ParticleAOVoxelGrid.cxx
   ParticleAOVoxelizeCPU.cxx
@@ -38,6 +39,7 @@ set(private_headers
   ParticleAOParticles.h
   ParticleAOGLSLShim.h
   ParticleAORadiusSplit.h
+  ParticleAOSceneGPU.h
   ParticleAOTimer.h
   ParticleAOVoxelizerKernels.h)
 

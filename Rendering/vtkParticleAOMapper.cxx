@@ -1,17 +1,161 @@
+// vtkParticleAOMapper: a frame with AO is G-buffer -> AO estimate -> shaded impostors (see the
+// header). The GPU scene (hash grid, pyramid) is ParticleAOSceneGPU (Filters), the framebuffers
+// ParticleAOFrameBuffers, the estimators glsl/AOConeTrace.glsl and glsl/AORayCast.glsl.
 #include "vtkParticleAOMapper.h"
 
+#include "ParticleAOConeSet.h"
+#include "ParticleAOFrameBuffers.h"
+#include "ParticleAOSceneGPU.h"
+
+#include "AOCommon.h"
+#include "AOConeTrace.h"
+#include "AOPass.h"
+#include "AORayCast.h"
+#include "AOShadeDec.h"
+#include "AOShadeImpl.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkFloatArray.h"
+#include "vtkMatrix3x3.h"
+#include "vtkOpenGLIndexBufferObject.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLHelper.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderUtilities.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkProperty.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtkTextureUnitManager.h"
+#include "vtkTimerLog.h"
+#include "vtkWeakPointer.h"
+
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
 
 vtkStandardNewMacro(vtkParticleAOMapper);
 
+struct vtkParticleAOMapper::Internals
+{
+  particleao::SceneGPU Scene;
+  bool SceneBuilt = false;
+  std::string SceneKey;
+  std::string SceneError; // the last build's failure, reported once
+  particleao::FrameBuffers Buffers;
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  int QuadMode = -1;
+  GLuint OverBudget = 0; // storage buffer: the ray caster ran out of its loop budget
+  bool OverBudgetReported = false;
+  std::string ViewKey;
+  unsigned int Frame = 0;
+  bool WantAO = false;  // the next draw's shader has the AO code
+  bool ShaderAO = false; // the current program has it
+  int GBufferPass = 0;
+  bool HaveImage = false;
+  vtkWeakPointer<vtkOpenGLRenderWindow> Window;
+
+  void Release(vtkWindow* window)
+  {
+    if (this->Window && (!window || window == this->Window))
+    {
+      this->Window->MakeCurrent();
+      this->Scene.Release();
+      if (this->OverBudget)
+      {
+        glDeleteBuffers(1, &this->OverBudget);
+        this->OverBudget = 0;
+      }
+      this->Buffers.Release(this->Window);
+      if (this->Quad)
+      {
+        this->Quad->ReleaseGraphicsResources(this->Window);
+      }
+    }
+    this->Quad.reset();
+    this->QuadMode = -1;
+    this->SceneBuilt = false;
+    this->SceneKey.clear();
+    this->ViewKey.clear();
+    this->HaveImage = false;
+  }
+};
+
 vtkParticleAOMapper::vtkParticleAOMapper()
+  : Impl(new Internals)
 {
   this->SetRadius(1.0f);
 }
 
-vtkParticleAOMapper::~vtkParticleAOMapper() = default;
+vtkParticleAOMapper::~vtkParticleAOMapper()
+{
+  this->Impl->Release(nullptr);
+}
+
+const char* vtkParticleAOMapper::GetAOModeAsString()
+{
+  switch (this->AOMode)
+  {
+    case CONE_TRACED:
+      return "ConeTraced";
+    case RAY_CAST:
+      return "RayCast";
+    default:
+      return "None";
+  }
+}
+
+bool vtkParticleAOMapper::IsConverged() const
+{
+  return this->AOMode == RAY_CAST && this->AccumulatedRays >= this->TotalRays;
+}
+
+void vtkParticleAOMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  this->Impl->Release(window);
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+namespace
+{
+// Column-major floats of a row-major VTK matrix, for glUniformMatrix*fv(..., GL_FALSE, ...).
+void ColumnMajor(vtkMatrix4x4* m, float out[16])
+{
+  for (int c = 0; c < 4; ++c)
+  {
+    for (int r = 0; r < 4; ++r)
+    {
+      out[4 * c + r] = static_cast<float>(m->GetElement(r, c));
+    }
+  }
+}
+
+// Largest radius of the input (the array's range, else the constant).
+double LargestRadius(vtkPolyData* input, const std::string& name, double radius)
+{
+  vtkDataArray* radii = input->GetPointData()->GetArray(name.c_str());
+  if (!radii || radii->GetNumberOfTuples() == 0)
+  {
+    return radius;
+  }
+  double range[2];
+  radii->GetRange(range, 0);
+  return range[1];
+}
+}
 
 void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 {
@@ -20,15 +164,382 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   {
     return;
   }
+  Internals& impl = *this->Impl;
   // Radii: the named array when present, else the constant radius.
   const bool hasRadii = input->GetPointData()->GetArray(this->RadiusArrayName.c_str()) != nullptr;
   this->SetScaleArray(hasRadii ? this->RadiusArrayName.c_str() : nullptr);
 
+  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  const bool ao = this->AOMode != NONE && window && !ren->GetSelector() &&
+    act->GetProperty()->GetOpacity() >= 1.0;
+  if (!ao)
+  {
+    impl.WantAO = false;
+    this->AccumulatedRays = 0;
+    this->Superclass::RenderPiece(ren, act);
+    return;
+  }
+  if (impl.Window != window)
+  {
+    impl.Release(nullptr);
+    impl.Window = window;
+  }
+  const double t0 = vtkTimerLog::GetUniversalTime();
+  auto lap = [this](double& since) {
+    if (this->MeasureTimes)
+    {
+      glFinish();
+    }
+    const double now = vtkTimerLog::GetUniversalTime();
+    const double ms = 1000.0 * (now - since);
+    since = now;
+    return ms;
+  };
+  double since = t0;
+  std::fill(this->Times, this->Times + 4, 0.0);
+
+  // 1. The GPU scene, rebuilt only when the data or the voxel settings change.
+  const double largest = LargestRadius(input, this->RadiusArrayName, this->Radius);
+  this->AORadiusUsed = this->AORadius > 0.0 ? this->AORadius : 4.0 * largest;
+  const particleao::ConeSet cones = particleao::MakeConeSet(this->NumberOfCones, this->ConeAperture);
+  const double tanHalf = std::tan(0.5 * cones.ApertureDegrees * 3.14159265358979323846 / 180.0);
+  int levels = 0;
+  if (this->AOMode == CONE_TRACED)
+  {
+    // The widest footprint a cone reaches at R, in voxels of level 0; its level is the last read.
+    double b[6];
+    input->GetBounds(b);
+    const double edge =
+      std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] }) + 2.0 * largest;
+    const double h = std::max(edge, 1e-30) / this->VoxelResolution;
+    const double widest = std::max(1.0, 2.0 * this->AORadiusUsed * tanHalf / h);
+    levels = 2 + static_cast<int>(std::ceil(std::log2(widest)));
+  }
+  std::ostringstream sceneKey;
+  sceneKey << input->GetMTime() << ' ' << this->RadiusArrayName << ' ' << this->Radius << ' '
+           << hasRadii << ' ' << (this->AOMode == CONE_TRACED) << ' ' << this->VoxelResolution
+           << ' ' << levels;
+  if (sceneKey.str() != impl.SceneKey)
+  {
+    impl.SceneKey = sceneKey.str();
+    impl.SceneBuilt = false;
+    try
+    {
+      impl.Scene.Build(input, hasRadii ? this->RadiusArrayName.c_str() : "", this->Radius,
+        this->VoxelResolution, levels, this->AOMode == CONE_TRACED);
+      impl.SceneBuilt = true;
+      impl.SceneError.clear();
+      ++this->SceneBuilds;
+    }
+    catch (const std::exception& e)
+    {
+      impl.SceneError = e.what();
+      impl.Scene.Release();
+      vtkErrorMacro(<< "Cannot compute ambient occlusion, drawing without it: "
+                    << impl.SceneError);
+    }
+    window->GetShaderCache()->ReleaseCurrentShader(); // the kernels used their own programs
+    this->Times[1] = lap(since);
+  }
+  if (!impl.SceneBuilt)
+  {
+    impl.WantAO = false;
+    this->AccumulatedRays = 0;
+    this->Superclass::RenderPiece(ren, act);
+    return;
+  }
+
+  int size[2], origin[2];
+  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  impl.Buffers.Resize(window, size[0], size[1]);
+
+  // 2. Has the view changed since the AO of the last frame? Then start again.
+  vtkCamera* camera = ren->GetActiveCamera();
+  std::ostringstream viewKey;
+  viewKey << impl.SceneKey << ' ' << camera->GetMTime() << ' ' << act->GetMTime() << ' '
+          << act->GetMatrix()->GetMTime() << ' ' << this->GetMTime() << ' ' << size[0] << ' '
+          << size[1] << ' ' << this->AOMode;
+  const bool reset = viewKey.str() != impl.ViewKey;
+  impl.ViewKey = viewKey.str();
+  if (reset)
+  {
+    this->AccumulatedRays = 0;
+  }
+  const bool raycast = this->AOMode == RAY_CAST;
+  const int rays = raycast ? std::min(this->RaysPerFrame, this->TotalRays - this->AccumulatedRays) : 0;
+  const bool estimate = reset || rays > 0;
+
+  impl.WantAO = true;
+  if (estimate)
+  {
+    // 3. G-buffer: visible surface points and normals.
+    impl.GBufferPass = 1;
+    impl.Buffers.ActivateAOTexture(); // not sampled in this pass, but the sampler needs a unit
+    impl.Buffers.RenderGBuffer(window, [&] { this->Superclass::RenderPiece(ren, act); });
+    impl.Buffers.DeactivateAOTexture();
+    impl.GBufferPass = 0;
+    this->Times[0] = lap(since);
+
+    // 4. The AO estimate of each covered pixel.
+    const int mode = this->AOMode;
+    if (!impl.Quad || impl.QuadMode != mode)
+    {
+      const std::string fs = std::string(AOCommon) + (raycast ? AORayCast : AOConeTrace) + AOPass;
+      impl.Quad.reset(new vtkOpenGLQuadHelper(window,
+        vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
+      impl.QuadMode = mode;
+    }
+    else
+    {
+      window->GetShaderCache()->ReadyShaderProgram(impl.Quad->Program);
+    }
+    vtkShaderProgram* program = impl.Quad->Program;
+    if (!program || !program->GetCompiled())
+    {
+      vtkErrorMacro(<< "Cannot compile the " << this->GetAOModeAsString() << " AO shader.");
+      impl.WantAO = false;
+      this->Superclass::RenderPiece(ren, act);
+      return;
+    }
+    // View coordinates -> the estimator's scene coordinates, composed in double.
+    vtkNew<vtkMatrix4x4> mcvc, vcmc, toScene, vcScene;
+    vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), act->GetMatrix(), mcvc);
+    vtkMatrix4x4::Invert(mcvc, vcmc);
+    const double* o = raycast ? impl.Scene.GridOrigin() : impl.Scene.VoxelOrigin();
+    const double scale = raycast ? 1.0 : 1.0 / impl.Scene.VoxelSize();
+    for (int a = 0; a < 3; ++a)
+    {
+      toScene->SetElement(a, a, scale);
+      toScene->SetElement(a, 3, -o[a] * scale);
+    }
+    vtkMatrix4x4::Multiply4x4(toScene, vcmc, vcScene);
+    float m4[16], m3[9];
+    ColumnMajor(vcScene, m4);
+    vtkNew<vtkMatrix3x3> linear, normal;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        linear->SetElement(r, c, vcScene->GetElement(r, c));
+      }
+    }
+    vtkMatrix3x3::Invert(linear, normal);
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        m3[3 * r + c] = static_cast<float>(normal->GetElement(c, r)); // transposed, column-major
+      }
+    }
+    program->SetUniformMatrix4x4("uVCToScene", m4);
+    program->SetUniformMatrix3x3("uNormalToScene", m3);
+    program->SetUniformf("uAORadius", static_cast<float>(this->AORadiusUsed * scale));
+    impl.Buffers.BindGBufferTextures(program, "uGPosition", "uGNormal");
+
+    vtkTextureUnitManager* units = window->GetTextureUnitManager();
+    int pyramidUnit = -1;
+    if (raycast)
+    {
+      const int* dims = impl.Scene.CellDims();
+      const int cellDims[3] = { dims[0], dims[1], dims[2] };
+      glUniform3i(program->FindUniform("uCellDims"), cellDims[0], cellDims[1], cellDims[2]);
+      program->SetUniformf("uInvCellSize", static_cast<float>(1.0 / impl.Scene.CellSize()));
+      program->SetUniformf("uMaxRadius", static_cast<float>(impl.Scene.MaxRadius()));
+      program->SetUniformi("uRays", rays);
+      glUniform1ui(program->FindUniform("uFrame"), impl.Frame++);
+      const unsigned int budget = impl.Scene.LoopBudget();
+      glUniform1ui(program->FindUniform("uBudget"), budget);
+      const GLuint zero = 0;
+      if (!impl.OverBudget)
+      {
+        glGenBuffers(1, &impl.OverBudget);
+      }
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, impl.OverBudget);
+      glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(zero), &zero, GL_DYNAMIC_READ);
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, impl.Scene.CellStartsBuffer());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, impl.Scene.SortedParticlesBuffer());
+      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, impl.OverBudget);
+    }
+    else
+    {
+      pyramidUnit = units->Allocate();
+      window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + pyramidUnit);
+      glBindTexture(GL_TEXTURE_3D, impl.Scene.PyramidTexture());
+      program->SetUniformi("uPyramid", pyramidUnit);
+      const int* d = impl.Scene.PaddedDims();
+      const float inv[3] = { 1.0f / d[0], 1.0f / d[1], 1.0f / d[2] };
+      program->SetUniform3f("uInvPaddedDims", inv);
+      const int n = static_cast<int>(cones.Weights.size());
+      program->SetUniformi("uCones", n);
+      program->SetUniform3fv("uConeDirs", n, cones.Directions.data());
+      program->SetUniform1fv("uConeWeights", n, cones.Weights.data());
+      program->SetUniformf("uTanHalfAperture", static_cast<float>(tanHalf));
+      program->SetUniformf("uMaxLod", static_cast<float>(impl.Scene.NumberOfLevels() - 1));
+      program->SetUniformf("uStartOffset", 1.0f);
+      program->SetUniformf("uStepFactor", 0.5f);
+    }
+    impl.Buffers.DrawEstimate(window, impl.Quad.get(), reset, raycast);
+    if (raycast)
+    {
+      for (GLuint b = 0; b < 3; ++b)
+      {
+        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, 0);
+      }
+      GLuint over = 0;
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, impl.OverBudget);
+      glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(over), &over);
+      glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+      if (over && !impl.OverBudgetReported)
+      {
+        impl.OverBudgetReported = true;
+        vtkWarningMacro(<< "RayCast: some pixels needed more than this GPU's per-pixel loop "
+                        << "budget (" << impl.Scene.LoopBudget() << " iterations, "
+                        << impl.Scene.Renderer() << ") for " << rays
+                        << " rays; their remaining rays were left for later frames. Use fewer "
+                        << "RaysPerFrame (now " << this->RaysPerFrame << ") or a smaller AORadius.");
+      }
+      this->AccumulatedRays += rays;
+    }
+    else
+    {
+      window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + pyramidUnit);
+      glBindTexture(GL_TEXTURE_3D, 0);
+      units->Free(pyramidUnit);
+    }
+    impl.Buffers.UnbindGBufferTextures();
+    impl.HaveImage = true;
+    this->Times[2] = lap(since);
+  }
+
+  // 5. The impostors, shaded and multiplied by A (or A alone).
+  impl.Buffers.ActivateAOTexture();
   this->Superclass::RenderPiece(ren, act);
+  impl.Buffers.DeactivateAOTexture();
+  this->Times[3] = lap(since);
+}
+
+void vtkParticleAOMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
+{
+  vtkPolyData* poly = this->CurrentInput;
+  if (!poly)
+  {
+    return;
+  }
+  this->MapScalars(1.0); // sets this->Colors when scalars are coloured
+  const vtkIdType numPts = poly->GetNumberOfPoints();
+  unsigned char actorColour[4];
+  unsigned char* colours = actorColour;
+  vtkIdType numColours = 1;
+  int components = 4;
+  if (this->Colors)
+  {
+    colours = this->Colors->GetPointer(0);
+    numColours = numPts;
+    components = this->Colors->GetNumberOfComponents();
+  }
+  else
+  {
+    const double* c = act->GetProperty()->GetColor();
+    for (int i = 0; i < 3; ++i)
+    {
+      actorColour[i] = static_cast<unsigned char>(std::min(255.0, std::max(0.0, c[i] * 255.0)));
+    }
+    actorColour[3] =
+      static_cast<unsigned char>(std::min(255.0, std::max(0.0, act->GetProperty()->GetOpacity() * 255.0)));
+  }
+  std::vector<float> radii(1, this->Radius);
+  vtkDataArray* array = this->ScaleArray ? poly->GetPointData()->GetArray(this->ScaleArray) : nullptr;
+  if (array && array->GetNumberOfTuples() == numPts)
+  {
+    radii.resize(numPts);
+    for (vtkIdType i = 0; i < numPts; ++i)
+    {
+      radii[i] = static_cast<float>(array->GetComponent(i, 0));
+    }
+  }
+  this->CreateVBO(poly, numPts, colours, components, numColours, radii.data(),
+    static_cast<vtkIdType>(radii.size()), ren);
+  this->Primitives[PrimitivePoints].IBO->IndexCount = 0;
+  this->Primitives[PrimitiveLines].IBO->IndexCount = 0;
+  this->Primitives[PrimitiveTriStrips].IBO->IndexCount = 0;
+  this->Primitives[PrimitiveTris].IBO->IndexCount = numPts; // one impostor per point
+  this->VBOBuildTime.Modified();
+}
+
+bool vtkParticleAOMapper::GetNeedToRebuildShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  return this->Impl->WantAO != this->Impl->ShaderAO ||
+    this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+}
+
+void vtkParticleAOMapper::ReplaceShaderValues(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  this->Impl->ShaderAO = this->Impl->WantAO;
+  if (this->Impl->WantAO)
+  {
+    std::string fs = shaders[vtkShader::Fragment]->GetSource();
+    // Keep VTK's tags after the additions: the sphere mapper and the render passes fill them.
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::Normal::Dec", std::string(AOShadeDec) + "//VTK::Normal::Dec");
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::DepthPeeling::Impl", std::string(AOShadeImpl) + "//VTK::DepthPeeling::Impl");
+    shaders[vtkShader::Fragment]->SetSource(fs);
+  }
+  this->Superclass::ReplaceShaderValues(shaders, ren, act);
+}
+
+void vtkParticleAOMapper::SetMapperShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
+  vtkShaderProgram* program = cellBO.Program;
+  if (!this->Impl->ShaderAO || !program->IsUniformUsed("particleAOGBuffer"))
+  {
+    return;
+  }
+  int size[2], origin[2];
+  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  program->SetUniformi("particleAOGBuffer", this->Impl->GBufferPass);
+  program->SetUniformi("particleAOOnly", this->AOOnly ? 1 : 0);
+  program->SetUniform2i("particleAOOrigin", origin);
+  program->SetUniformi("particleAOTexture", this->Impl->Buffers.AOTextureUnit());
+}
+
+bool vtkParticleAOMapper::GetAOImage(vtkFloatArray* out, int size[2])
+{
+  Internals& impl = *this->Impl;
+  out->Initialize();
+  if (!impl.HaveImage || !impl.Window)
+  {
+    return false;
+  }
+  impl.Window->MakeCurrent();
+  std::vector<float> sums = impl.Buffers.ReadAOTexture(impl.Window, size);
+  out->SetNumberOfComponents(1);
+  out->SetNumberOfTuples(vtkIdType(size[0]) * size[1]);
+  for (vtkIdType i = 0; i < out->GetNumberOfTuples(); ++i)
+  {
+    const float count = sums[4 * i + 1];
+    out->SetValue(i, count > 0 ? sums[4 * i] / count : std::numeric_limits<float>::quiet_NaN());
+  }
+  return true;
 }
 
 void vtkParticleAOMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "RadiusArrayName: " << this->RadiusArrayName << "\n";
+  os << indent << "AOMode: " << this->GetAOModeAsString() << "\n";
+  os << indent << "AORadius: " << this->AORadius << " (used " << this->AORadiusUsed << ")\n";
+  os << indent << "NumberOfCones: " << this->NumberOfCones << "\n";
+  os << indent << "ConeAperture: " << this->ConeAperture << "\n";
+  os << indent << "VoxelResolution: " << this->VoxelResolution << "\n";
+  os << indent << "RaysPerFrame: " << this->RaysPerFrame << "\n";
+  os << indent << "TotalRays: " << this->TotalRays << "\n";
+  os << indent << "AccumulatedRays: " << this->AccumulatedRays << "\n";
+  os << indent << "AOOnly: " << this->AOOnly << "\n";
+  os << indent << "SceneBuilds: " << this->SceneBuilds << "\n";
 }

@@ -1,6 +1,6 @@
 /**
  * @class   vtkParticleAOMapper
- * @brief   Draws particles as sphere impostors (ambient occlusion: see the warning).
+ * @brief   Draws particles as sphere impostors with ambient occlusion (cone-traced or ray-cast).
  *
  * vtkParticleAOMapper draws every point of its vtkPolyData input as a sphere impostor: a
  * screen-aligned quad whose fragment shader ray-traces the sphere, writing the true depth
@@ -9,14 +9,41 @@
  * RadiusArrayName (default "radius"), else the constant Radius; colours follow the usual VTK
  * scalar mapping. As in vtkOpenGLSphereMapper, only points of vertex cells are drawn (readers of
  * particle files make one vertex per point; add them with vtkVertexGlyphFilter otherwise).
- *
  * It extends vtkOpenGLSphereMapper and keeps its shader tags and names, so it composes with
  * VTK's picking and render passes such as vtkSSAOPass.
  *
- * @warning Ambient occlusion (cone-traced on the GPU density pyramid, and ray-cast) is not
- * implemented yet: the only mode today is AO off (see the project's open issue on the mapper).
+ * **Ambient occlusion.** For a visible surface point p with normal n, the accessibility is
+ * A(p) = (1/pi) * integral over the hemisphere of V_R(p, w) cos(theta) dw, where V_R is 0 when a
+ * sphere is hit within the AO radius R along w (1 = open, 0 = fully occluded). A frame with AO
+ * has three passes, all in the render window's context:
+ *  1. a G-buffer: the impostors again, into the mapper's own framebuffer, keeping the visible
+ *     surface point and normal of each pixel (deferred: hidden particles cost nothing);
+ *  2. one full-screen pass estimating A for each covered pixel;
+ *  3. the impostors as usual, each fragment's shaded colour multiplied by its pixel's A (the
+ *     whole colour: ambient, diffuse and specular alike), or, with AOOnly, A itself as grey
+ *     (1 = white), so that images of the two modes can be compared pixel by pixel.
+ * Two estimators compute the same A with the same R:
+ *  - ConeTraced: voxel cone tracing on a density pyramid that is voxelized on the GPU from a GPU
+ *    hash grid (vtkParticleVoxelizer's kernels, run in the render context; nothing is read back).
+ *    NumberOfCones cones tile the hemisphere (spherical Fibonacci directions, cosine weights
+ *    that sum to 1); ConeAperture is each cone's full opening angle (0 = automatic: cones of
+ *    equal solid angle, 2 pi / n each). VoxelResolution is the voxels along the longest edge of
+ *    the particles' bounds; only the pyramid levels that cones of radius R can reach are built.
+ *  - RayCast: cosine-weighted rays through the GPU hash grid with exact ray-sphere tests (the
+ *    ground truth). Progressive: RaysPerFrame rays per pixel are added at each render while the
+ *    camera, the window, the data and the settings stay the same, up to TotalRays; any change
+ *    starts again. To render until converged, render until IsConverged() is true:
+ *    @code{.py}
+ *    while not mapper.IsConverged():
+ *        window.Render()
+ *    @endcode
+ * The grid and the pyramid are rebuilt only when the input or the voxel settings change (a
+ * camera move only re-renders; GetNumberOfSceneBuilds() counts the builds). AOMode None builds
+ * nothing and renders exactly as vtkOpenGLSphereMapper. AO needs OpenGL 4.3 in the render
+ * window; without it, or on invalid particles (NaN, negative radius), the mapper reports an
+ * error and draws without AO. Opaque particles only: a translucent actor is drawn without AO.
  *
- * @sa vtkParticleVoxelizer vtkOpenGLSphereMapper
+ * @sa vtkParticleVoxelizer vtkOpenGLSphereMapper vtkSSAOPass
  */
 #ifndef vtkParticleAOMapper_h
 #define vtkParticleAOMapper_h
@@ -24,7 +51,10 @@
 #include "particleaoRenderingModule.h" // For export macro
 #include "vtkOpenGLSphereMapper.h"
 
+#include <memory> // For the private implementation
 #include <string> // For ivars
+
+class vtkFloatArray;
 
 class PARTICLEAORENDERING_EXPORT vtkParticleAOMapper : public vtkOpenGLSphereMapper
 {
@@ -43,17 +73,144 @@ public:
   vtkGetCharFromStdStringMacro(RadiusArrayName);
   ///@}
 
+  enum AOModes
+  {
+    NONE = 0,
+    CONE_TRACED = 1,
+    RAY_CAST = 2
+  };
+
+  ///@{
+  /**
+   * How ambient occlusion is computed: None (default), ConeTraced or RayCast.
+   */
+  vtkSetClampMacro(AOMode, int, NONE, RAY_CAST);
+  vtkGetMacro(AOMode, int);
+  void SetAOModeToNone() { this->SetAOMode(NONE); }
+  void SetAOModeToConeTraced() { this->SetAOMode(CONE_TRACED); }
+  void SetAOModeToRayCast() { this->SetAOMode(RAY_CAST); }
+  const char* GetAOModeAsString();
+  ///@}
+
+  ///@{
+  /**
+   * AO radius R in the input's units: only spheres within R of a point occlude it. 0 (default)
+   * means 4 times the largest particle radius. GetAORadiusUsed() is the value of the last render.
+   */
+  vtkSetClampMacro(AORadius, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(AORadius, double);
+  double GetAORadiusUsed() const { return this->AORadiusUsed; }
+  ///@}
+
+  ///@{
+  /**
+   * ConeTraced: number of cones (1...32, default 9) and each cone's full opening angle in
+   * degrees (0 = automatic, default: cones of equal solid angle 2 pi / n; at most 160).
+   */
+  vtkSetClampMacro(NumberOfCones, int, 1, 32);
+  vtkGetMacro(NumberOfCones, int);
+  vtkSetClampMacro(ConeAperture, double, 0.0, 160.0);
+  vtkGetMacro(ConeAperture, double);
+  ///@}
+
+  ///@{
+  /**
+   * ConeTraced: voxels along the longest edge of the particles' bounds (default 64).
+   */
+  vtkSetClampMacro(VoxelResolution, int, 1, 2048);
+  vtkGetMacro(VoxelResolution, int);
+  ///@}
+
+  ///@{
+  /**
+   * RayCast: rays per pixel added at each render (default 4) and the total per pixel after which
+   * renders stop adding rays (default 256).
+   */
+  vtkSetClampMacro(RaysPerFrame, int, 1, 1024);
+  vtkGetMacro(RaysPerFrame, int);
+  vtkSetClampMacro(TotalRays, int, 1, VTK_INT_MAX);
+  vtkGetMacro(TotalRays, int);
+  ///@}
+
+  ///@{
+  /**
+   * Draw the accessibility A itself as grey (1 = white) instead of the shaded colour times A.
+   */
+  vtkSetMacro(AOOnly, bool);
+  vtkGetMacro(AOOnly, bool);
+  vtkBooleanMacro(AOOnly, bool);
+  ///@}
+
+  /**
+   * RayCast: rays per pixel accumulated so far in the current view (0 before the first AO render
+   * and in the other modes), and whether that has reached TotalRays.
+   */
+  int GetNumberOfAccumulatedRays() const { return this->AccumulatedRays; }
+  bool IsConverged() const;
+
+  /**
+   * How many times the hash grid (and, for ConeTraced, the pyramid) has been built: once per
+   * change of input, radius or voxel settings, not per render.
+   */
+  int GetNumberOfSceneBuilds() const { return this->SceneBuilds; }
+
+  /**
+   * A of every pixel of the last AO render of this mapper's renderer viewport (row by row from
+   * the bottom, width x height of the viewport), NaN where no particle is; read back from the GPU.
+   * Returns false (and leaves `out` empty) when there was no AO render. For tests and benchmarks.
+   */
+  bool GetAOImage(vtkFloatArray* out, int size[2]);
+
+  ///@{
+  /**
+   * With MeasureTimes on (default off; it waits for the GPU after each pass), the wall time in ms
+   * of each pass of the last render: G-buffer, scene build (0 when nothing was rebuilt), AO
+   * estimate, and the final shaded impostors.
+   */
+  vtkSetMacro(MeasureTimes, bool);
+  vtkGetMacro(MeasureTimes, bool);
+  double GetGBufferTime() const { return this->Times[0]; }
+  double GetSceneBuildTime() const { return this->Times[1]; }
+  double GetAOTime() const { return this->Times[2]; }
+  double GetShadeTime() const { return this->Times[3]; }
+  ///@}
+
   void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
+  void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
   vtkParticleAOMapper();
   ~vtkParticleAOMapper() override;
 
+  void ReplaceShaderValues(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  /// As vtkOpenGLSphereMapper's, but radii of any type are converted to float (the superclass
+  /// reads the scale array's memory as float: a double "radius" array gave garbage spheres).
+  void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+
   std::string RadiusArrayName = "radius";
+  int AOMode = NONE;
+  double AORadius = 0.0;
+  double AORadiusUsed = 0.0;
+  int NumberOfCones = 9;
+  double ConeAperture = 0.0;
+  int VoxelResolution = 64;
+  int RaysPerFrame = 4;
+  int TotalRays = 256;
+  bool AOOnly = false;
+  bool MeasureTimes = false;
+  int AccumulatedRays = 0;
+  int SceneBuilds = 0;
+  double Times[4] = { 0, 0, 0, 0 };
 
 private:
   vtkParticleAOMapper(const vtkParticleAOMapper&) = delete;
   void operator=(const vtkParticleAOMapper&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
 };
 
 #endif

@@ -1,0 +1,271 @@
+// The AO mapper's GPU structures in the current (render) context: hash grid, density pyramid,
+// and the pyramid copied into one mipmapped 3D texture (see ParticleAOSceneGPU.h).
+#include "ParticleAOSceneGPU.h"
+
+#include "ParticleAOGLUtilities.h"
+#include "ParticleAOHashGridKernels.h"
+#include "ParticleAOHeadlessGL.h"
+#include "ParticleAOParticles.h"
+#include "ParticleAOVoxelizerKernels.h"
+
+#include <algorithm>
+#include <cstdlib>
+#include <cstring>
+#include <stdexcept>
+
+namespace particleao
+{
+
+struct SceneGPU::Internals
+{
+  HashGridGPU Grid;
+  HashGridLayout Layout;
+  VoxelizerGPU Voxelizer;
+  GLuint Texture = 0;
+  std::size_t TextureBytes = 0;
+  double VoxelOrigin[3] = { 0, 0, 0 };
+  double VoxelSize = 1.0;
+  int Padded[3] = { 1, 1, 1 };
+  int Levels = 0;
+  std::size_t Count = 0;
+  double MaxRadius = 0.0;
+  double GridMs = 0, VoxelizeMs = 0, PyramidMs = 0;
+  std::string Renderer;
+
+  void ReleaseTexture()
+  {
+    if (this->Texture)
+    {
+      glDeleteTextures(1, &this->Texture);
+      this->Texture = 0;
+      this->TextureBytes = 0;
+    }
+    this->Levels = 0;
+  }
+};
+
+SceneGPU::SceneGPU()
+  : Impl(new Internals)
+{
+}
+
+SceneGPU::~SceneGPU() = default;
+
+namespace
+{
+bool HasExtension(const char* name)
+{
+  GLint count = 0;
+  glGetIntegerv(GL_NUM_EXTENSIONS, &count);
+  for (GLint i = 0; i < count; ++i)
+  {
+    const char* e = reinterpret_cast<const char*>(glGetStringi(GL_EXTENSIONS, i));
+    if (e && std::strcmp(e, name) == 0)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+int RoundUp(int value, int multiple)
+{
+  return ((value + multiple - 1) / multiple) * multiple;
+}
+}
+
+void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius, int resolution,
+  int levels, bool pyramid)
+{
+  Internals& impl = *this->Impl;
+  // VTK's render context: GLX under glvnd shares EGL's dispatch, so the loader as for EGL.
+  EnsureGLLoaded(HeadlessKind::EGLSurfaceless);
+  if (!glGetString || !glDispatchCompute)
+  {
+    throw std::runtime_error("no OpenGL 4.3 entry points in the render context");
+  }
+  GLint major = 0, minor = 0;
+  glGetIntegerv(GL_MAJOR_VERSION, &major);
+  glGetIntegerv(GL_MINOR_VERSION, &minor);
+  if (major * 10 + minor < 43)
+  {
+    throw std::runtime_error("the render window's OpenGL is " + std::to_string(major) + "." +
+      std::to_string(minor) + "; ambient occlusion needs 4.3 (compute shaders)");
+  }
+  impl.Renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  GLint64 maxBlock = 0;
+  glGetInteger64v(GL_MAX_SHADER_STORAGE_BLOCK_SIZE, &maxBlock);
+  // What VTK's state had bound where these kernels bind (restored below).
+  GLint oldProgram = 0, oldTexture = 0, oldUnpack = 0;
+  glGetIntegerv(GL_CURRENT_PROGRAM, &oldProgram);
+  glGetIntegerv(GL_TEXTURE_BINDING_3D, &oldTexture);
+  glGetIntegerv(GL_PIXEL_UNPACK_BUFFER_BINDING, &oldUnpack);
+
+  ParticleSet particles;
+  std::string error;
+  if (!ExtractParticles(input, radiusArray, radius, nullptr, particles, error))
+  {
+    throw std::runtime_error(error);
+  }
+  HashGridSettings settings;
+  std::string warning; // a capped cell count only coarsens the ray caster's cells
+  impl.Layout = ComputeHashGridLayout(
+    particles.Bounds, particles.MaxRadius, particles.Count, settings, warning);
+  impl.Count = particles.Count;
+  impl.MaxRadius = particles.MaxRadius;
+  HashGridTimes times;
+  impl.Grid.Build(particles.XYZR.data(), particles.Count, impl.Layout, maxBlock, times);
+  impl.GridMs = times.Total();
+  impl.VoxelizeMs = impl.PyramidMs = 0.0;
+  impl.ReleaseTexture();
+  if (pyramid)
+  {
+    const VoxelGridLayout voxels = ComputeVoxelGrid(particles.Bounds, resolution);
+    const VoxelizeFrame frame = MakeVoxelizeFrame(voxels, impl.Layout, particles.MaxRadius);
+    VoxelizeSettings vs;
+    vs.LoopBudget = LoopBudgetFor(impl.Renderer);
+    vs.SimdLanes = SimdLanesFor(impl.Renderer);
+    const bool atomicFloat =
+      HasExtension("GL_NV_shader_atomic_float") && !std::getenv("PARTICLEAO_NO_ATOMIC_FLOAT");
+    impl.Voxelizer.Voxelize(impl.Grid, frame, vs, VoxelizerGPU::Method::ScatterSorted,
+      atomicFloat, maxBlock, impl.VoxelizeMs);
+    impl.Voxelizer.BuildPyramid(levels, impl.PyramidMs);
+
+    // One mipmapped texture holding every level, copied on the GPU.
+    const double t0 = FinishAndNowMs();
+    const auto& dims = impl.Voxelizer.LevelDims();
+    impl.Levels = static_cast<int>(dims.size());
+    const int multiple = 1 << (impl.Levels - 1);
+    for (int a = 0; a < 3; ++a)
+    {
+      impl.Padded[a] = RoundUp(voxels.Dims[a], multiple);
+      impl.VoxelOrigin[a] = voxels.Origin[a];
+    }
+    impl.VoxelSize = voxels.Spacing;
+    glGenTextures(1, &impl.Texture);
+    glBindTexture(GL_TEXTURE_3D, impl.Texture);
+    glTexStorage3D(GL_TEXTURE_3D, impl.Levels, GL_R32F, impl.Padded[0], impl.Padded[1],
+      impl.Padded[2]);
+    CheckGL("allocating the density pyramid texture (beyond GL_MAX_3D_TEXTURE_SIZE or memory?)");
+    const float zero = 0.0f;
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+    glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
+    glPixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+    glPixelStorei(GL_UNPACK_SKIP_IMAGES, 0);
+    glMemoryBarrier(GL_PIXEL_BUFFER_BARRIER_BIT | GL_TEXTURE_UPDATE_BARRIER_BIT);
+    impl.TextureBytes = 0;
+    for (int l = 0; l < impl.Levels; ++l)
+    {
+      const int p[3] = { std::max(1, impl.Padded[0] >> l), std::max(1, impl.Padded[1] >> l),
+        std::max(1, impl.Padded[2] >> l) };
+      impl.TextureBytes += std::size_t(4) * p[0] * p[1] * p[2];
+      glClearTexImage(impl.Texture, l, GL_RED, GL_FLOAT, &zero);
+      glBindBuffer(GL_PIXEL_UNPACK_BUFFER, impl.Voxelizer.LevelBuffer(l));
+      glTexSubImage3D(GL_TEXTURE_3D, l, 0, 0, 0, dims[l][0], dims[l][1], dims[l][2], GL_RED,
+        GL_FLOAT, nullptr);
+    }
+    glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_BASE_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, impl.Levels - 1);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    const float border[4] = { 0, 0, 0, 0 };
+    glTexParameterfv(GL_TEXTURE_3D, GL_TEXTURE_BORDER_COLOR, border);
+    for (GLenum wrap : { GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R })
+    {
+      glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_BORDER);
+    }
+    // The storage buffers are no longer needed: the texture holds every level.
+    impl.Voxelizer.Release();
+    CheckGL("copying the density pyramid into its texture");
+    impl.PyramidMs += FinishAndNowMs() - t0;
+  }
+  glBindTexture(GL_TEXTURE_3D, static_cast<GLuint>(oldTexture));
+  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, static_cast<GLuint>(oldUnpack));
+  glUseProgram(static_cast<GLuint>(oldProgram));
+}
+
+void SceneGPU::Release()
+{
+  this->Impl->ReleaseTexture();
+  this->Impl->Voxelizer.Release();
+  this->Impl->Grid.Release();
+  this->Impl->Count = 0;
+}
+
+const double* SceneGPU::GridOrigin() const
+{
+  return this->Impl->Layout.Origin;
+}
+double SceneGPU::CellSize() const
+{
+  return this->Impl->Layout.CellSize;
+}
+const int* SceneGPU::CellDims() const
+{
+  return this->Impl->Layout.Dims;
+}
+unsigned int SceneGPU::CellStartsBuffer() const
+{
+  return this->Impl->Grid.CellStartsBuffer();
+}
+unsigned int SceneGPU::SortedParticlesBuffer() const
+{
+  return this->Impl->Grid.SortedParticlesBuffer();
+}
+std::size_t SceneGPU::NumberOfParticles() const
+{
+  return this->Impl->Count;
+}
+double SceneGPU::MaxRadius() const
+{
+  return this->Impl->MaxRadius;
+}
+unsigned int SceneGPU::PyramidTexture() const
+{
+  return this->Impl->Texture;
+}
+const double* SceneGPU::VoxelOrigin() const
+{
+  return this->Impl->VoxelOrigin;
+}
+double SceneGPU::VoxelSize() const
+{
+  return this->Impl->VoxelSize;
+}
+const int* SceneGPU::PaddedDims() const
+{
+  return this->Impl->Padded;
+}
+int SceneGPU::NumberOfLevels() const
+{
+  return this->Impl->Levels;
+}
+double SceneGPU::GridMs() const
+{
+  return this->Impl->GridMs;
+}
+double SceneGPU::VoxelizeMs() const
+{
+  return this->Impl->VoxelizeMs;
+}
+double SceneGPU::PyramidMs() const
+{
+  return this->Impl->PyramidMs;
+}
+std::size_t SceneGPU::GPUBytes() const
+{
+  return this->Impl->Grid.GPUBytes() + this->Impl->TextureBytes;
+}
+const std::string& SceneGPU::Renderer() const
+{
+  return this->Impl->Renderer;
+}
+unsigned int SceneGPU::LoopBudget() const
+{
+  return LoopBudgetFor(this->Impl->Renderer) / std::max(1u, SimdLanesFor(this->Impl->Renderer));
+}
+
+}

@@ -1,0 +1,95 @@
+/**
+ * @file ParticleAOSceneGPU.h
+ * @brief The GPU structures the AO mapper reads, built in the GL context current on the calling
+ * thread (a VTK render window's): the hash grid and the density pyramid as one mipmapped 3D
+ * texture.
+ *
+ * This is the voxelizer's pipeline (ParticleAOHashGridKernels.h, ParticleAOVoxelizerKernels.h)
+ * run in the render context, so nothing returns to the CPU:
+ *  1. particles (validated, relative to their bounds' minimum, ParticleAOParticles.h) → hash grid;
+ *  2. level 0 density by ScatterSorted (the fastest method on every llvmpipe measurement;
+ *     RESULTS.md), clamped; the mip pyramid (only `levels` levels: those the cones can reach);
+ *  3. each level copied on the GPU (pixel-unpack from its storage buffer) into mip level L of one
+ *     GL_R32F 3D texture. The texture's level 0 is the grid padded with zero voxels to a multiple
+ *     of 2^(levels-1) per axis, so that GL's mip dimensions (floor(D / 2^L)) hold the pyramid's
+ *     (ceil(d / 2^L)) and the padding is the "child outside counts 0" of DESIGN.md: hardware
+ *     trilinear filtering within a level and linear filtering between levels read exactly the
+ *     pyramid. Outside the texture the border colour is 0 (empty space).
+ * Exported for ParticleAO::Rendering; not a public API.
+ */
+#ifndef ParticleAOSceneGPU_h
+#define ParticleAOSceneGPU_h
+
+#include "particleaoFiltersModule.h" // For export macro
+
+#include <memory>
+#include <string>
+
+class vtkPointSet;
+
+namespace particleao
+{
+
+class PARTICLEAOFILTERS_EXPORT SceneGPU
+{
+public:
+  SceneGPU();
+  ~SceneGPU();
+  SceneGPU(const SceneGPU&) = delete;
+  SceneGPU& operator=(const SceneGPU&) = delete;
+
+  /**
+   * Build from `input` (radius: point-data array `radiusArray`, else `radius`). `resolution`
+   * and `levels` (0 = all) are the voxelizer's; `pyramid` false builds only the hash grid (what
+   * ray casting needs). Call with a GL 4.3 context current; throws std::runtime_error with the
+   * reason (invalid particles, a grid beyond GL limits, a GL error).
+   */
+  void Build(vtkPointSet* input, const char* radiusArray, double radius, int resolution,
+    int levels, bool pyramid);
+  /// Free every GL object (the context must be current).
+  void Release();
+
+  ///@{
+  /// The hash grid: origin (double, world), cell edge, cells per axis, and its storage buffers
+  /// (CellStarts: uint, NumberOfCells + 1; SortedParticles: vec4 relative to the origin).
+  const double* GridOrigin() const;
+  double CellSize() const;
+  const int* CellDims() const;
+  unsigned int CellStartsBuffer() const;
+  unsigned int SortedParticlesBuffer() const;
+  std::size_t NumberOfParticles() const;
+  double MaxRadius() const;
+  ///@}
+
+  ///@{
+  /// The pyramid texture (0 when not built): voxel (0,0,0)'s min corner in world coordinates,
+  /// voxel edge h, padded level-0 dimensions D, and the number of levels in it.
+  unsigned int PyramidTexture() const;
+  const double* VoxelOrigin() const;
+  double VoxelSize() const;
+  const int* PaddedDims() const;
+  int NumberOfLevels() const;
+  ///@}
+
+  ///@{
+  /// Wall times of the last Build in ms (each stage ends with glFinish) and GPU bytes held.
+  double GridMs() const;
+  double VoxelizeMs() const;
+  double PyramidMs() const;
+  std::size_t GPUBytes() const;
+  ///@}
+  /// GL_RENDERER of the context of the last Build.
+  const std::string& Renderer() const;
+  /// The most loop iterations one shader invocation of that renderer should run (0 = no limit):
+  /// ParticleAOVoxelizerKernels.h's LoopBudgetFor / SimdLanesFor, for kernels with lanes in
+  /// lockstep (llvmpipe stops every loop of an invocation after 65,535 iterations).
+  unsigned int LoopBudget() const;
+
+private:
+  struct Internals;
+  std::unique_ptr<Internals> Impl;
+};
+
+}
+
+#endif

@@ -1,0 +1,180 @@
+#include "ParticleAOFrameBuffers.h"
+
+#include "vtkOpenGLFramebufferObject.h"
+#include "vtkOpenGLQuadHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+
+#include "vtk_glew.h"
+
+
+namespace particleao
+{
+
+FrameBuffers::FrameBuffers() = default;
+FrameBuffers::~FrameBuffers() = default;
+
+namespace
+{
+void AllocateFloat(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int w, int h,
+  unsigned int internalFormat, unsigned int format, int components, int vtkType)
+{
+  texture->SetContext(window);
+  texture->SetInternalFormat(internalFormat);
+  texture->SetFormat(format);
+  texture->SetDataType(vtkType == VTK_FLOAT ? GL_FLOAT : GL_UNSIGNED_BYTE);
+  texture->SetMinificationFilter(vtkTextureObject::Nearest);
+  texture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  texture->SetWrapS(vtkTextureObject::ClampToEdge);
+  texture->SetWrapT(vtkTextureObject::ClampToEdge);
+  texture->Allocate2D(w, h, components, vtkType);
+}
+}
+
+void FrameBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int height)
+{
+  if (width == this->Size[0] && height == this->Size[1] && this->AO->GetHandle())
+  {
+    return;
+  }
+  AllocateFloat(this->Colour, window, width, height, GL_RGBA8, GL_RGBA, 4, VTK_UNSIGNED_CHAR);
+  AllocateFloat(this->Points, window, width, height, GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT);
+  AllocateFloat(this->Normals, window, width, height, GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT);
+  AllocateFloat(this->AO, window, width, height, GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT);
+  this->Depth->SetContext(window);
+  this->Depth->AllocateDepth(width, height, vtkTextureObject::Float32);
+  this->GBuffer->SetContext(window);
+  this->Estimate->SetContext(window);
+  this->Size[0] = width;
+  this->Size[1] = height;
+}
+
+void FrameBuffers::RenderGBuffer(vtkOpenGLRenderWindow* window, const std::function<void()>& draw)
+{
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglViewport viewport(state);
+  vtkOpenGLState::ScopedglScissor scissor(state);
+  vtkOpenGLState::ScopedglClearColor clearColour(state);
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable scissorTest(state, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  this->GBuffer->SaveCurrentBindingsAndBuffers();
+  this->GBuffer->Bind();
+  this->GBuffer->AddColorAttachment(0, this->Colour);
+  this->GBuffer->AddColorAttachment(1, this->Points);
+  this->GBuffer->AddColorAttachment(2, this->Normals);
+  this->GBuffer->AddDepthAttachment(this->Depth);
+  this->GBuffer->ActivateDrawBuffers(3);
+  this->GBuffer->StartNonOrtho(this->Size[0], this->Size[1]);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+  state->vtkglClearDepth(1.0);
+  state->vtkglClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  draw();
+  this->GBuffer->UnBind();
+  this->GBuffer->RestorePreviousBindingsAndBuffers();
+}
+
+void FrameBuffers::BindGBufferTextures(
+  vtkShaderProgram* program, const char* points, const char* normals)
+{
+  this->Points->Activate();
+  this->Normals->Activate();
+  program->SetUniformi(points, this->Points->GetTextureUnit());
+  program->SetUniformi(normals, this->Normals->GetTextureUnit());
+}
+
+void FrameBuffers::UnbindGBufferTextures()
+{
+  this->Normals->Deactivate();
+  this->Points->Deactivate();
+}
+
+void FrameBuffers::DrawEstimate(
+  vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad, bool clear, bool accumulate)
+{
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglViewport viewport(state);
+  vtkOpenGLState::ScopedglScissor scissor(state);
+  vtkOpenGLState::ScopedglClearColor clearColour(state);
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglEnableDisable scissorTest(state, GL_SCISSOR_TEST);
+  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  this->Estimate->SaveCurrentBindingsAndBuffers();
+  this->Estimate->Bind();
+  this->Estimate->AddColorAttachment(0, this->AO);
+  this->Estimate->ActivateDrawBuffers(1);
+  this->Estimate->StartNonOrtho(this->Size[0], this->Size[1]);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  if (clear)
+  {
+    state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+    state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  }
+  if (accumulate)
+  {
+    state->vtkglEnable(GL_BLEND);
+    state->vtkglBlendFuncSeparate(GL_ONE, GL_ONE, GL_ONE, GL_ONE);
+  }
+  else
+  {
+    state->vtkglDisable(GL_BLEND);
+  }
+  quad->Render();
+  this->Estimate->UnBind();
+  this->Estimate->RestorePreviousBindingsAndBuffers();
+}
+
+void FrameBuffers::ActivateAOTexture()
+{
+  this->AO->Activate();
+}
+
+void FrameBuffers::DeactivateAOTexture()
+{
+  this->AO->Deactivate();
+}
+
+int FrameBuffers::AOTextureUnit()
+{
+  return this->AO->GetTextureUnit();
+}
+
+std::vector<float> FrameBuffers::ReadAOTexture(vtkOpenGLRenderWindow* window, int size[2])
+{
+  size[0] = this->Size[0];
+  size[1] = this->Size[1];
+  std::vector<float> out(std::size_t(4) * size[0] * size[1]);
+  this->Estimate->SaveCurrentBindingsAndBuffers();
+  this->Estimate->Bind();
+  this->Estimate->AddColorAttachment(0, this->AO);
+  this->Estimate->ActivateReadBuffer(0);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadPixels(0, 0, size[0], size[1], GL_RGBA, GL_FLOAT, out.data());
+  this->Estimate->UnBind();
+  this->Estimate->RestorePreviousBindingsAndBuffers();
+  (void)window;
+  return out;
+}
+
+void FrameBuffers::Release(vtkWindow* window)
+{
+  for (vtkTextureObject* t : { this->Colour.Get(), this->Points.Get(), this->Normals.Get(),
+         this->Depth.Get(), this->AO.Get() })
+  {
+    t->ReleaseGraphicsResources(window);
+  }
+  this->GBuffer->ReleaseGraphicsResources(window);
+  this->Estimate->ReleaseGraphicsResources(window);
+  this->Size[0] = this->Size[1] = 0;
+}
+
+}

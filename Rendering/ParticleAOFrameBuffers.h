@@ -1,0 +1,71 @@
+/**
+ * @file ParticleAOFrameBuffers.h
+ * @brief vtkParticleAOMapper's off-screen buffers: the G-buffer and the AO estimate.
+ *
+ * G-buffer (one framebuffer of the viewport's size): colour 0 (unused, RGBA8), 1 = view-space
+ * surface point (RGBA32F, w = 1 where a particle is), 2 = view-space normal (RGBA32F), depth
+ * (32F); the attachments 1 and 2 hold what vtkSSAOPass keeps in its own, so the same impostor
+ * shader serves both. AO estimate: RGBA32F, per pixel (sum of A estimates, their count), filled
+ * by the estimator's full-screen pass, with additive blending when rays accumulate over frames.
+ * Every method saves and restores the VTK state it changes (framebuffer bindings, viewport,
+ * scissor, blending, depth test, clear colour).
+ */
+#ifndef ParticleAOFrameBuffers_h
+#define ParticleAOFrameBuffers_h
+
+#include "vtkNew.h"
+
+#include <functional>
+#include <vector>
+
+class vtkOpenGLFramebufferObject;
+class vtkOpenGLQuadHelper;
+class vtkOpenGLRenderWindow;
+class vtkShaderProgram;
+class vtkTextureObject;
+class vtkWindow;
+
+namespace particleao
+{
+
+class FrameBuffers
+{
+public:
+  FrameBuffers();
+  ~FrameBuffers();
+
+  /// (Re)allocate for a viewport of width x height; keeps the buffers when the size is the same.
+  void Resize(vtkOpenGLRenderWindow* window, int width, int height);
+  /// Run `draw` (the impostors) into the cleared G-buffer.
+  void RenderGBuffer(vtkOpenGLRenderWindow* window, const std::function<void()>& draw);
+  /// Bind the point and normal textures to the program's samplers (until Unbind).
+  void BindGBufferTextures(vtkShaderProgram* program, const char* points, const char* normals);
+  void UnbindGBufferTextures();
+  /// Draw the estimator's full-screen pass into the AO texture: cleared first when `clear`,
+  /// added to what is there when `accumulate`, else replacing it.
+  void DrawEstimate(
+    vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad, bool clear, bool accumulate);
+  ///@{
+  /// The AO texture for the impostors' shading pass.
+  void ActivateAOTexture();
+  void DeactivateAOTexture();
+  int AOTextureUnit();
+  ///@}
+  /// The AO texture read back: 4 floats per pixel (sum, count, 0, 0), row by row from the bottom.
+  std::vector<float> ReadAOTexture(vtkOpenGLRenderWindow* window, int size[2]);
+  void Release(vtkWindow* window);
+
+private:
+  vtkNew<vtkOpenGLFramebufferObject> GBuffer;
+  vtkNew<vtkOpenGLFramebufferObject> Estimate;
+  vtkNew<vtkTextureObject> Colour;
+  vtkNew<vtkTextureObject> Points;
+  vtkNew<vtkTextureObject> Normals;
+  vtkNew<vtkTextureObject> Depth;
+  vtkNew<vtkTextureObject> AO;
+  int Size[2] = { 0, 0 };
+};
+
+}
+
+#endif

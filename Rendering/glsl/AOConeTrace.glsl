@@ -1,0 +1,45 @@
+// Voxel cone tracing on the density pyramid (one mipmapped R32F 3D texture; level L is pyramid
+// level L, see Filters/ParticleAOSceneGPU.h). Scene units are voxels of level 0.
+// Each cone marches front to back from one voxel above the surface: the sample's footprint is
+// the cone's diameter d = max(1, 2 t tan(aperture / 2)); it is read at level log2(d) (trilinear
+// within a level, linear between levels, by the sampler), so the steps grow with the cone; the
+// density rho (the covered fraction of a voxel of that level, edge 2^L) becomes the opacity of
+// the step length s as 1 - (1 - rho)^(s / 2^L); the march stops at R or at opacity 0.99.
+// A = sum_i w_i (1 - opacity_i), with cosine weights w_i that sum to 1.
+
+uniform sampler3D uPyramid;
+uniform vec3 uInvPaddedDims; // 1 / texture level-0 dimensions
+uniform int uCones;
+uniform vec3 uConeDirs[32];  // in the (b1, b2, n) frame of the surface
+uniform float uConeWeights[32];
+uniform float uTanHalfAperture;
+uniform float uMaxLod;       // the coarsest level built (only reachable levels are)
+uniform float uStartOffset;  // voxels along the normal before the first sample
+uniform float uStepFactor;   // step length / cone diameter
+
+vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
+{
+  vec3 b1, b2;
+  ParticleAOBasis(n, b1, b2);
+  vec3 origin = p + n * uStartOffset;
+  float A = 0.0;
+  for (int i = 0; i < uCones; ++i)
+  {
+    vec3 dir = normalize(b1 * uConeDirs[i].x + b2 * uConeDirs[i].y + n * uConeDirs[i].z);
+    float opacity = 0.0;
+    float t = 0.0;
+    while (t < uAORadius && opacity < 0.99)
+    {
+      float d = max(1.0, 2.0 * t * uTanHalfAperture);
+      float step = min(d * uStepFactor, uAORadius - t);
+      float lod = clamp(log2(d), 0.0, uMaxLod);
+      vec3 q = origin + dir * (t + 0.5 * step);
+      float rho = clamp(textureLod(uPyramid, q * uInvPaddedDims, lod).r, 0.0, 1.0);
+      float alpha = 1.0 - pow(1.0 - rho, step / exp2(lod));
+      opacity += (1.0 - opacity) * alpha;
+      t += step;
+    }
+    A += uConeWeights[i] * (1.0 - min(opacity, 1.0));
+  }
+  return vec4(A, 1.0, 0.0, 0.0);
+}

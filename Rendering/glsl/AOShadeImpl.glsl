@@ -1,0 +1,17 @@
+  // vtkParticleAOMapper (before the depth-peeling tag): the shaded colour times A, or A as
+  // grey; the G-buffer outputs are the surface point and normal, as vtkSSAOPass writes them.
+  if (particleAOGBuffer == 0)
+  {
+    vec2 particleAOSum = texelFetch(particleAOTexture, ivec2(gl_FragCoord.xy) - particleAOOrigin, 0).rg;
+    float particleAOA = particleAOSum.g > 0.0 ? particleAOSum.r / particleAOSum.g : 1.0;
+    if (particleAOOnly != 0)
+    {
+      gl_FragData[0] = vec4(vec3(particleAOA), 1.0);
+    }
+    else
+    {
+      gl_FragData[0].rgb *= particleAOA;
+    }
+  }
+  gl_FragData[1] = vec4(vertexVC.xyz, 1.0);
+  gl_FragData[2] = vec4(normalVCVSOutput, 0.0);
