@@ -378,6 +378,7 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
       program->SetUniformf("uMaxLod", static_cast<float>(impl.Scene.NumberOfLevels() - 1));
       program->SetUniformf("uStartOffset", 1.0f);
       program->SetUniformf("uStepFactor", 0.5f);
+      program->SetUniformf("uLodBias", static_cast<float>(this->ConeLevelBias));
     }
     impl.Buffers.DrawEstimate(window, impl.Quad.get(), reset, raycast);
     if (raycast)
@@ -536,6 +537,7 @@ void vtkParticleAOMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "AORadius: " << this->AORadius << " (used " << this->AORadiusUsed << ")\n";
   os << indent << "NumberOfCones: " << this->NumberOfCones << "\n";
   os << indent << "ConeAperture: " << this->ConeAperture << "\n";
+  os << indent << "ConeLevelBias: " << this->ConeLevelBias << "\n";
   os << indent << "VoxelResolution: " << this->VoxelResolution << "\n";
   os << indent << "RaysPerFrame: " << this->RaysPerFrame << "\n";
   os << indent << "TotalRays: " << this->TotalRays << "\n";

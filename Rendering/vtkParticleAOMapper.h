@@ -115,6 +115,19 @@ public:
 
   ///@{
   /**
+   * ConeTraced: how many pyramid levels finer than the cone's footprint each sample reads
+   * (default 0: the footprint's own level). The pyramid holds mean densities, so a thin closed
+   * layer of spheres (a shell, a membrane) is diluted in coarse voxels and cones see through it
+   * (measured: A = 0.67 instead of 0 inside a shell one sphere thick, 9 cones); 1 to 2 levels
+   * finer fixes that (A <= 0.05 with 32 cones and 2) at the price of a slightly larger error on
+   * compact molecules (RMSE 0.062 -> 0.068 on il2.pdb, RESULTS.md).
+   */
+  vtkSetClampMacro(ConeLevelBias, double, 0.0, 4.0);
+  vtkGetMacro(ConeLevelBias, double);
+  ///@}
+
+  ///@{
+  /**
    * ConeTraced: voxels along the longest edge of the particles' bounds (default 64).
    */
   vtkSetClampMacro(VoxelResolution, int, 1, 2048);
@@ -196,6 +209,7 @@ protected:
   double AORadiusUsed = 0.0;
   int NumberOfCones = 9;
   double ConeAperture = 0.0;
+  double ConeLevelBias = 0.0;
   int VoxelResolution = 64;
   int RaysPerFrame = 4;
   int TotalRays = 256;

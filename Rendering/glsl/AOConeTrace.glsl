@@ -1,7 +1,7 @@
 // Voxel cone tracing on the density pyramid (one mipmapped R32F 3D texture; level L is pyramid
 // level L, see Filters/ParticleAOSceneGPU.h). Scene units are voxels of level 0.
 // Each cone marches front to back from one voxel above the surface: the sample's footprint is
-// the cone's diameter d = max(1, 2 t tan(aperture / 2)); it is read at level log2(d) (trilinear
+// the cone's diameter d = max(1, 2 t tan(aperture / 2)); it is read at level log2(d) - bias (trilinear
 // within a level, linear between levels, by the sampler), so the steps grow with the cone; the
 // density rho (the covered fraction of a voxel of that level, edge 2^L) becomes the opacity of
 // the step length s as 1 - (1 - rho)^(s / 2^L); the march stops at R or at opacity 0.99.
@@ -16,6 +16,7 @@ uniform float uTanHalfAperture;
 uniform float uMaxLod;       // the coarsest level built (only reachable levels are)
 uniform float uStartOffset;  // voxels along the normal before the first sample
 uniform float uStepFactor;   // step length / cone diameter
+uniform float uLodBias;      // levels finer than the footprint's
 
 vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
 {
@@ -32,7 +33,7 @@ vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
     {
       float d = max(1.0, 2.0 * t * uTanHalfAperture);
       float step = min(d * uStepFactor, uAORadius - t);
-      float lod = clamp(log2(d), 0.0, uMaxLod);
+      float lod = clamp(log2(d) - uLodBias, 0.0, uMaxLod);
       vec3 q = origin + dir * (t + 0.5 * step);
       float rho = clamp(textureLod(uPyramid, q * uInvPaddedDims, lod).r, 0.0, 1.0);
       float alpha = 1.0 - pow(1.0 - rho, step / exp2(lod));

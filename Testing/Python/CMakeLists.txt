@@ -75,3 +75,13 @@ add_test(NAME Python.CommandLine
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestCommandLine.py")
 set_tests_properties(Python.CommandLine PROPERTIES ENVIRONMENT "${python_env}"
   FAIL_REGULAR_EXPRESSION "Traceback")
+
+# vtkParticleAOMapper (ctest -L ao): A of both modes on scenes with known values (open, closed
+# shell, sphere above a plane), against a CPU ray caster on real data, 1/sqrt(rays), rebuild
+# counts. Rendering: run under Xvfb (Utilities/test.sh does).
+foreach (case IN ITEMS open closed analytic cpu_reference convergence rebuilds cone_vs_ray)
+  add_test(NAME AO.${case}
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestAOMapper.py" ${case})
+  set_tests_properties(AO.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "ao"
+    FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+endforeach ()

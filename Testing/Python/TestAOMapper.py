@@ -1,0 +1,363 @@
+"""vtkParticleAOMapper: A(p) of both AO modes on scenes with known values, against a CPU
+ray-casting reference, RayCast's 1/sqrt(rays) convergence, and what is (not) rebuilt.
+
+Run one case: TestAOMapper.py <case>; ctest runs each case as its own entry (under Xvfb). A is
+read back as float per pixel with vtkParticleAOMapper.GetAOImage (NaN where no particle is).
+Tolerances are stated per case with the measured values in Testing/Benchmarks/RESULTS.md.
+"""
+import math
+import os
+import sys
+
+import numpy as np
+import vtk
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+
+import particleao
+from particleao_testing import observe
+
+DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
+FAILURES = []
+
+
+def check(ok, what):
+    print(("ok   " if ok else "FAIL ") + what)
+    if not ok:
+        FAILURES.append(what)
+
+
+def spheres(centres, radii):
+    """vtkPolyData of spheres: points, one vertex each, a "radius" point array (double)."""
+    centres = np.asarray(centres, dtype=float).reshape(-1, 3)
+    poly = vtk.vtkPolyData()
+    points = vtk.vtkPoints()
+    points.SetData(numpy_to_vtk(centres, deep=1))
+    poly.SetPoints(points)
+    verts = vtk.vtkCellArray()
+    for i in range(len(centres)):
+        verts.InsertNextCell(1)
+        verts.InsertCellPoint(i)
+    poly.SetVerts(verts)
+    r = numpy_to_vtk(np.broadcast_to(np.asarray(radii, dtype=float), (len(centres),)).copy(), deep=1)
+    r.SetName("radius")
+    poly.GetPointData().AddArray(r)
+    return poly
+
+
+class View:
+    """One renderer with a vtkParticleAOMapper in AO-only mode."""
+
+    def __init__(self, poly, size=(240, 240)):
+        self.mapper = particleao.vtkParticleAOMapper()
+        self.mapper.SetInputData(poly)
+        self.mapper.SetAOOnly(True)
+        self.log = observe(self.mapper)
+        self.actor = vtk.vtkActor()
+        self.actor.SetMapper(self.mapper)
+        self.renderer = vtk.vtkRenderer()
+        self.renderer.AddActor(self.actor)
+        self.window = vtk.vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.AddRenderer(self.renderer)
+        self.window.SetSize(*size)
+        self.camera = self.renderer.GetActiveCamera()
+
+    def top_down(self, scale):
+        self.camera.ParallelProjectionOn()
+        self.camera.SetPosition(0, 0, 100)
+        self.camera.SetFocalPoint(0, 0, 0)
+        self.camera.SetViewUp(0, 1, 0)
+        self.camera.SetParallelScale(scale)
+        self.renderer.ResetCameraClippingRange()
+
+    def image(self):
+        a = vtk.vtkFloatArray()
+        size = [0, 0]
+        assert self.mapper.GetAOImage(a, size), "no AO image"
+        return vtk_to_numpy(a).reshape(size[1], size[0])
+
+    def render_ao(self, mode, rays=1024, per_frame=16):
+        """Render until the estimate is complete; returns A per pixel."""
+        m = self.mapper
+        getattr(m, "SetAOModeTo" + mode)()
+        m.SetTotalRays(rays)
+        m.SetRaysPerFrame(per_frame)
+        m.Modified()  # start a new accumulation
+        self.window.Render()
+        while mode == "RayCast" and not m.IsConverged():
+            self.window.Render()
+        return self.image()
+
+    def pixel(self, world):
+        """(column, row) of the pixel that shows world point `world`."""
+        r = self.renderer
+        r.SetWorldPoint(world[0], world[1], world[2], 1.0)
+        r.WorldToDisplay()
+        x, y, _ = r.GetDisplayPoint()
+        return int(math.floor(x)), int(math.floor(y))
+
+    def around(self, image, world, half=1):
+        """A at the pixels within `half` of world point `world` (its neighbourhood's mean)."""
+        c, r = self.pixel(world)
+        patch = image[r - half : r + half + 1, c - half : c + half + 1]
+        return float(np.mean(patch))
+
+
+def plane(n=13, spacing=1.0, radius=0.5):
+    g = (np.arange(n) - (n - 1) / 2) * spacing
+    x, y = np.meshgrid(g, g)
+    return np.column_stack([x.ravel(), y.ravel(), np.zeros(x.size)]), radius
+
+
+def form_factor(p, centre, a):
+    """Cosine-weighted fraction of the hemisphere above +z at p blocked by a sphere of radius a
+    that is wholly above p's tangent plane: (a / D)^2 cos(theta) (differential area to sphere)."""
+    d = np.asarray(centre, float) - np.asarray(p, float)
+    D = np.linalg.norm(d)
+    return (a / D) ** 2 * d[2] / D
+
+
+# Tolerances (|A - exact|), from the measurements in RESULTS.md with a margin.
+RAY_MC = 0.03  # 512 rays x 9 pixels: 4 sigma of the Monte Carlo estimate is below 0.03
+RAY_TOP = 0.01  # a pixel centre lies up to half a pixel from the top point: neighbours graze it
+CONE_OPEN = 0.08  # measured 0.028 (lone sphere), 0.064 (plane)
+CONE_ANALYTIC = 0.07  # measured at most 0.057
+CONE_CLOSED = 0.05  # 32 cones, 2 levels finer (measured 0.007); defaults: see case_closed
+
+
+def case_open():
+    """A single sphere and a plane of touching spheres: A = 1 at every top point (nothing rises
+    above the tangent plane there; for the lone sphere, everywhere)."""
+    v = View(spheres([[0, 0, 0]], 2.0))
+    v.top_down(3.0)
+    v.mapper.SetAORadius(6.0)
+    for mode, tol in (("RayCast", 1e-6), ("ConeTraced", CONE_OPEN)):
+        A = v.render_ao(mode, rays=256)
+        covered = A[np.isfinite(A)]
+        check(covered.size > 1000, f"{mode}: the sphere covers {covered.size} pixels")
+        worst = float(np.max(np.abs(covered - 1.0))) if mode == "RayCast" else abs(v.around(A, [0, 0, 2], 2) - 1.0)
+        check(worst <= tol, f"{mode}: lone sphere, |A - 1| = {worst:.4f} <= {tol}")
+    centres, r = plane()
+    v = View(spheres(centres, r))
+    v.top_down(7.0)
+    v.mapper.SetAORadius(3.0)
+    for mode, tol in (("RayCast", RAY_TOP), ("ConeTraced", CONE_OPEN)):
+        A = v.render_ao(mode, rays=256)
+        tops = [v.around(A, [x, y, r], 0) for x, y in [(0, 0), (2, 1), (-3, 2), (1, -4)]]
+        worst = max(abs(t - 1.0) for t in tops)
+        check(worst <= tol, f"{mode}: open plane, top points |A - 1| = {worst:.4f} <= {tol}")
+    check(not v.log["errors"] and not v.log["warnings"], "no errors or warnings")
+
+
+def case_closed():
+    """A sphere inside a closed shell of overlapping spheres, seen from inside: A = 0."""
+    n = 600
+    i = np.arange(n) + 0.5
+    phi = np.arccos(1 - 2 * i / n)
+    theta = math.pi * (1 + 5**0.5) * i
+    shell = 6.0 * np.column_stack([np.cos(theta) * np.sin(phi), np.sin(theta) * np.sin(phi), np.cos(phi)])
+    centres = np.vstack([[0, 0, 0], shell])
+    radii = np.concatenate([[1.0], np.full(n, 0.8)])
+    v = View(spheres(centres, radii))
+    v.camera.SetPosition(0, 0, 3.5)
+    v.camera.SetFocalPoint(0, 0, 0)
+    v.camera.SetViewUp(0, 1, 0)
+    v.camera.SetViewAngle(60)
+    v.camera.SetClippingRange(0.1, 20)
+    v.mapper.SetAORadius(8.0)
+    A = v.render_ao("RayCast", rays=256)
+    centre = v.around(A, [0, 0, 1.0], 2)
+    check(centre == 0.0, f"RayCast: point inside the shell, A = {centre:.4f} (exact 0)")
+    check(np.isfinite(A).all(), "RayCast: the shell fills the view")
+    # Cone tracing on a mean-density pyramid sees through a shell one sphere thick at coarse
+    # levels (documented at SetConeLevelBias): with the defaults A is far from 0 (measured
+    # 0.67), with 32 cones reading 2 levels finer it is within CONE_CLOSED.
+    A = v.render_ao("ConeTraced")
+    default = v.around(A, [0, 0, 1.0], 2)
+    check(default < 0.75, f"ConeTraced defaults: A = {default:.4f} inside the shell (known dilution, < 0.75)")
+    v.mapper.SetNumberOfCones(32)
+    v.mapper.SetConeLevelBias(2.0)
+    A = v.render_ao("ConeTraced")
+    centre = v.around(A, [0, 0, 1.0], 2)
+    check(abs(centre) <= CONE_CLOSED, f"ConeTraced 32 cones, 2 levels finer: A = {centre:.4f} (exact 0, tolerance {CONE_CLOSED})")
+
+
+def case_analytic():
+    """Top points of a plane of spheres beside a large sphere that floats above it:
+    A = 1 - (a / D)^2 cos(theta), the form factor of a sphere seen from a plane."""
+    centres, r = plane(n=17)
+    big, a = [0.0, 0.0, 4.0], 2.0
+    poly = spheres(np.vstack([centres, [big]]), np.concatenate([np.full(len(centres), r), [a]]))
+    v = View(poly, size=(300, 300))
+    v.top_down(9.0)
+    v.mapper.SetAORadius(9.0)
+    points = [[x, y, r] for x, y in [(3, 0), (0, 4), (-5, 0), (3, 3), (0, -6)]]
+    exact = [1.0 - form_factor(p, big, a) for p in points]
+    for mode, tol in (("RayCast", RAY_MC), ("ConeTraced", CONE_ANALYTIC)):
+        A = v.render_ao(mode, rays=512, per_frame=4)
+        got = [v.around(A, p, 1) for p in points]
+        for p, e, g in zip(points, exact, got):
+            check(abs(g - e) <= tol, f"{mode}: top point {p[:2]}: A = {g:.4f}, exact {e:.4f} (tolerance {tol})")
+    check(not v.log["warnings"], "no warnings (loop budget)")
+
+
+def primary_hits(v, poly, pixels):
+    """CPU: the sphere and surface point seen through each pixel centre (parallel camera)."""
+    c = vtk_to_numpy(poly.GetPoints().GetData()).astype(float)
+    rad = vtk_to_numpy(poly.GetPointData().GetArray("radius")).astype(float)
+    out = []
+    ren = v.renderer
+    for col, row in pixels:
+        ren.SetDisplayPoint(col + 0.5, row + 0.5, 0.0)
+        ren.DisplayToWorld()
+        w = ren.GetWorldPoint()
+        o = np.array(w[:3]) / w[3]
+        d = np.array(v.camera.GetDirectionOfProjection())
+        oc = o - c
+        b = oc @ d
+        disc = b * b - (np.einsum("ij,ij->i", oc, oc) - rad**2)
+        t = np.where(disc >= 0, -b - np.sqrt(np.maximum(disc, 0)), np.inf)
+        k = int(np.argmin(t))
+        if not np.isfinite(t[k]):
+            out.append(None)
+            continue
+        p = o + t[k] * d
+        out.append((p, (p - c[k]) / rad[k]))
+    return out
+
+
+def cpu_accessibility(p, n, centres, radii, R, rays, rng):
+    """CPU reference of A(p): cosine-weighted rays against every sphere within reach."""
+    near = np.linalg.norm(centres - p, axis=1) <= R + radii
+    c, r = centres[near], radii[near]
+    u1, u2 = rng.random(rays), rng.random(rays)
+    s = np.sqrt(u1)
+    local = np.column_stack([s * np.cos(2 * np.pi * u2), s * np.sin(2 * np.pi * u2), np.sqrt(1 - u1)])
+    t1 = np.cross(n, [1.0, 0, 0] if abs(n[0]) < 0.9 else [0, 1.0, 0])
+    t1 /= np.linalg.norm(t1)
+    t2 = np.cross(n, t1)
+    d = local[:, :1] * t1 + local[:, 1:2] * t2 + local[:, 2:] * n
+    o = p + n * 1e-6
+    oc = o - c  # spheres x 3
+    b = d @ oc.T  # rays x spheres
+    cq = np.einsum("ij,ij->i", oc, oc) - r**2
+    disc = b * b - cq
+    t0 = -b - np.sqrt(np.maximum(disc, 0))
+    hit = (disc >= 0) & (t0 > 0) & (t0 <= R)
+    return 1.0 - np.mean(np.any(hit, axis=1))
+
+
+def real_view(size=(200, 200)):
+    reader = particleao.vtkParticlePDBReader()
+    reader.SetFileName(os.path.join(DATA, "il2.pdb"))
+    reader.Update()
+    poly = reader.GetOutput()
+    v = View(poly, size=size)
+    v.renderer.ResetCamera()
+    v.camera.ParallelProjectionOn()
+    v.renderer.ResetCamera()
+    return v, poly
+
+
+def case_cpu_reference():
+    """RayCast (GPU, 1024 rays) against a CPU ray caster (8192 rays) at 40 pixels of real data
+    (il2.pdb), each point and normal found by the CPU itself: |difference| within 4 sigma."""
+    v, poly = real_view()
+    A = v.render_ao("RayCast", rays=1024, per_frame=16)
+    R = v.mapper.GetAORadiusUsed()
+    rng = np.random.default_rng(7)
+    rows, cols = np.nonzero(np.isfinite(A))
+    pick = rng.choice(len(rows), 120, replace=False)
+    hits = primary_hits(v, poly, [(cols[i], rows[i]) for i in pick])
+    centres = vtk_to_numpy(poly.GetPoints().GetData()).astype(float)
+    radii = vtk_to_numpy(poly.GetPointData().GetArray("radius")).astype(float)
+    tested, bad = 0, 0
+    worst = 0.0
+    for i, h in zip(pick, hits):
+        if h is None or tested == 40:
+            continue
+        # interior pixels only: the GPU sees the same sphere at all four pixel neighbours
+        r_, c_ = rows[i], cols[i]
+        if not np.all(np.isfinite(A[r_ - 1 : r_ + 2, c_ - 1 : c_ + 2])):
+            continue
+        ref = cpu_accessibility(h[0], h[1], centres, radii, R, 8192, rng)
+        gpu = float(A[r_, c_])
+        sigma = math.sqrt(max(ref * (1 - ref), 0.01) * (1 / 1024 + 1 / 8192))
+        worst = max(worst, abs(gpu - ref) / sigma)
+        bad += abs(gpu - ref) > 4 * sigma + 0.02  # + pixel-centre mismatch at sharp creases
+        tested += 1
+    check(tested == 40, f"{tested} interior pixels compared")
+    check(bad <= 1, f"GPU RayCast = CPU reference within 4 sigma at {tested - bad} of {tested} pixels (worst {worst:.2f} sigma)")
+
+
+def case_convergence():
+    """RayCast error against a 2048-ray reference falls like 1/sqrt(rays) on il2.pdb."""
+    v, _ = real_view(size=(160, 160))
+    ref = v.render_ao("RayCast", rays=2048, per_frame=32)
+    mask = np.isfinite(ref)
+    ns, errors = [4, 16, 64, 256], []
+    for n in ns:
+        A = v.render_ao("RayCast", rays=n, per_frame=4)
+        rmse = float(np.sqrt(np.mean((A[mask] - ref[mask]) ** 2)))
+        # the reference's own variance adds rmse^2 * n / 2048: remove it
+        errors.append(rmse * math.sqrt(1.0 / (1.0 + n / 2048.0)))
+        print(f"rays {n:4d}: RMSE {rmse:.4f}")
+    slope = np.polyfit(np.log(ns), np.log(errors), 1)[0]
+    check(-0.6 <= slope <= -0.4, f"log RMSE vs log rays slope {slope:.3f} (1/sqrt(rays): -0.5)")
+
+
+def case_rebuilds():
+    """A camera move re-renders AO without rebuilding the grid or the pyramid; a data change
+    rebuilds; ray accumulation restarts on either."""
+    v, poly = real_view(size=(120, 120))
+    m = v.mapper
+    m.SetAOModeToConeTraced()
+    v.window.Render()
+    check(m.GetNumberOfSceneBuilds() == 1, f"first render builds once ({m.GetNumberOfSceneBuilds()})")
+    for _ in range(5):
+        v.camera.Azimuth(20)
+        v.window.Render()
+    check(m.GetNumberOfSceneBuilds() == 1, f"5 camera moves: still 1 build ({m.GetNumberOfSceneBuilds()})")
+    m.SetAOModeToRayCast()
+    m.SetRaysPerFrame(4)
+    v.window.Render()
+    v.window.Render()
+    check(m.GetNumberOfAccumulatedRays() == 8, f"two still frames accumulate 8 rays ({m.GetNumberOfAccumulatedRays()})")
+    v.camera.Elevation(10)
+    v.window.Render()
+    check(m.GetNumberOfAccumulatedRays() == 4, f"a camera move restarts accumulation ({m.GetNumberOfAccumulatedRays()})")
+    builds = m.GetNumberOfSceneBuilds()
+    poly.GetPoints().SetPoint(0, 1.0, 2.0, 3.0)
+    poly.GetPoints().Modified()
+    poly.Modified()
+    v.window.Render()
+    check(m.GetNumberOfSceneBuilds() == builds + 1, f"a data change rebuilds ({builds} -> {m.GetNumberOfSceneBuilds()})")
+    m.SetVoxelResolution(32)
+    m.SetAOModeToConeTraced()
+    v.window.Render()
+    check(m.GetNumberOfSceneBuilds() == builds + 2, "a voxel resolution change rebuilds")
+    m.SetAOModeToNone()
+    v.window.Render()
+    check(m.GetNumberOfSceneBuilds() == builds + 2, "AO mode None builds nothing")
+
+
+def case_cone_vs_ray():
+    """ConeTraced against converged RayCast on real data (il2.pdb): the error stays bounded."""
+    v, _ = real_view()
+    ref = v.render_ao("RayCast", rays=1024, per_frame=16)
+    A = v.render_ao("ConeTraced")
+    mask = np.isfinite(ref)
+    check(np.array_equal(mask, np.isfinite(A)), "both modes cover the same pixels")
+    rmse = float(np.sqrt(np.mean((A[mask] - ref[mask]) ** 2)))
+    bias = float(np.mean(A[mask] - ref[mask]))
+    print(f"ConeTraced vs RayCast: RMSE {rmse:.4f}, mean difference {bias:+.4f}")
+    check(rmse <= 0.15, f"RMSE {rmse:.4f} <= 0.15")
+
+
+CASES = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
+
+if __name__ == "__main__":
+    if len(sys.argv) != 2 or sys.argv[1] not in CASES:
+        sys.exit("usage: TestAOMapper.py " + "|".join(CASES))
+    CASES[sys.argv[1]]()
+    sys.exit(1 if FAILURES else 0)
