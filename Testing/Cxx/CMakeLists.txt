@@ -66,3 +66,19 @@ set_tests_properties(GLContext.FallbackToCPU PROPERTIES
 # All C++ test programs: what the sanitizer stage (Utilities/sanitize.sh) builds.
 get_property(cxx_tests GLOBAL PROPERTY particleao_cxx_tests)
 add_custom_target(particleao_cxx_tests DEPENDS ${cxx_tests})
+
+# vtkParticleAOMapper regression images (plain PNG baselines in Testing/Data/Baseline/; a failed
+# comparison leaves the rendered image and the difference in Testing/Temporary/).
+particleao_add_test_executable(TestParticleAOMapper ParticleAO::Rendering ${filters_deps}
+  VTK::RenderingOpenGL2 VTK::RenderingUI VTK::RenderingCore VTK::TestingRendering
+  VTK::FiltersSources)
+vtk_module_autoinit(TARGETS TestParticleAOMapper MODULES VTK::RenderingOpenGL2 VTK::RenderingUI)
+foreach (mode IN ITEMS none cone ray)
+  add_test(NAME AO.Image.${mode}
+    COMMAND TestParticleAOMapper ${mode}
+      -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/TestParticleAOMapper_${mode}.png"
+      -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  set_tests_properties(AO.Image.${mode} PROPERTIES
+    ENVIRONMENT "${test_env}" SKIP_RETURN_CODE 125 LABELS "ao"
+    FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+endforeach ()
