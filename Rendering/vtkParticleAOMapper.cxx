@@ -19,7 +19,10 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkMatrix3x3.h"
+#include "vtkInformation.h"
 #include "vtkOpenGLIndexBufferObject.h"
+#include "vtkOpenGLRenderPass.h"
+#include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
@@ -256,8 +259,8 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   // 2. Has the view changed since the AO of the last frame? Then start again.
   vtkCamera* camera = ren->GetActiveCamera();
   std::ostringstream viewKey;
-  viewKey << impl.SceneKey << ' ' << camera->GetMTime() << ' ' << act->GetMTime() << ' '
-          << act->GetMatrix()->GetMTime() << ' ' << this->GetMTime() << ' ' << size[0] << ' '
+  // (not the actor's own MTime: the G-buffer draw below swaps its property keys)
+  viewKey << impl.SceneKey << ' ' << camera->GetMTime() << ' ' << act->GetMatrix()->GetMTime() << ' ' << this->GetMTime() << ' ' << size[0] << ' '
           << size[1] << ' ' << this->AOMode;
   const bool reset = viewKey.str() != impl.ViewKey;
   impl.ViewKey = viewKey.str();
@@ -275,7 +278,22 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     // 3. G-buffer: visible surface points and normals.
     impl.GBufferPass = 1;
     impl.Buffers.ActivateAOTexture(); // not sampled in this pass, but the sampler needs a unit
+    // Render passes around this actor (vtkSSAOPass...) hook into its draws and their own
+    // framebuffers; the G-buffer draw is the mapper's own, so it goes without them.
+    vtkSmartPointer<vtkInformation> keys = act->GetPropertyKeys();
+    const bool passes = keys && keys->Has(vtkOpenGLRenderPass::RenderPasses());
+    if (passes)
+    {
+      vtkNew<vtkInformation> without;
+      without->Copy(keys);
+      without->Remove(vtkOpenGLRenderPass::RenderPasses());
+      act->SetPropertyKeys(without);
+    }
     impl.Buffers.RenderGBuffer(window, [&] { this->Superclass::RenderPiece(ren, act); });
+    if (passes)
+    {
+      act->SetPropertyKeys(keys);
+    }
     impl.Buffers.DeactivateAOTexture();
     impl.GBufferPass = 0;
     this->Times[0] = lap(since);

@@ -59,7 +59,7 @@ endforeach ()
 foreach (case IN ITEMS pdb_il2 pdb_rho pdb_1tii pdb_models vtk_pdb_reader pqr_adk gro_bigbox
                        gro_frames xyz xyz_frames lammps_dump lammps_dump_columns lammps_data crlf
                        broken_pdb broken_pqr broken_gro broken_xyz broken_dump broken_data
-                       broken_files voxelizer)
+                       broken_files fuzz_findings voxelizer)
   add_test(NAME Reader.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestReaders.py" ${case})
   set_tests_properties(Reader.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "reader"
@@ -79,7 +79,8 @@ set_tests_properties(Python.CommandLine PROPERTIES ENVIRONMENT "${python_env}"
 # vtkParticleAOMapper (ctest -L ao): A of both modes on scenes with known values (open, closed
 # shell, sphere above a plane), against a CPU ray caster on real data, 1/sqrt(rays), rebuild
 # counts. Rendering: run under Xvfb (Utilities/test.sh does).
-foreach (case IN ITEMS open closed analytic cpu_reference convergence rebuilds cone_vs_ray)
+foreach (case IN ITEMS open closed analytic cpu_reference convergence rebuilds cone_vs_ray
+                       compose)
   add_test(NAME AO.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestAOMapper.py" ${case})
   set_tests_properties(AO.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "ao"

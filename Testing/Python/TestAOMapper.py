@@ -354,6 +354,46 @@ def case_cone_vs_ray():
     check(rmse <= 0.15, f"RMSE {rmse:.4f} <= 0.15")
 
 
+def case_compose():
+    """The impostors with AO compose with VTK: picking finds the actor and the point, vtkSSAOPass
+    renders them (None and ConeTraced), perspective and parallel cameras give covered pixels."""
+    v, poly = real_view(size=(160, 160))
+    m = v.mapper
+    m.SetAOOnly(False)
+    m.SetAOModeToConeTraced()
+    v.window.Render()
+    picker = vtk.vtkPropPicker()
+    picked = picker.Pick(80, 80, 0, v.renderer)
+    check(picked and picker.GetActor() is v.actor, "vtkPropPicker picks the AO actor at the centre")
+    selector = vtk.vtkHardwareSelector()
+    selector.SetRenderer(v.renderer)
+    selector.SetArea(70, 70, 90, 90)
+    selector.SetFieldAssociation(vtk.vtkDataObject.FIELD_ASSOCIATION_POINTS)
+    selection = selector.Select()
+    ids = selection.GetNode(0).GetSelectionList() if selection.GetNumberOfNodes() else None
+    check(ids is not None and ids.GetNumberOfTuples() > 0, f"vtkHardwareSelector selects points ({ids.GetNumberOfTuples() if ids else 0})")
+    check(ids is not None and max(vtk_to_numpy(ids)) < poly.GetNumberOfPoints(), "selected ids are input points")
+    for parallel in (True, False):
+        v.camera.SetParallelProjection(parallel)
+        v.renderer.ResetCamera()
+        A = v.render_ao("ConeTraced")
+        check(np.isfinite(A).sum() > 2000, f"{'parallel' if parallel else 'perspective'} camera: {np.isfinite(A).sum()} pixels with AO")
+    ssao = vtk.vtkSSAOPass()
+    ssao.SetRadius(2.0)
+    basic = vtk.vtkRenderStepsPass()
+    ssao.SetDelegatePass(basic)
+    v.renderer.SetPass(ssao)
+    for mode in ("None", "ConeTraced"):
+        getattr(m, "SetAOModeTo" + mode)()
+        v.window.Render()
+        pixels = vtk.vtkUnsignedCharArray()
+        v.window.GetPixelData(0, 0, 159, 159, 0, pixels, 0)
+        rgb = vtk_to_numpy(pixels).reshape(-1, 3).astype(int)
+        lit = int(np.sum(rgb.sum(axis=1) > 30))
+        check(lit > 2000, f"under vtkSSAOPass, AO mode {mode}: {lit} lit pixels")
+    check(not v.log["errors"], "no errors")
+
+
 CASES = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
 
 if __name__ == "__main__":

@@ -597,6 +597,67 @@ def case_broken_files():
         check_error(cls + " gzip file", cls, gz, 1, ["gzip", "gunzip"], reader=reader)
 
 
+def case_fuzz_findings():
+    """Findings of Utilities/fuzz.sh (inputs in Testing/Fuzz/regressions/), each fixed: counts and
+    integers from the file must not decide an allocation or overflow a conversion. Run with the
+    address space limited to what the process uses now + 1 GiB, and with VTK's output window
+    observed: an allocation sized by a bogus count shows as an error from an array."""
+    import resource
+    import time
+    with open("/proc/self/status") as f:
+        vm = [int(l.split()[1]) * 1024 for l in f if l.startswith("VmSize:")][0]
+    soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+    resource.setrlimit(resource.RLIMIT_AS, (vm + (1 << 30), hard))
+    window = observe(vtk.vtkOutputWindow.GetInstance())
+    try:
+        # LAMMPS data: "10955161798 atoms" reserved 10955161798 points (263 GB) before reading.
+        start = time.time()
+        path = write("huge_count.data", ["title", "10955161798 atoms", "", "Atoms # sphere", "",
+                                         "1 1 1 1 1 1 1"])
+        check_error("data huge atom count", "vtkParticleLAMMPSDataReader", path, 6,
+                    ["ends", "line 2 of the 10955161798"])
+        # LAMMPS dump: 20,000 columns over 20,000 one-value lines reserved 20,000 arrays of
+        # 20,000 values (3.2 GB) before the first line failed.
+        wide = 20000
+        path = write("wide.lammpstrj", ["ITEM: TIMESTEP", "0", "ITEM: NUMBER OF ATOMS", str(wide),
+                                        "ITEM: BOX BOUNDS pp pp pp", "0 1", "0 1", "0 1",
+                                        "ITEM: ATOMS x y z " + " ".join("c%d" % i for i in range(wide))] +
+                     ["1"] * wide)
+        check_error("dump wide ITEM: ATOMS", "vtkParticleLAMMPSDumpReader", path, 10,
+                    ["found 1 values; expected %d" % (wide + 3)])
+        check(time.time() - start < 30, "bogus counts fail fast (%.1f s)" % (time.time() - start))
+        # LAMMPS dump: id went through a double (INT64_MAX came back as INT64_MIN: UB), type
+        # through a double to int (3e9: UB).
+        head = ["ITEM: TIMESTEP", "0", "ITEM: NUMBER OF ATOMS", "1", "ITEM: BOX BOUNDS pp pp pp",
+                "0 1", "0 1", "0 1", "ITEM: ATOMS id type x y z"]
+        reader, poly, log = read("vtkParticleLAMMPSDumpReader",
+                                 write("id.lammpstrj", head + ["9223372036854775807 1 0 0 0"]))
+        check_good("dump id INT64_MAX", reader, poly, log, 1)
+        check(int(arr(poly, "id")[0]) == 9223372036854775807, "dump id INT64_MAX read exactly (%s)"
+              % arr(poly, "id")[:1])
+        check_error("dump type out of int range", "vtkParticleLAMMPSDumpReader",
+                    write("type.lammpstrj", head + ["1 3000000000 0 0 0"]), 10,
+                    ["'3000000000' is not a 32-bit integer", "column 2 (type)"])
+        # LAMMPS data: type and image flags wrapped around (static_cast<int>).
+        check_error("data type out of int range", "vtkParticleLAMMPSDataReader",
+                    write("type.data", ["title", "1 atoms", "", "Atoms # sphere", "",
+                                        "1 3000000000 1 1 0 0 0"]), 6, ["32-bit integer", "atom type"])
+        check_error("data image flag out of int range", "vtkParticleLAMMPSDataReader",
+                    write("image.data", ["title", "1 atoms", "", "Atoms # sphere", "",
+                                         "1 1 1 1 0 0 0 0 0 4294967296"]), 6, ["32-bit integer", "image flag"])
+        # PQR/PDB: a serial or residue number an int cannot hold is -1 (as a non-number), not wrapped.
+        reader, poly, log = read("vtkParticlePQRReader", write("serial.pqr", [
+            "ATOM 99999999999 N MET -99999999999 1.0 2.0 3.0 -0.3 1.85", "ATOM 7 N MET -3 1.0 2.0 3.0 -0.3 1.85"]))
+        check_good("pqr serial out of int range", reader, poly, log, 2)
+        check(list(arr(poly, "id")) == [-1, 7] and list(arr(poly, "residue")) == [-1, -3],
+              "pqr: serial/residue beyond int are -1, negative residue kept (%s %s)"
+              % (list(arr(poly, "id")), list(arr(poly, "residue"))))
+    finally:
+        resource.setrlimit(resource.RLIMIT_AS, (soft, hard))
+    check(not window["errors"] and not window["warnings"],
+          "no other VTK messages (an array that could not be allocated): %s" % window["errors"][:1])
+
+
 # ---------------------------------------------------------------------------------------- voxelizer
 
 def case_voxelizer():
