@@ -12,6 +12,7 @@ set(private_headers
 
 set(shaders
   glsl/AOCommon.glsl
+  glsl/AOComposite.glsl
   glsl/AOConeTrace.glsl
   glsl/AOPass.glsl
   glsl/AORayCast.glsl

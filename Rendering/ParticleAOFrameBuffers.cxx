@@ -133,6 +133,35 @@ void FrameBuffers::DrawEstimate(
   this->Estimate->RestorePreviousBindingsAndBuffers();
 }
 
+void FrameBuffers::Composite(
+  vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad, const int origin[2], bool aoOnly)
+{
+  vtkOpenGLState* state = window->GetState();
+  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  vtkOpenGLState::ScopedglDepthFunc depthFunc(state);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglEnable(GL_DEPTH_TEST);
+  state->vtkglDepthMask(GL_TRUE);
+  state->vtkglDepthFunc(GL_LEQUAL);
+  vtkShaderProgram* program = quad->Program;
+  vtkTextureObject* textures[4] = { this->Colour, this->Points, this->Depth, this->AO };
+  const char* names[4] = { "uColour", "uPoints", "uDepth", "uAO" };
+  for (int i = 0; i < 4; ++i)
+  {
+    textures[i]->Activate();
+    program->SetUniformi(names[i], textures[i]->GetTextureUnit());
+  }
+  program->SetUniform2i("uOrigin", origin);
+  program->SetUniformi("uAOOnly", aoOnly ? 1 : 0);
+  quad->Render();
+  for (vtkTextureObject* t : textures)
+  {
+    t->Deactivate();
+  }
+}
+
 void FrameBuffers::ActivateAOTexture()
 {
   this->AO->Activate();

@@ -2,7 +2,7 @@
  * @file ParticleAOFrameBuffers.h
  * @brief vtkParticleAOMapper's off-screen buffers: the G-buffer and the AO estimate.
  *
- * G-buffer (one framebuffer of the viewport's size): colour 0 (unused, RGBA8), 1 = view-space
+ * G-buffer (one framebuffer of the viewport's size): colour 0 (the shaded impostors, RGBA8), 1 = view-space
  * surface point (RGBA32F, w = 1 where a particle is), 2 = view-space normal (RGBA32F), depth
  * (32F); the attachments 1 and 2 hold what vtkSSAOPass keeps in its own, so the same impostor
  * shader serves both. AO estimate: RGBA32F, per pixel (sum of A estimates, their count), filled
@@ -45,6 +45,11 @@ public:
   /// added to what is there when `accumulate`, else replacing it.
   void DrawEstimate(
     vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad, bool clear, bool accumulate);
+  /// Draw `quad` (glsl/AOComposite.glsl) over the current framebuffer's viewport with the
+  /// G-buffer's colour, points, depth and the AO texture bound to its samplers; depth test and
+  /// depth writes on, no blending.
+  void Composite(vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad, const int origin[2],
+    bool aoOnly);
   ///@{
   /// The AO texture for the impostors' shading pass.
   void ActivateAOTexture();

@@ -1,4 +1,4 @@
-// vtkParticleAOMapper: a frame with AO is G-buffer -> AO estimate -> shaded impostors (see the
+// vtkParticleAOMapper: a frame with AO is G-buffer -> AO estimate -> composite (see the
 // header). The GPU scene (hash grid, pyramid) is ParticleAOSceneGPU (Filters), the framebuffers
 // ParticleAOFrameBuffers, the estimators glsl/AOConeTrace.glsl and glsl/AORayCast.glsl.
 #include "vtkParticleAOMapper.h"
@@ -8,6 +8,7 @@
 #include "ParticleAOSceneGPU.h"
 
 #include "AOCommon.h"
+#include "AOComposite.h"
 #include "AOConeTrace.h"
 #include "AOPass.h"
 #include "AORayCast.h"
@@ -59,8 +60,9 @@ struct vtkParticleAOMapper::Internals
   std::string SceneKey;
   std::string SceneError; // the last build's failure, reported once
   particleao::FrameBuffers Buffers;
-  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
+  std::unique_ptr<vtkOpenGLQuadHelper> Quad; // the estimator of QuadMode
   int QuadMode = -1;
+  std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
   GLuint OverBudget = 0; // storage buffer: the ray caster ran out of its loop budget
   bool OverBudgetReported = false;
   std::string ViewKey;
@@ -83,12 +85,16 @@ struct vtkParticleAOMapper::Internals
         this->OverBudget = 0;
       }
       this->Buffers.Release(this->Window);
-      if (this->Quad)
+      for (auto* quad : { this->Quad.get(), this->CompositeQuad.get() })
       {
-        this->Quad->ReleaseGraphicsResources(this->Window);
+        if (quad)
+        {
+          quad->ReleaseGraphicsResources(this->Window);
+        }
       }
     }
     this->Quad.reset();
+    this->CompositeQuad.reset();
     this->QuadMode = -1;
     this->SceneBuilt = false;
     this->SceneKey.clear();
@@ -273,15 +279,19 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   const bool estimate = reset || rays > 0;
 
   impl.WantAO = true;
-  if (estimate)
+  // Render passes around this actor (vtkSSAOPass...) hook into its draws and their own
+  // framebuffers; the G-buffer draw is the mapper's own, so it goes without them, and the final
+  // colour is then a second draw of the impostors inside those passes (step 5b) rather than
+  // the composite of the G-buffer (5a), so that the passes see the particles.
+  vtkSmartPointer<vtkInformation> keys = act->GetPropertyKeys();
+  const bool passes = keys && keys->Has(vtkOpenGLRenderPass::RenderPasses());
+  const bool composite = !passes;
+
+  // 3. G-buffer: shaded colour, visible surface points and normals, depth.
+  if (estimate || composite)
   {
-    // 3. G-buffer: visible surface points and normals.
     impl.GBufferPass = 1;
     impl.Buffers.ActivateAOTexture(); // not sampled in this pass, but the sampler needs a unit
-    // Render passes around this actor (vtkSSAOPass...) hook into its draws and their own
-    // framebuffers; the G-buffer draw is the mapper's own, so it goes without them.
-    vtkSmartPointer<vtkInformation> keys = act->GetPropertyKeys();
-    const bool passes = keys && keys->Has(vtkOpenGLRenderPass::RenderPasses());
     if (passes)
     {
       vtkNew<vtkInformation> without;
@@ -297,7 +307,10 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     impl.Buffers.DeactivateAOTexture();
     impl.GBufferPass = 0;
     this->Times[0] = lap(since);
+  }
 
+  if (estimate)
+  {
     // 4. The AO estimate of each covered pixel.
     const int mode = this->AOMode;
     if (!impl.Quad || impl.QuadMode != mode)
@@ -431,10 +444,34 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     this->Times[2] = lap(since);
   }
 
-  // 5. The impostors, shaded and multiplied by A (or A alone).
-  impl.Buffers.ActivateAOTexture();
-  this->Superclass::RenderPiece(ren, act);
-  impl.Buffers.DeactivateAOTexture();
+  if (composite)
+  {
+    // 5a. The G-buffer's colour times A (or A alone), with its depth, over the viewport.
+    if (!impl.CompositeQuad)
+    {
+      impl.CompositeQuad.reset(new vtkOpenGLQuadHelper(window,
+        vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), AOComposite, ""));
+    }
+    else
+    {
+      window->GetShaderCache()->ReadyShaderProgram(impl.CompositeQuad->Program);
+    }
+    if (impl.CompositeQuad->Program && impl.CompositeQuad->Program->GetCompiled())
+    {
+      impl.Buffers.Composite(window, impl.CompositeQuad.get(), origin, this->AOOnly);
+    }
+    else
+    {
+      vtkErrorMacro(<< "Cannot compile the AO composite shader.");
+    }
+  }
+  else
+  {
+    // 5b. The impostors again, shaded and multiplied by A (or A alone), inside the passes.
+    impl.Buffers.ActivateAOTexture();
+    this->Superclass::RenderPiece(ren, act);
+    impl.Buffers.DeactivateAOTexture();
+  }
   this->Times[3] = lap(since);
 }
 

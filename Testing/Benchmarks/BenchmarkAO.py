@@ -1,0 +1,274 @@
+"""Ambient occlusion: frame time against AO error, vtkParticleAOMapper (ConeTraced) against VTK's
+vtkOpenGLSphereMapper + vtkSSAOPass, both against converged RayCast, on one view of real data.
+
+    PYTHONPATH=build/lib/python3/dist-packages Utilities/with-xvfb.sh /usr/bin/python3 \\
+        Testing/Benchmarks/BenchmarkAO.py [--size 1024] [--ref-rays 1024] [--runs 5] \\
+        [--data Data/1tii.pdb] [--plots Testing/Benchmarks]
+
+Every configuration renders the same view at size x size. A is read as float per pixel
+(vtkParticleAOMapper.GetAOImage) for our modes; SSAO's A is its output on white spheres lit by
+ambient light only (colour = A), read back as 8-bit. Errors are over the pixels the particles
+cover, against RayCast with --ref-rays rays per pixel; "RMSE*" removes the reference's own Monte
+Carlo variance (mean of A(1-A)/rays). Frame times are medians of --runs renders that each
+recompute the AO (the view is marked modified; the GPU scene is not rebuilt), ending with a
+pixel read so that the GPU work is included. Pass times come from the mapper's MeasureTimes.
+"""
+import argparse
+import math
+import os
+import statistics
+import sys
+import time
+
+import numpy as np
+import vtk
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import particleao
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def read(path):
+    reader = particleao.vtkParticlePDBReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+class Scene:
+    def __init__(self, poly, size, mapper):
+        self.mapper = mapper
+        mapper.SetInputData(poly)
+        self.actor = vtk.vtkActor()
+        self.actor.SetMapper(mapper)
+        self.renderer = vtk.vtkRenderer()
+        self.renderer.AddActor(self.actor)
+        self.renderer.SetBackground(0, 0, 0)
+        self.window = vtk.vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.SetMultiSamples(0)
+        self.window.AddRenderer(self.renderer)
+        self.window.SetSize(size, size)
+        self.renderer.ResetCamera()
+        self.renderer.GetActiveCamera().Zoom(1.4)
+        self.size = size
+
+    def sync(self):
+        pixels = vtk.vtkUnsignedCharArray()
+        self.window.GetPixelData(0, 0, 0, 0, 0, pixels, 0)
+
+    def timed_render(self, before=None):
+        if before:
+            before()
+        t = time.perf_counter()
+        self.window.Render()
+        self.sync()
+        return 1000.0 * (time.perf_counter() - t)
+
+    def grey(self):
+        """The window's red channel in [0, 1], bottom row first."""
+        pixels = vtk.vtkUnsignedCharArray()
+        s = self.size - 1
+        self.window.GetPixelData(0, 0, s, s, 0, pixels, 0)
+        return vtk_to_numpy(pixels).reshape(self.size, self.size, 3)[..., 0] / 255.0
+
+    def png(self, path):
+        f = vtk.vtkWindowToImageFilter()
+        f.SetInput(self.window)
+        f.ReadFrontBufferOff()
+        f.Update()
+        w = vtk.vtkPNGWriter()
+        w.SetFileName(path)
+        w.SetInputConnection(f.GetOutputPort())
+        w.Write()
+
+
+def ao_image(mapper, size):
+    a = vtk.vtkFloatArray()
+    s = [0, 0]
+    mapper.GetAOImage(a, s)
+    return vtk_to_numpy(a).reshape(s[1], s[0]).copy()
+
+
+def errors(A, ref, mask, rays):
+    d = A[mask] - ref[mask]
+    rmse = math.sqrt(float(np.mean(d * d)))
+    var = float(np.mean(ref[mask] * (1 - ref[mask]))) / rays
+    return rmse, math.sqrt(max(rmse * rmse - var, 0.0)), float(np.max(np.abs(d)))
+
+
+def main():
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--data", default=os.path.join(HERE, "..", "..", "Data", "1tii.pdb"))
+    p.add_argument("--size", type=int, default=1024)
+    p.add_argument("--ref-rays", type=int, default=1024)
+    p.add_argument("--runs", type=int, default=5)
+    p.add_argument("--cones", default="3,6,9,16")
+    p.add_argument("--apertures", default="0,45,90", help="degrees, 0 = automatic")
+    p.add_argument("--plots", default=None, help="folder for the plot and the pictures")
+    args = p.parse_args()
+    poly = read(args.data)
+    size = args.size
+
+    ours = Scene(poly, size, particleao.vtkParticleAOMapper())
+    m = ours.mapper
+    m.SetAOOnly(True)
+    m.SetMeasureTimes(True)
+    ours.window.Render()
+    renderer = [l for l in ours.window.ReportCapabilities().splitlines() if "renderer" in l.lower()]
+    print(f"# {os.path.basename(args.data)}: {poly.GetNumberOfPoints()} particles, {size}x{size}; "
+          f"{renderer[0].strip() if renderer else 'unknown renderer'}")
+
+    # Reference: converged RayCast.
+    m.SetAOModeToRayCast()
+    m.SetRaysPerFrame(8)
+    m.SetTotalRays(args.ref_rays)
+    t = time.perf_counter()
+    ours.window.Render()
+    frames = 1
+    while not m.IsConverged():
+        ours.window.Render()
+        frames += 1
+    ref_s = time.perf_counter() - t
+    ref = ao_image(m, size)
+    mask = np.isfinite(ref)
+    R = m.GetAORadiusUsed()
+    print(f"# reference: RayCast {args.ref_rays} rays/pixel in {frames} frames, {ref_s:.1f} s; "
+          f"R = {R:.2f}; {int(mask.sum())} covered pixels")
+    ray_frame = statistics.median(ours.timed_render(m.Modified) for _ in range(max(1, args.runs // 2)))
+    if args.plots:
+        ours.window.Render()
+        while not m.IsConverged():
+            ours.window.Render()
+        ours.png(os.path.join(args.plots, "ao-raycast.png"))
+
+    rows = []
+    # No AO at all: the impostors alone.
+    m.SetAOModeToNone()
+    none_ms = statistics.median(ours.timed_render() for _ in range(args.runs))
+    rows.append(("vtkParticleAOMapper None", none_ms, None, None, None, None, "-"))
+    rows.append((f"RayCast, {m.GetRaysPerFrame()} rays/frame", ray_frame, None, None, None, None, "-"))
+
+    # ConeTraced configurations.
+    m.SetAOModeToConeTraced()
+    ours.window.Render()
+    build_ms = m.GetSceneBuildTime()
+    for cones in [int(c) for c in args.cones.split(",")]:
+        for aperture in [float(a) for a in args.apertures.split(",")]:
+            m.SetNumberOfCones(cones)
+            m.SetConeAperture(aperture)
+            ours.window.Render()  # a new aperture may need other pyramid levels: build them first
+            times, passes = [], []
+            for _ in range(args.runs):
+                times.append(ours.timed_render(m.Modified))
+                passes.append((m.GetGBufferTime(), m.GetAOTime(), m.GetShadeTime()))
+            A = ao_image(m, size)
+            rmse, rmse_c, worst = errors(A, ref, mask, args.ref_rays)
+            split = [statistics.median(p[i] for p in passes) for i in range(3)]
+            label = f"ConeTraced {cones} cones, aperture {'auto' if aperture == 0 else f'{aperture:g} deg'}"
+            rows.append((label, statistics.median(times), split, rmse, rmse_c, worst, f"{cones}/{aperture:g}"))
+            if args.plots and cones == 9 and aperture == 0:
+                ours.window.Render()
+                ours.png(os.path.join(args.plots, "ao-conetraced.png"))
+    if args.plots:
+        m.SetAOModeToNone()
+        m.SetAOOnly(False)
+        ours.window.Render()
+        ours.png(os.path.join(args.plots, "ao-none.png"))
+
+    # VTK: vtkOpenGLSphereMapper + vtkSSAOPass, white spheres in ambient light only.
+    sphere = vtk.vtkOpenGLSphereMapper()
+    sphere.SetScaleArray("radius_f")
+    radius = vtk.vtkFloatArray()  # vtkOpenGLSphereMapper reads its scale array as float
+    radius.DeepCopy(poly.GetPointData().GetArray("radius"))
+    radius.SetName("radius_f")
+    poly.GetPointData().AddArray(radius)
+    sphere.ScalarVisibilityOff()
+    vtk_scene = Scene(poly, size, sphere)
+    prop = vtk_scene.actor.GetProperty()
+    prop.SetColor(1, 1, 1)
+    prop.SetAmbient(1.0)
+    prop.SetDiffuse(0.0)
+    prop.SetSpecular(0.0)
+    vtk_scene.renderer.SetAmbient(1, 1, 1)
+    vtk_scene.renderer.SetActiveCamera(ours.renderer.GetActiveCamera())
+    plain_ms = statistics.median(vtk_scene.timed_render() for _ in range(args.runs))
+    rows.append(("vtkOpenGLSphereMapper, no AO", plain_ms, None, None, None, None, "-"))
+    for kernel in (32, 128):
+        ssao = vtk.vtkSSAOPass()
+        ssao.SetRadius(R)
+        ssao.SetKernelSize(kernel)
+        ssao.BlurOff()
+        ssao.SetDelegatePass(vtk.vtkRenderStepsPass())
+        vtk_scene.renderer.SetPass(ssao)
+        vtk_scene.window.Render()
+        times = [vtk_scene.timed_render(ssao.Modified) for _ in range(args.runs)]
+        A = vtk_scene.grey()
+        rmse, rmse_c, worst = errors(A, ref, mask, args.ref_rays)
+        rows.append((f"vtkSSAOPass kernel {kernel}", statistics.median(times), None, rmse, rmse_c, worst, f"ssao{kernel}"))
+        if args.plots and kernel == 128:
+            vtk_scene.png(os.path.join(args.plots, "ao-ssao.png"))
+
+    print()
+    print("| configuration | frame ms | G-buffer / AO / shade ms | RMSE | RMSE* | max error |")
+    print("|---|---:|---:|---:|---:|---:|")
+    for label, ms, split, rmse, rmse_c, worst, _ in rows:
+        s = " / ".join(f"{x:.0f}" for x in split) if split else "-"
+        e = (f"{rmse:.4f} | {rmse_c:.4f} | {worst:.3f}") if rmse is not None else "- | - | -"
+        print(f"| {label} | {ms:.0f} | {s} | {e} |")
+    print(f"\nConeTraced scene build (hash grid + pyramid, once per data change): {build_ms:.0f} ms")
+    ssao128 = [r for r in rows if r[0] == "vtkSSAOPass kernel 128"][0]
+    ssao32 = [r for r in rows if r[0] == "vtkSSAOPass kernel 32"][0]
+    default = [r for r in rows if r[0] == "ConeTraced 9 cones, aperture auto"]
+    if default:
+        d = default[0]
+        print(f"Target: ConeTraced 9 cones frame / SSAO-32 frame = {d[1] / ssao32[1]:.2f} "
+              f"(<= 1.5), / SSAO-128 = {d[1] / ssao128[1]:.2f}; RMSE {d[3]:.4f} vs SSAO-32 {ssao32[3]:.4f}, "
+              f"SSAO-128 {ssao128[3]:.4f}")
+
+    if args.plots:
+        import matplotlib
+
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+
+        fig, ax = plt.subplots(figsize=(7, 4.5))
+        for label, ms, _, rmse, _, _, key in rows:
+            if rmse is None:
+                continue
+            colour = "tab:red" if key.startswith("ssao") else "tab:blue"
+            ax.scatter(ms, rmse, color=colour)
+            ax.annotate(key if not key.startswith("ssao") else label.replace("vtkSSAOPass ", "SSAO "),
+                        (ms, rmse), fontsize=7, xytext=(3, 3), textcoords="offset points")
+        ax.set_xlabel(f"frame time, ms ({size}x{size}, llvmpipe)")
+        ax.set_ylabel("AO RMSE vs converged RayCast")
+        ax.set_title("Blue: ConeTraced (cones/aperture deg, 0 = auto); red: vtkSSAOPass")
+        ax.grid(True, alpha=0.3)
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.plots, "ao-time-vs-error.png"), dpi=110)
+        # Pictures side by side: no AO, ConeTraced, RayCast, SSAO.
+        names = ["ao-none.png", "ao-conetraced.png", "ao-raycast.png", "ao-ssao.png"]
+        reader = vtk.vtkPNGReader()
+        tiles = []
+        for n in names:
+            reader.SetFileName(os.path.join(args.plots, n))
+            reader.Update()
+            img = vtk_to_numpy(reader.GetOutput().GetPointData().GetScalars())
+            dims = reader.GetOutput().GetDimensions()
+            tiles.append(img.reshape(dims[1], dims[0], -1)[::-1, :, :3])
+        fig, axes = plt.subplots(1, 4, figsize=(16, 4.4))
+        for ax, tile, title in zip(axes, tiles, ["no AO (shaded)", "ConeTraced, 9 cones (A)", f"RayCast {args.ref_rays} rays (A)", "vtkSSAOPass kernel 128 (A)"]):
+            ax.imshow(tile)
+            ax.set_title(title)
+            ax.axis("off")
+        fig.tight_layout()
+        fig.savefig(os.path.join(args.plots, "ao-side-by-side.png"), dpi=80)
+        for n in names:
+            os.remove(os.path.join(args.plots, n))
+        print(f"plot: {os.path.join(args.plots, 'ao-time-vs-error.png')}, pictures: "
+              f"{os.path.join(args.plots, 'ao-side-by-side.png')}")
+
+
+if __name__ == "__main__":
+    main()
