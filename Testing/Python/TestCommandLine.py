@@ -1,5 +1,6 @@
-"""`/usr/bin/python3 -m particleao`: voxelize to .vdb and .vti, bench, --help, and clear errors
-(exit code 2, a message naming the problem) for unknown formats, bad options and outputs."""
+"""`/usr/bin/python3 -m particleao`: render (each AO mode), voxelize to .vdb and .vti, bench,
+--help, and clear errors (exit code 2, a message naming the problem) for unknown formats, bad
+options and outputs. Rendering needs the X display the test runs under (Xvfb)."""
 import os
 import subprocess
 import sys
@@ -36,6 +37,39 @@ r.SetFileName(vti)
 r.Update()
 failures += max(r.GetOutput().GetDimensions()) != 24
 failures += r.GetOutput().GetPointData().GetArray("density") is None
+
+# render: each AO mode writes a PNG; AO darkens the particles (mean grey of the pixels that are
+# not white: A = 1 and the white background look alike, so this is only a coarse check; the
+# numbers are tested in TestAOMapper.py).
+means = {}
+for ao in ("none", "cone", "ray"):
+    png = os.path.join(tmp, "il2-%s.png" % ao)
+    p = run("render", os.path.join(data, "il2.pdb"), "-o", png, "--ao", ao, "--size", "160",
+            "--rays", "16", "--ao-only" if ao != "none" else "--color-by=bfactor")
+    failures += p.returncode != 0 or not os.path.isfile(png)
+    if os.path.isfile(png):
+        img = vtk.vtkPNGReader()
+        img.SetFileName(png)
+        img.Update()
+        from vtkmodules.util.numpy_support import vtk_to_numpy
+        rgb = vtk_to_numpy(img.GetOutput().GetPointData().GetScalars())[:, :3].astype(float)
+        covered = rgb[rgb.sum(axis=1) < 3 * 254]
+        means[ao] = covered.mean() / 255 if len(covered) else 1.0
+        failures += len(covered) < 2000
+print("mean grey of covered pixels:", means)
+failures += not (means.get("cone", 1) < 0.9 and means.get("ray", 1) < 0.9)
+for args, says in ((("render", os.path.join(data, "il2.pdb"), "-o", os.path.join(tmp, "x.jpg")), "must be a .png"),
+                   (("render", os.path.join(data, "il2.pdb"), "-o", os.path.join(tmp, "x.png"), "--cones", "40"), "between 1 and 32"),
+                   (("render", os.path.join(data, "il2.pdb"), "-o", os.path.join(tmp, "x.png"), "--color-by", "mass"), "no point array 'mass'"),
+                   (("render", os.path.join(data, "il2.pdb"), "-o", os.path.join(tmp, "x.png"), "--ao", "ssao"), "invalid choice")):
+    p = run(*args)
+    failures += p.returncode != 2 or says not in p.stderr or "Traceback" in p.stderr
+env = dict(os.environ)
+env.pop("DISPLAY", None)
+p = subprocess.run([sys.executable, "-m", "particleao", "render", os.path.join(data, "il2.pdb"), "-o",
+                    os.path.join(tmp, "x.png")], capture_output=True, text=True, env=env)
+print("without DISPLAY:", p.returncode, p.stderr.strip())
+failures += p.returncode != 2 or "xvfb-run" not in p.stderr
 
 p = run("bench", os.path.join(data, "il2.pdb"), "--resolution", "16", "--runs", "1")
 failures += p.returncode != 0 or "| CPU/Gather |" not in p.stdout

@@ -1,5 +1,6 @@
 """The ParticleAO command line: ``/usr/bin/python3 -m particleao <command> ...``.
 
+  render FILE -o OUT.png --ao cone|ray|none   an image of the particles with ambient occlusion
   voxelize FILE -o OUT.vdb|OUT.vti   voxel density (and its pyramid, for .vdb) of a particle file
   bench FILE                         per-stage times of every method on this machine, as a table
 
@@ -137,6 +138,88 @@ def cmd_voxelize(args):
              out, os.path.getsize(out) / 1024))
 
 
+def cmd_render(args):
+    import vtk
+    import particleao
+    if not os.environ.get("DISPLAY"):
+        _fail("render needs an X display (this VTK renders through GLX): run it as "
+              "'xvfb-run -a -s \"-screen 0 1280x1024x24\" python3 -m particleao render ...' "
+              "(package xvfb), or from a desktop session")
+    if not args.output.lower().endswith(".png"):
+        _fail("the output must be a .png file, not '%s'" % args.output)
+    folder = os.path.dirname(os.path.abspath(args.output))
+    if not os.path.isdir(folder):
+        _fail("the folder of '%s' does not exist" % args.output)
+    reader = read(args.file, args.time)
+    poly = reader.GetOutput()
+    if poly.GetNumberOfPoints() == 0:
+        _fail("'%s' has no particles" % args.file)
+    mapper = particleao.vtkParticleAOMapper()
+    errors = _Errors(mapper)
+    mapper.SetInputConnection(reader.GetOutputPort())
+    getattr(mapper, "SetAOModeTo" + {"none": "None", "cone": "ConeTraced", "ray": "RayCast"}[args.ao])()
+    mapper.SetAORadius(args.ao_radius)
+    mapper.SetNumberOfCones(args.cones)
+    mapper.SetVoxelResolution(args.resolution)
+    mapper.SetTotalRays(args.rays)
+    mapper.SetRaysPerFrame(min(8, args.rays))
+    mapper.SetAOOnly(args.ao_only)
+    if args.color_by:
+        array = poly.GetPointData().GetArray(args.color_by)
+        if array is None:
+            names = [poly.GetPointData().GetArrayName(i) for i in range(poly.GetPointData().GetNumberOfArrays())]
+            _fail("no point array '%s' in '%s'; it has: %s" % (args.color_by, args.file, ", ".join(n for n in names if n)))
+        lut = vtk.vtkLookupTable()
+        lut.SetHueRange(0.667, 0.0)
+        lut.SetTableRange(array.GetRange())
+        mapper.SetLookupTable(lut)
+        mapper.SetScalarModeToUsePointFieldData()
+        mapper.SelectColorArray(args.color_by)
+        mapper.UseLookupTableScalarRangeOn()
+        mapper.ScalarVisibilityOn()
+    else:
+        mapper.ScalarVisibilityOff()
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(0.9, 0.9, 0.85)
+    renderer = vtk.vtkRenderer()
+    renderer.AddActor(actor)
+    renderer.SetBackground(1, 1, 1)
+    window = vtk.vtkRenderWindow()
+    window.SetOffScreenRendering(1)
+    window.SetMultiSamples(0)
+    window.AddRenderer(renderer)
+    window.SetSize(args.size, args.size)
+    renderer.ResetCamera()
+    camera = renderer.GetActiveCamera()
+    camera.Azimuth(args.azimuth)
+    camera.Elevation(args.elevation)
+    camera.OrthogonalizeViewUp()
+    renderer.ResetCamera()
+    camera.Zoom(1.3)
+    start = time.time()
+    window.Render()
+    if args.ao == "ray":
+        while not mapper.IsConverged():
+            window.Render()
+            done = mapper.GetNumberOfAccumulatedRays() / float(args.rays)
+            sys.stderr.write("\r%-12s [%-30s] %3d%%" % ("ray casting", "#" * int(30 * done), 100 * done))
+            sys.stderr.flush()
+        sys.stderr.write("\n")
+    if errors.messages:
+        _fail(errors.messages[0])
+    grab = vtk.vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    writer = vtk.vtkPNGWriter()
+    writer.SetFileName(args.output)
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.Write()
+    print("%s: %d particles, AO %s (R = %.3g), %dx%d in %.1f s -> %s"
+          % (args.file, poly.GetNumberOfPoints(), mapper.GetAOModeAsString(),
+             mapper.GetAORadiusUsed(), args.size, args.size, time.time() - start, args.output))
+
+
 def cmd_bench(args):
     import statistics
     reader = read(args.file, args.time)
@@ -171,9 +254,10 @@ def cmd_bench(args):
 def main(argv=None):
     parser = argparse.ArgumentParser(
         prog="python3 -m particleao",
-        description="ParticleAO: voxel density of particle files on the GPU (headless OpenGL; "
-                    "Mesa's llvmpipe on machines without a GPU).",
-        epilog="Example: python3 -m particleao voxelize Data/il2.pdb -o il2.vdb --resolution 128")
+        description="ParticleAO: particle files rendered with ambient occlusion, and their voxel "
+                    "density, on the GPU (OpenGL; Mesa's llvmpipe on machines without a GPU).",
+        epilog="Examples: python3 -m particleao render Data/il2.pdb -o il2.png --ao cone; "
+               "python3 -m particleao voxelize Data/il2.pdb -o il2.vdb --resolution 128")
     sub = parser.add_subparsers(dest="command", metavar="command")
     sub.required = True
 
@@ -190,6 +274,27 @@ def main(argv=None):
         p.add_argument("--time", type=float, default=None, metavar="T",
                        help="time step of a multi-frame file (default: the first)")
 
+    p = sub.add_parser("render", help="render a particle file with ambient occlusion to a PNG",
+                       description="Render the particles of a file as spheres with ambient "
+                                   "occlusion (needs an X display: xvfb-run -a on a server).",
+                       epilog="Example: python3 -m particleao render Data/1tii.pdb -o 1tii.png "
+                              "--ao cone --color-by bfactor")
+    common(p)
+    p.add_argument("-o", "--output", required=True, help="OUT.png")
+    p.add_argument("--ao", choices=("cone", "ray", "none"), default="cone",
+                   help="cone: voxel cone tracing (fast); ray: ray casting until --rays per pixel "
+                        "(the ground truth); none: no occlusion (default cone)")
+    p.add_argument("--ao-radius", type=float, default=0.0, metavar="R",
+                   help="only spheres within R occlude (default: 4 x the largest radius)")
+    p.add_argument("--cones", type=int, default=9, help="cones per pixel for --ao cone (1-32, default 9)")
+    p.add_argument("--rays", type=int, default=256, help="rays per pixel for --ao ray (default 256)")
+    p.add_argument("--ao-only", action="store_true", help="draw the accessibility as grey, no colours")
+    p.add_argument("--color-by", default=None, metavar="ARRAY",
+                   help="colour by a point array of the file (e.g. bfactor, element, type)")
+    p.add_argument("--size", type=int, default=800, help="image width and height in pixels (default 800)")
+    p.add_argument("--azimuth", type=float, default=0.0, help="camera turn about the view up, degrees")
+    p.add_argument("--elevation", type=float, default=0.0, help="camera tilt, degrees")
+    p.set_defaults(run=cmd_render)
     p = sub.add_parser("voxelize", help="write the voxel density of a particle file",
                        description="Voxelize a particle file: .vdb gets every pyramid level as "
                                    "sparse OpenVDB grids, .vti the finest level.")
@@ -207,6 +312,15 @@ def main(argv=None):
         _fail("--resolution must be at least 1")
     if args.samples < 0 or args.samples > 16:
         _fail("--samples must be between 1 and 16 (or 0 for Exact)")
+    if args.command == "render":
+        if not 1 <= args.cones <= 32:
+            _fail("--cones must be between 1 and 32")
+        if args.rays < 1:
+            _fail("--rays must be at least 1")
+        if not 16 <= args.size <= 8192:
+            _fail("--size must be between 16 and 8192 pixels")
+        if args.ao_radius < 0:
+            _fail("--ao-radius must be positive (or 0 for automatic)")
     args.run(args)
 
 
