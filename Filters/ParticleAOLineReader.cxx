@@ -58,6 +58,9 @@ LineReader::LineReader(const std::string& fileName)
     }
   }
   this->Stream.clear();
+  this->Stream.seekg(0, std::ios::end);
+  const std::streamoff size = this->Stream.tellg();
+  this->Size = size > 0 ? static_cast<std::int64_t>(size) : 0;
   this->Stream.seekg(0);
 }
 
@@ -173,7 +176,7 @@ void LineReader::FailNotNumber(
   std::string_view token, const char* kind, const std::string& expected) const
 {
   token = Trim(token);
-  this->Fail((token.empty() ? std::string("an empty field") : "'" + std::string(token) + "'") +
+  this->Fail((token.empty() ? std::string("an empty field") : "'" + Excerpt(token) + "'") +
     " is not " + kind + "; expected " + expected);
 }
 
@@ -207,6 +210,12 @@ void LineReader::Split(std::string_view text, std::vector<std::string_view>& tok
       tokens.push_back(text.substr(start, i - start));
     }
   }
+}
+
+std::string LineReader::Excerpt(std::string_view text, std::size_t length)
+{
+  text = Trim(text);
+  return text.size() > length ? std::string(text.substr(0, length)) + "..." : std::string(text);
 }
 
 std::string_view LineReader::Trim(std::string_view text)

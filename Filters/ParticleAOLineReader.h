@@ -19,6 +19,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -91,6 +92,24 @@ public:
   /// The next Next() reads the line at `position`.
   void Seek(const LinePosition& position);
 
+  /// Bytes after the current line (its line ending excluded).
+  std::size_t BytesLeft() const
+  {
+    return this->Size > this->NextOffset ? static_cast<std::size_t>(this->Size - this->NextOffset)
+                                         : 0;
+  }
+  /**
+   * `count` clipped to the number of lines of at least `lineBytes` bytes each (its line ending
+   * included) that the rest of the file can hold: what a count read from the file may reserve
+   * memory for, so that a bogus count ("10955161798 atoms" in a small file) fails where the
+   * file ends instead of allocating hundreds of gigabytes first.
+   */
+  std::size_t ReserveFor(std::size_t count, std::size_t lineBytes = 1) const
+  {
+    const std::size_t bound = (this->BytesLeft() + 1) / (lineBytes > 0 ? lineBytes : 1);
+    return count < bound ? count : bound;
+  }
+
   /// Throws ParseError "file:<current line>: <message>".
   [[noreturn]] void Fail(const std::string& message) const;
   /// Throws ParseError "file:<line>: <message>".
@@ -119,12 +138,27 @@ public:
     return value;
   }
 
+  /// ToInteger() for a value stored as int: also Fail("'<token>' is not a 32-bit integer; ...").
+  template <typename Expected>
+  int ToInt(std::string_view token, const Expected& expected) const
+  {
+    const long long value = this->ToInteger(token, expected);
+    if (value < std::numeric_limits<int>::min() || value > std::numeric_limits<int>::max())
+    {
+      this->FailNotNumber(token, "a 32-bit integer", Describe(expected));
+    }
+    return static_cast<int>(value);
+  }
+
   /// Columns first..last (1-based, inclusive) of the current line, clipped to its length.
   std::string_view Columns(std::size_t first, std::size_t last) const;
 
   /// Whitespace-separated tokens of `text` (views into it).
   static void Split(std::string_view text, std::vector<std::string_view>& tokens);
   static std::string_view Trim(std::string_view text);
+  /// `text` trimmed, cut to `length` characters and "..." where longer (file content quoted
+  /// in a message: a message stays one readable line whatever the file holds).
+  static std::string Excerpt(std::string_view text, std::size_t length = 40);
   static bool IsBlank(std::string_view text) { return Trim(text).empty(); }
   static bool StartsWith(std::string_view text, std::string_view prefix)
   {
@@ -153,6 +187,7 @@ private:
   std::size_t Number = 0;             // line number of Current (0 before the first)
   std::int64_t CurrentOffset = 0;     // byte offset of Current
   std::int64_t NextOffset = 0;        // byte offset of the line after Current
+  std::int64_t Size = 0;              // bytes in the file
   bool PushedBack = false;
 };
 

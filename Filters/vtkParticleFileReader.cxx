@@ -15,6 +15,7 @@
 #include <vtksys/SystemTools.hxx>
 
 #include <algorithm>
+#include <exception>
 #include <numeric>
 #include <vector>
 
@@ -103,6 +104,12 @@ int vtkParticleFileReader::RequestInformation(
       impl.ScanError = e.what();
       impl.CannotOpen = e.CannotOpen;
     }
+    catch (const std::exception& e)
+    {
+      // std::bad_alloc and the like: an error for this file, not a crash of the application.
+      impl.Frames.clear();
+      impl.ScanError = name + ": cannot read the file (" + e.what() + ")";
+    }
     impl.Scanned = true;
     impl.ScannedName = name;
     impl.ScannedSize = size;
@@ -171,6 +178,14 @@ int vtkParticleFileReader::RequestData(
     vtkErrorMacro(<< e.what());
     this->SetErrorCode(
       e.CannotOpen ? vtkErrorCode::CannotOpenFileError : vtkErrorCode::FileFormatError);
+    return 1;
+  }
+  catch (const std::exception& e)
+  {
+    // std::bad_alloc and the like: an error for this file, not a crash of the application.
+    output->Initialize();
+    vtkErrorMacro(<< this->FileName << ": cannot read the file (" << e.what() << ")");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
     return 1;
   }
 

@@ -134,7 +134,9 @@ void vtkParticleGROReader::ReadFrame(LineReader& reader, const Frame&, vtkPolyDa
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->Allocate(static_cast<vtkIdType>(n));
+  // Reserve no more than the file can hold (the count comes from the file; the scan only counted
+  // lines): an atom line has at least 20 + 3 * 4 characters and its line ending.
+  points->Allocate(static_cast<vtkIdType>(reader.ReserveFor(n, 33)));
   vtkNew<vtkDoubleArray> radius, velocity;
   vtkNew<vtkIntArray> element, id, residue;
   vtkNew<vtkStringArray> atomName, residueName;

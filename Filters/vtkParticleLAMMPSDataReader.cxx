@@ -109,7 +109,11 @@ void vtkParticleLAMMPSDataReader::ReadFrame(LineReader& reader, const Frame&, vt
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->Allocate(static_cast<vtkIdType>(atoms));
+  // Reserve no more than the file can hold: the header's count is not checked against the Atoms
+  // section yet ("10955161798 atoms" in a small file must fail at its end, not allocate 263 GB);
+  // an atom line has at least 7 values, 14 bytes with their separators and line ending.
+  points->Allocate(
+    static_cast<vtkIdType>(reader.ReserveFor(static_cast<std::size_t>(atoms), 14)));
   vtkNew<vtkDoubleArray> radius, density;
   radius->SetName("radius");
   density->SetName("density");
@@ -153,7 +157,7 @@ void vtkParticleLAMMPSDataReader::ReadFrame(LineReader& reader, const Frame&, vt
     const std::string style(comment); // a copy: `comment` views the current line
     if (!style.empty() && style != "sphere")
     {
-      reader.Fail("atom style '" + style +
+      reader.Fail("atom style '" + LineReader::Excerpt(style) +
         "' is not supported; expected 'Atoms # sphere' (" + sphere +
         "). Supported atom styles: sphere");
     }
@@ -184,8 +188,7 @@ void vtkParticleLAMMPSDataReader::ReadFrame(LineReader& reader, const Frame&, vt
       }
       ids->InsertNextValue(
         static_cast<vtkIdType>(reader.ToInteger(tokens[0], "the atom id (column 1)")));
-      types->InsertNextValue(
-        static_cast<int>(reader.ToInteger(tokens[1], "the atom type (column 2)")));
+      types->InsertNextValue(reader.ToInt(tokens[1], "the atom type (column 2)"));
       const double diameter = reader.ToDouble(tokens[2], "the diameter (column 3)");
       if (diameter < 0.0)
       {
@@ -200,8 +203,7 @@ void vtkParticleLAMMPSDataReader::ReadFrame(LineReader& reader, const Frame&, vt
       int flags[3] = { 0, 0, 0 };
       for (std::size_t k = 7; k < tokens.size(); ++k)
       {
-        flags[k - 7] =
-          static_cast<int>(reader.ToInteger(tokens[k], "an image flag (columns 8-10)"));
+        flags[k - 7] = reader.ToInt(tokens[k], "an image flag (columns 8-10)");
       }
       image->InsertNextTypedTuple(flags);
     }

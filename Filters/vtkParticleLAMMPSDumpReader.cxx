@@ -35,8 +35,7 @@ bool IsItem(std::string_view line, std::string_view item)
 
 std::string Shorten(std::string_view line)
 {
-  line = LineReader::Trim(line);
-  return line.size() > 40 ? std::string(line.substr(0, 40)) + "..." : std::string(line);
+  return LineReader::Excerpt(line);
 }
 
 std::string AtomLineExpected(std::size_t i, long long n, std::size_t countLine)
@@ -249,12 +248,18 @@ void vtkParticleLAMMPSDumpReader::ReadFrame(
   lo[2] = bounds[2][0];
   hi[2] = bounds[2][1];
 
+  // Arrays are reserved for no more atoms than the rest of the file can hold at one line of
+  // `columns` values (2 bytes each at least) per atom: the scan only counted the frame's lines,
+  // so a count with a long ITEM: ATOMS line over short lines must not allocate columns x count
+  // values before the first line fails.
+  const vtkIdType reserve =
+    static_cast<vtkIdType>(reader.ReserveFor(static_cast<std::size_t>(n), 2 * columns.size()));
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(static_cast<vtkIdType>(n));
+  points->Allocate(reserve);
   vtkNew<vtkDoubleArray> radius;
   radius->SetName("radius");
-  radius->SetNumberOfValues(static_cast<vtkIdType>(n));
+  radius->Allocate(reserve);
   vtkNew<vtkIdTypeArray> ids;
   ids->SetName("id");
   vtkNew<vtkIntArray> types, elements;
@@ -270,15 +275,18 @@ void vtkParticleLAMMPSDumpReader::ReadFrame(
     {
       extra[c] = vtkSmartPointer<vtkDoubleArray>::New();
       extra[c]->SetName(columns[c].c_str());
-      extra[c]->SetNumberOfValues(static_cast<vtkIdType>(n));
+      extra[c]->Allocate(reserve);
     }
   }
 
+  // Coordinates and other columns as doubles, id and type as integers (a double would not hold
+  // every id, and converting an out-of-range double back is undefined).
   std::vector<double> values(columns.size());
+  std::vector<long long> integers(columns.size());
   auto columnExpected = [&](std::size_t c, const char* kind) {
     return [&, c, kind] {
-      return std::string(kind) + " in column " + std::to_string(c + 1) + " (" + columns[c] +
-        ") of ITEM: ATOMS at line " + std::to_string(atomsLine);
+      return std::string(kind) + " in column " + std::to_string(c + 1) + " (" +
+        LineReader::Excerpt(columns[c]) + ") of ITEM: ATOMS at line " + std::to_string(atomsLine);
     };
   };
   for (long long i = 0; i < n; ++i)
@@ -287,14 +295,19 @@ void vtkParticleLAMMPSDumpReader::ReadFrame(
     LineReader::Split(reader.Line(), tokens);
     if (tokens.size() != columns.size())
     {
+      // The column names, at most 12 of them (the message stays one line long).
       std::string names;
-      for (const auto& c : columns)
+      for (std::size_t c = 0; c < columns.size() && c < 12; ++c)
       {
-        names += " " + c;
+        names += " " + columns[c];
+      }
+      if (columns.size() > 12)
+      {
+        names += " ...";
       }
       reader.Fail("found " + std::to_string(tokens.size()) + " values; expected " +
         std::to_string(columns.size()) + ", one per column of ITEM: ATOMS at line " +
-        std::to_string(atomsLine) + " (" + names.substr(1) + ")");
+        std::to_string(atomsLine) + " (" + LineReader::Excerpt(names, 200) + ")");
     }
     for (std::size_t c = 0; c < columns.size(); ++c)
     {
@@ -303,10 +316,13 @@ void vtkParticleLAMMPSDumpReader::ReadFrame(
       {
         elements->InsertNextValue(particleao::ElementFromSymbol(tokens[c]));
       }
-      else if (ci == idColumn || ci == typeColumn)
+      else if (ci == idColumn)
       {
-        values[c] =
-          static_cast<double>(reader.ToInteger(tokens[c], columnExpected(c, "an integer")));
+        integers[c] = reader.ToInteger(tokens[c], columnExpected(c, "an integer"));
+      }
+      else if (ci == typeColumn)
+      {
+        integers[c] = reader.ToInt(tokens[c], columnExpected(c, "an integer"));
       }
       else
       {
@@ -321,7 +337,7 @@ void vtkParticleLAMMPSDumpReader::ReadFrame(
       x[1] = lo[1] + s[1] * (hi[1] - lo[1]) + s[2] * yz;
       x[2] = lo[2] + s[2] * (hi[2] - lo[2]);
     }
-    points->SetPoint(static_cast<vtkIdType>(i), x);
+    points->InsertNextPoint(x);
     double r = this->DefaultRadius;
     if (radiusColumn >= 0)
     {
@@ -336,20 +352,20 @@ void vtkParticleLAMMPSDumpReader::ReadFrame(
       reader.Fail("negative " + std::string(radiusColumn >= 0 ? "radius" : "diameter") +
         "; expected a value >= 0");
     }
-    radius->SetValue(static_cast<vtkIdType>(i), r);
+    radius->InsertNextValue(r);
     if (idColumn >= 0)
     {
-      ids->InsertNextValue(static_cast<vtkIdType>(values[idColumn]));
+      ids->InsertNextValue(static_cast<vtkIdType>(integers[idColumn]));
     }
     if (typeColumn >= 0)
     {
-      types->InsertNextValue(static_cast<int>(values[typeColumn]));
+      types->InsertNextValue(static_cast<int>(integers[typeColumn]));
     }
     for (std::size_t c = 0; c < columns.size(); ++c)
     {
       if (extra[c])
       {
-        extra[c]->SetValue(static_cast<vtkIdType>(i), values[c]);
+        extra[c]->InsertNextValue(values[c]);
       }
     }
   }

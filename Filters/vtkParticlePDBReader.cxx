@@ -42,7 +42,9 @@ std::string Upper(std::string_view text)
 int LenientInteger(std::string_view token)
 {
   long long value = 0;
-  return LineReader::ParseInteger(token, value) ? static_cast<int>(value) : -1;
+  return LineReader::ParseInteger(token, value) && value >= VTK_INT_MIN && value <= VTK_INT_MAX
+    ? static_cast<int>(value)
+    : -1; // not a decimal number (hybrid-36), or one an int cannot hold
 }
 
 double LenientDouble(std::string_view token)
@@ -165,7 +167,7 @@ void vtkParticlePDBReader::ReadFrame(LineReader& reader, const Frame&, vtkPolyDa
       r = reader.ToDouble(tokens[n - 1], "the radius in Å (the last field)");
       if (r < 0.0)
       {
-        reader.Fail("negative radius " + std::string(tokens[n - 1]) +
+        reader.Fail("negative radius " + LineReader::Excerpt(tokens[n - 1]) +
           "; expected a radius >= 0 in the last field");
       }
       serial = LenientInteger(tokens[0]);

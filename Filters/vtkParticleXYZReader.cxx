@@ -82,7 +82,9 @@ void vtkParticleXYZReader::ReadFrame(LineReader& reader, const Frame& frame, vtk
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  points->Allocate(static_cast<vtkIdType>(n));
+  // Reserve no more than the file can hold (the count comes from the file; the scan only counted
+  // lines): an atom line "e x y z" has at least 7 characters and its line ending.
+  points->Allocate(static_cast<vtkIdType>(reader.ReserveFor(n, 8)));
   vtkNew<vtkDoubleArray> radius;
   radius->SetName("radius");
   vtkNew<vtkIntArray> element;

@@ -5,8 +5,8 @@
 // Each input is written to a temporary file and read by a new reader: UpdateInformation(),
 // Update(), and for a time series also UpdateTimeStep() on the first, a middle and the last
 // time step and on a time before the first. Bad input must give what vtkParticleFileReader
-// promises: exactly one error per update, of the form "<file>:<line>: ...", an error code and an
-// empty output. A good read must give one vertex cell per point and point data arrays of one
+// promises: exactly one error per update, of the form "<file>:<line>: ..." and at most ~1000
+// characters long (file content only in excerpts), an error code and an empty output. A good read must give one vertex cell per point and point data arrays of one
 // tuple per point. Anything else aborts (a finding), as do crashes, leaks, UB (ASan, UBSan) and
 // exceptions that escape the reader. The readers' error messages are caught by an observer and
 // not printed; any other VTK message (from another object) is a finding too.
@@ -120,6 +120,13 @@ void CheckUpdate(vtkParticleFileReader* reader, Log& log, const char* what)
       log.Errors[0][digits] < '1' || log.Errors[0][digits] > '9')
     {
       Finding(std::string(what) + ": the error does not name <file>:<line>: " + log.Errors[0]);
+    }
+    // A message quotes the file only in excerpts: one readable line whatever the input holds
+    // (VTK's prefix "ERROR: In <source file>, line N\n<class> (<address>): " included).
+    if (log.Errors[0].size() > 1000 + 2 * TempPath().size())
+    {
+      Finding(std::string(what) + ": an error message of " + std::to_string(log.Errors[0].size()) +
+        " characters: " + log.Errors[0].substr(0, 300) + "...");
     }
     if (n != 0 || output->GetNumberOfCells() != 0)
     {

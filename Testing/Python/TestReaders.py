@@ -598,8 +598,9 @@ def case_broken_files():
 
 
 def case_fuzz_findings():
-    """Findings of Utilities/fuzz.sh (inputs in Testing/Fuzz/regressions/), each fixed: counts and
-    integers from the file must not decide an allocation or overflow a conversion. Run with the
+    """Findings of Utilities/fuzz.sh and of its review (inputs in Testing/Fuzz/regressions/), each
+    fixed: counts and integers from the file must not decide an allocation or overflow a
+    conversion, and messages quote the file in excerpts. Run with the
     address space limited to what the process uses now + 1 GiB, and with VTK's output window
     observed: an allocation sized by a bogus count shows as an error from an array."""
     import resource
@@ -623,9 +624,17 @@ def case_fuzz_findings():
                                         "ITEM: BOX BOUNDS pp pp pp", "0 1", "0 1", "0 1",
                                         "ITEM: ATOMS x y z " + " ".join("c%d" % i for i in range(wide))] +
                      ["1"] * wide)
-        check_error("dump wide ITEM: ATOMS", "vtkParticleLAMMPSDumpReader", path, 10,
-                    ["found 1 values; expected %d" % (wide + 3)])
+        reader = check_error("dump wide ITEM: ATOMS", "vtkParticleLAMMPSDumpReader", path, 10,
+                             ["found 1 values; expected %d" % (wide + 3), "(x y z c0 c1", "...)"])
+        check(len(reader.log["errors"][0]) < 1000, "dump wide ITEM: ATOMS: a short message (%d characters)"
+              % len(reader.log["errors"][0]))
         check(time.time() - start < 30, "bogus counts fail fast (%.1f s)" % (time.time() - start))
+        # Messages quote the file in excerpts: the 20,000 column names above, a 100,000-character
+        # token, were quoted whole (a 140 kB message).
+        reader = check_error("xyz long token", "vtkParticleXYZReader", write("long.xyz", ["x" * 100000, ""]), 1,
+                             ["'xxxxxxxx", "...' is not an integer"])
+        check(len(reader.log["errors"][0]) < 1000, "xyz long token: a short message (%d characters)"
+              % len(reader.log["errors"][0]))
         # LAMMPS dump: id went through a double (INT64_MAX came back as INT64_MIN: UB), type
         # through a double to int (3e9: UB).
         head = ["ITEM: TIMESTEP", "0", "ITEM: NUMBER OF ATOMS", "1", "ITEM: BOX BOUNDS pp pp pp",
