@@ -51,7 +51,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 vtk_module_find_modules(particleao_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES     ${particleao_module_files}
-  REQUEST_MODULES  ParticleAO::Filters ParticleAO::Rendering
+  REQUEST_MODULES  ParticleAO::Filters ParticleAO::Rendering ParticleAO::Representation
   PROVIDES_MODULES particleao_modules
   ENABLE_TESTS     OFF) # tests live in Testing/ at the top level (DESIGN.md layout)
 vtk_module_build(
@@ -63,9 +63,11 @@ vtk_module_build(
   VERSION             "${PROJECT_VERSION}")
 
 # Python: `import particleao` (the package's __init__.py is ours, the extension modules VTK's).
+# Not the plugin's ParticleAO::Representation (Plugin/Representation): it needs ParaView's
+# RemotingViews, which `import particleao` must not.
 set(particleao_python_build_dir "${CMAKE_BINARY_DIR}/python")
 vtk_module_wrap_python(
-  MODULES           ${particleao_modules}
+  MODULES           ParticleAO::Filters ParticleAO::Rendering
   TARGET            ParticleAO::Python
   PYTHON_PACKAGE    particleao
   MODULE_DESTINATION "${particleao_python_destination}"

@@ -1,6 +1,6 @@
 <ServerManagerConfiguration>
   <!-- ParticleAO's readers and filters. The writer is in ParticleAOWriters.xml (only when
-       OpenVDB is found); the AO representation comes with the AO mapper. -->
+       OpenVDB is found); the "Particle AO" representation in ParticleAORepresentation.xml. -->
   <ProxyGroup name="sources">
     <!-- Particle readers: File > Open by extension. Each makes points with one vertex
          each and a "radius" array. -->
@@ -111,7 +111,7 @@
         <Documentation>Particles: points are the sphere centres.</Documentation>
       </InputProperty>
       <StringVectorProperty name="RadiusArray" label="Radius Array" command="SetInputArrayToProcess"
-        number_of_elements="5" element_types="0 0 0 0 2" default_values="0 0 0 0 radius">
+        number_of_elements="5" element_types="0 0 0 0 2" default_values="0;0;0;0;radius" default_values_delimiter=";">
         <ArrayListDomain name="array_list" attribute_type="Scalars" input_domain_name="input_array"
           none_string="(constant radius)">
           <RequiredProperties>

@@ -1,0 +1,368 @@
+#include "vtkParticleAORepresentation.h"
+
+#include "vtkAppendPolyData.h"
+#include "vtkCellArray.h"
+#include "vtkCommand.h"
+#include "vtkCompositeDataIterator.h"
+#include "vtkCompositeDataSet.h"
+#include "vtkDataArray.h"
+#include "vtkIdTypeArray.h"
+#include "vtkInformation.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPVLODActor.h"
+#include "vtkPVRenderView.h"
+#include "vtkParticleAOMapper.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataAlgorithm.h"
+#include "vtkProperty.h"
+#include "vtkSmartPointer.h"
+
+#include <algorithm>
+#include <array>
+#include <string>
+#include <vector>
+
+vtkStandardNewMacro(vtkParticleAORepresentation);
+
+namespace
+{
+// The leaves of `data` (itself when it is not composite) that are vtkPolyData with points.
+std::vector<vtkPolyData*> PolyDataLeaves(vtkDataObject* data)
+{
+  std::vector<vtkPolyData*> leaves;
+  if (auto* poly = vtkPolyData::SafeDownCast(data))
+  {
+    if (poly->GetNumberOfPoints() > 0)
+    {
+      leaves.push_back(poly);
+    }
+  }
+  else if (auto* composite = vtkCompositeDataSet::SafeDownCast(data))
+  {
+    vtkSmartPointer<vtkCompositeDataIterator> it;
+    it.TakeReference(composite->NewIterator());
+    it->SkipEmptyNodesOn();
+    for (it->InitTraversal(); !it->IsDoneWithTraversal(); it->GoToNextItem())
+    {
+      auto* poly = vtkPolyData::SafeDownCast(it->GetCurrentDataObject());
+      if (poly && poly->GetNumberOfPoints() > 0)
+      {
+        leaves.push_back(poly);
+      }
+    }
+  }
+  return leaves;
+}
+
+// `poly` itself when it has vertex cells, else a shallow copy with one vertex per point (the
+// mapper draws the points of vertex cells only).
+vtkSmartPointer<vtkPolyData> WithVertices(vtkPolyData* poly)
+{
+  if (poly->GetNumberOfVerts() > 0)
+  {
+    return poly;
+  }
+  const vtkIdType n = poly->GetNumberOfPoints();
+  vtkNew<vtkIdTypeArray> offsets;
+  vtkNew<vtkIdTypeArray> connectivity;
+  offsets->SetNumberOfValues(n + 1);
+  connectivity->SetNumberOfValues(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    offsets->SetValue(i, i);
+    connectivity->SetValue(i, i);
+  }
+  offsets->SetValue(n, n);
+  vtkNew<vtkCellArray> verts;
+  verts->SetData(offsets, connectivity);
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->ShallowCopy(poly);
+  copy->SetVerts(verts);
+  return copy;
+}
+
+// Largest radius of the particles in `data`: the named array's range, else the constant.
+double LargestRadius(vtkDataObject* data, const std::string& name, double radius)
+{
+  double largest = 0.0;
+  bool any = false;
+  for (vtkPolyData* poly : PolyDataLeaves(data))
+  {
+    vtkDataArray* radii = name.empty() ? nullptr : poly->GetPointData()->GetArray(name.c_str());
+    double r = radius;
+    if (radii && radii->GetNumberOfTuples() > 0)
+    {
+      double range[2];
+      radii->GetRange(range, 0);
+      r = range[1];
+    }
+    largest = any ? std::max(largest, r) : r;
+    any = true;
+  }
+  return any ? largest : radius;
+}
+}
+
+//------------------------------------------------------------------------------
+// Takes the place of vtkGeometryRepresentation's MultiBlockMaker (the superclass's last stage,
+// whose output is what the view delivers and the mapper draws): the geometry filter's output as
+// one vtkPolyData with vertex cells (see the class description) instead of a multiblock.
+class vtkParticleAORepresentationParticles : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkParticleAORepresentationParticles* New();
+  vtkTypeMacro(vtkParticleAORepresentationParticles, vtkPolyDataAlgorithm);
+
+protected:
+  int FillInputPortInformation(int, vtkInformation* info) override
+  {
+    info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkPolyData");
+    info->Append(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkCompositeDataSet");
+    return 1;
+  }
+
+  int RequestData(vtkInformation*, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override
+  {
+    vtkDataObject* input = vtkDataObject::GetData(inputVector[0], 0);
+    vtkPolyData* output = vtkPolyData::GetData(outputVector, 0);
+    std::vector<vtkSmartPointer<vtkPolyData>> parts;
+    for (vtkPolyData* poly : PolyDataLeaves(input))
+    {
+      parts.push_back(WithVertices(poly));
+    }
+    if (parts.empty())
+    {
+      output->Initialize();
+    }
+    else if (parts.size() == 1)
+    {
+      output->ShallowCopy(parts[0]);
+    }
+    else
+    {
+      vtkNew<vtkAppendPolyData> append;
+      for (const auto& part : parts)
+      {
+        append->AddInputData(part);
+      }
+      append->Update();
+      output->ShallowCopy(append->GetOutput());
+    }
+    return 1;
+  }
+};
+vtkStandardNewMacro(vtkParticleAORepresentationParticles);
+
+//------------------------------------------------------------------------------
+vtkParticleAORepresentation::vtkParticleAORepresentation()
+{
+  // The superclasses made composite polydata mappers and a multiblock maker; draw one
+  // vtkPolyData with the AO mapper instead, connected (actor, selection) as theirs were.
+  this->Mapper->Delete();
+  this->LODMapper->Delete();
+  vtkParticleAOMapper* mapper = vtkParticleAOMapper::New();
+  mapper->SetProcessIdArrayName("vtkProcessId");
+  this->Mapper = mapper;
+  this->LODMapper = vtkParticleAOMapper::New();
+  this->SetArrayIdNames(nullptr, nullptr);
+  this->MultiBlockMaker->Delete();
+  this->MultiBlockMaker = vtkParticleAORepresentationParticles::New();
+  this->MultiBlockMaker->AddObserver(vtkCommand::ProgressEvent, this,
+    &vtkParticleAORepresentation::HandleGeometryRepresentationProgress);
+  this->SetupDefaults();
+  this->SuppressLOD = true;
+  this->SetInterpolateScalarsBeforeMapping(0);
+}
+
+//------------------------------------------------------------------------------
+vtkParticleAORepresentation::~vtkParticleAORepresentation() = default;
+
+//------------------------------------------------------------------------------
+vtkParticleAOMapper* vtkParticleAORepresentation::GetAOMapper()
+{
+  return static_cast<vtkParticleAOMapper*>(this->Mapper);
+}
+
+namespace
+{
+std::array<vtkParticleAOMapper*, 2> Both(vtkMapper* mapper, vtkMapper* lod)
+{
+  return { { static_cast<vtkParticleAOMapper*>(mapper), static_cast<vtkParticleAOMapper*>(lod) } };
+}
+}
+
+//------------------------------------------------------------------------------
+void vtkParticleAORepresentation::SelectRadiusArray(int, int, int, int, const char* name)
+{
+  this->SetRadiusArrayName(name);
+}
+
+void vtkParticleAORepresentation::SetRadiusArrayName(const char* name)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetRadiusArrayName(name ? name : "");
+  }
+  this->MarkModified(); // the view's bounds include the radii
+}
+
+void vtkParticleAORepresentation::SetParticleRadius(double radius)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetRadius(static_cast<float>(std::max(radius, 0.0)));
+  }
+  this->MarkModified();
+}
+
+void vtkParticleAORepresentation::SetAOMode(int mode)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetAOMode(mode);
+  }
+}
+
+void vtkParticleAORepresentation::SetAORadius(double radius)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetAORadius(radius);
+  }
+}
+
+void vtkParticleAORepresentation::SetNumberOfCones(int cones)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetNumberOfCones(cones);
+  }
+}
+
+void vtkParticleAORepresentation::SetConeAperture(double degrees)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetConeAperture(degrees);
+  }
+}
+
+void vtkParticleAORepresentation::SetConeLevelBias(double bias)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetConeLevelBias(bias);
+  }
+}
+
+void vtkParticleAORepresentation::SetVoxelResolution(int resolution)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetVoxelResolution(resolution);
+  }
+}
+
+void vtkParticleAORepresentation::SetRaysPerFrame(int rays)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetRaysPerFrame(rays);
+  }
+}
+
+void vtkParticleAORepresentation::SetTotalRays(int rays)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetTotalRays(rays);
+  }
+}
+
+void vtkParticleAORepresentation::SetAOOnly(bool aoOnly)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetAOOnly(aoOnly);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParticleAORepresentation::SetSuppressLOD(bool)
+{
+  this->SuppressLOD = true;
+}
+
+//------------------------------------------------------------------------------
+void vtkParticleAORepresentation::SetInterpolateScalarsBeforeMapping(int)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetInterpolateScalarsBeforeMapping(0);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParticleAORepresentation::SetArrayIdNames(const char* pointArray, const char* cellArray)
+{
+  // The superclass assumes a vtkCompositePolyDataMapper2.
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetPointIdArrayName(pointArray ? pointArray : "vtkOriginalPointIds");
+    m->SetCellIdArrayName(cellArray ? cellArray : "vtkOriginalCellIds");
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkParticleAORepresentation::ProcessViewRequest(
+  vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
+{
+  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
+  {
+    return 0;
+  }
+  if (request_type == vtkPVView::REQUEST_UPDATE())
+  {
+    // The superclass reported the points' bounds; the spheres reach one radius further.
+    double bounds[6];
+    std::copy(this->VisibleDataBounds, this->VisibleDataBounds + 6, bounds);
+    if (vtkMath::AreBoundsInitialized(bounds))
+    {
+      vtkParticleAOMapper* m = this->GetAOMapper();
+      const double r = LargestRadius(this->GetRenderedDataObject(0),
+        m->GetRadiusArrayName() ? m->GetRadiusArrayName() : "", m->GetRadius());
+      for (int i = 0; i < 3; ++i)
+      {
+        bounds[2 * i] -= r;
+        bounds[2 * i + 1] += r;
+      }
+      vtkNew<vtkMatrix4x4> matrix;
+      this->Actor->GetMatrix(matrix);
+      vtkPVRenderView::SetGeometryBounds(inInfo, this, bounds, matrix);
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkParticleAORepresentation::UpdateColoringParameters()
+{
+  this->Superclass::UpdateColoringParameters();
+  // Impostors are screen-aligned quads of either winding and have no back faces.
+  this->BackfaceActor->SetVisibility(0);
+  this->Property->SetBackfaceCulling(0);
+  this->Property->SetFrontfaceCulling(0);
+}
+
+//------------------------------------------------------------------------------
+void vtkParticleAORepresentation::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "AOMapper:\n";
+  this->GetAOMapper()->PrintSelf(os, indent.GetNextIndent());
+}
