@@ -194,6 +194,11 @@ std::vector<float> FrameBuffers::ReadAOTexture(vtkOpenGLRenderWindow* window, in
   return out;
 }
 
+std::size_t FrameBuffers::GPUBytes() const
+{
+  return std::size_t(56) * this->Size[0] * this->Size[1];
+}
+
 void FrameBuffers::Release(vtkWindow* window)
 {
   for (vtkTextureObject* t : { this->Colour.Get(), this->Points.Get(), this->Normals.Get(),

@@ -15,6 +15,7 @@
 
 #include "vtkNew.h"
 
+#include <cstddef>
 #include <functional>
 #include <vector>
 
@@ -59,6 +60,8 @@ public:
   /// The AO texture read back: 4 floats per pixel (sum, count, 0, 0), row by row from the bottom.
   std::vector<float> ReadAOTexture(vtkOpenGLRenderWindow* window, int size[2]);
   void Release(vtkWindow* window);
+  /// Bytes of the textures (colour 4, points 16, normals 16, depth 4, AO 16 per pixel).
+  std::size_t GPUBytes() const;
 
 private:
   vtkNew<vtkOpenGLFramebufferObject> GBuffer;

@@ -22,6 +22,7 @@
 #include "vtkMatrix3x3.h"
 #include "vtkInformation.h"
 #include "vtkOpenGLIndexBufferObject.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkOpenGLRenderPass.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
@@ -71,6 +72,7 @@ struct vtkParticleAOMapper::Internals
   bool ShaderAO = false; // the current program has it
   int GBufferPass = 0;
   bool HaveImage = false;
+  double Shift[3] = { 0, 0, 0 }; // subtracted from the centres before they become float
   vtkWeakPointer<vtkOpenGLRenderWindow> Window;
 
   void Release(vtkWindow* window)
@@ -174,6 +176,12 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     return;
   }
   Internals& impl = *this->Impl;
+  // Impostors colour per particle: colours interpolated through a texture (ParaView's
+  // default) have no meaning here, and VTK 9.2's sphere mapper crashes on them.
+  if (this->InterpolateScalarsBeforeMapping)
+  {
+    this->InterpolateScalarsBeforeMappingOff();
+  }
   // Radii: the named array when present, else the constant radius.
   const bool hasRadii = input->GetPointData()->GetArray(this->RadiusArrayName.c_str()) != nullptr;
   this->SetScaleArray(hasRadii ? this->RadiusArrayName.c_str() : nullptr);
@@ -264,10 +272,22 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 
   // 2. Has the view changed since the AO of the last frame? Then start again.
   vtkCamera* camera = ren->GetActiveCamera();
+  // By value, not by MTime: ParaView's LOD actor copies its matrix (and so touches it) at
+  // every render, which would restart the accumulation every frame.
   std::ostringstream viewKey;
-  // (not the actor's own MTime: the G-buffer draw below swaps its property keys)
-  viewKey << impl.SceneKey << ' ' << camera->GetMTime() << ' ' << act->GetMatrix()->GetMTime() << ' ' << this->GetMTime() << ' ' << size[0] << ' '
-          << size[1] << ' ' << this->AOMode;
+  viewKey.precision(17);
+  viewKey << impl.SceneKey << ' ' << this->GetMTime() << ' ' << size[0] << ' ' << size[1] << ' '
+          << this->AOMode << ' ' << camera->GetParallelProjection() << ' '
+          << camera->GetViewAngle() << ' ' << camera->GetParallelScale();
+  for (const double* v : { camera->GetPosition(), camera->GetFocalPoint(), camera->GetViewUp() })
+  {
+    viewKey << ' ' << v[0] << ' ' << v[1] << ' ' << v[2];
+  }
+  vtkMatrix4x4* actorMatrix = act->GetMatrix();
+  for (int i = 0; i < 16; ++i)
+  {
+    viewKey << ' ' << actorMatrix->GetElement(i / 4, i % 4);
+  }
   const bool reset = viewKey.str() != impl.ViewKey;
   impl.ViewKey = viewKey.str();
   if (reset)
@@ -428,8 +448,9 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
         vtkWarningMacro(<< "RayCast: some pixels needed more than this GPU's per-pixel loop "
                         << "budget (" << impl.Scene.LoopBudget() << " iterations, "
                         << impl.Scene.Renderer() << ") for " << rays
-                        << " rays; their remaining rays were left for later frames. Use fewer "
-                        << "RaysPerFrame (now " << this->RaysPerFrame << ") or a smaller AORadius.");
+                        << " rays; they keep the rays they finished (a pixel that finished none "
+                        << "shows A = 1). Use fewer RaysPerFrame (now " << this->RaysPerFrame
+                        << ") or a smaller AORadius.");
       }
       this->AccumulatedRays += rays;
     }
@@ -504,6 +525,27 @@ void vtkParticleAOMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
     actorColour[3] =
       static_cast<unsigned char>(std::min(255.0, std::max(0.0, act->GetProperty()->GetOpacity() * 255.0)));
   }
+  // Centres relative to the middle of their bounds, in double, then float: data far from the
+  // origin (1e7) keeps float's precision around itself; SetCameraShaderParameters adds the
+  // shift back in double.
+  double b[6];
+  poly->GetPoints()->GetBounds(b);
+  vtkNew<vtkFloatArray> centres;
+  centres->SetNumberOfComponents(3);
+  centres->SetNumberOfTuples(numPts);
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Impl->Shift[a] = numPts > 0 ? 0.5 * (b[2 * a] + b[2 * a + 1]) : 0.0;
+  }
+  for (vtkIdType i = 0; i < numPts; ++i)
+  {
+    double p[3];
+    poly->GetPoint(i, p);
+    for (int a = 0; a < 3; ++a)
+    {
+      centres->SetTypedComponent(i, a, static_cast<float>(p[a] - this->Impl->Shift[a]));
+    }
+  }
   std::vector<float> radii(1, this->Radius);
   vtkDataArray* array = this->ScaleArray ? poly->GetPointData()->GetArray(this->ScaleArray) : nullptr;
   if (array && array->GetNumberOfTuples() == numPts)
@@ -514,13 +556,51 @@ void vtkParticleAOMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
       radii[i] = static_cast<float>(array->GetComponent(i, 0));
     }
   }
-  this->CreateVBO(poly, numPts, colours, components, numColours, radii.data(),
-    static_cast<vtkIdType>(radii.size()), ren);
+  // The three arrays the sphere mapper's shaders read: vertexMC, radiusMC, scalarColor.
+  vtkNew<vtkFloatArray> radiusArray;
+  radiusArray->SetNumberOfTuples(numPts);
+  vtkNew<vtkUnsignedCharArray> colourArray;
+  colourArray->SetNumberOfComponents(4);
+  colourArray->SetNumberOfTuples(numPts);
+  for (vtkIdType i = 0; i < numPts; ++i)
+  {
+    radiusArray->SetValue(i, radii.size() == 1 ? radii[0] : radii[i]);
+    const unsigned char* c = colours + (numColours == numPts ? i * components : 0);
+    const unsigned char rgba[4] = { c[0], components > 1 ? c[1] : c[0], components > 2 ? c[2] : c[0],
+      components == 4 ? c[3] : (components == 2 ? c[1] : static_cast<unsigned char>(255)) };
+    colourArray->SetTypedTuple(i, rgba);
+  }
+  this->VBOs->CacheDataArray("vertexMC", centres, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("radiusMC", radiusArray, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("scalarColor", colourArray, ren, VTK_UNSIGNED_CHAR);
+  this->VBOs->BuildAllVBOs(ren);
   this->Primitives[PrimitivePoints].IBO->IndexCount = 0;
   this->Primitives[PrimitiveLines].IBO->IndexCount = 0;
   this->Primitives[PrimitiveTriStrips].IBO->IndexCount = 0;
   this->Primitives[PrimitiveTris].IBO->IndexCount = numPts; // one impostor per point
   this->VBOBuildTime.Modified();
+}
+
+void vtkParticleAOMapper::SetCameraShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::SetCameraShaderParameters(cellBO, ren, act);
+  vtkShaderProgram* program = cellBO.Program;
+  if (program->IsUniformUsed("MCVCMatrix"))
+  {
+    // model (shifted centres) -> view = view x actor x translate(shift), composed in double
+    vtkNew<vtkMatrix4x4> shift, modelView, mcvc;
+    for (int a = 0; a < 3; ++a)
+    {
+      shift->SetElement(a, 3, this->Impl->Shift[a]);
+    }
+    vtkMatrix4x4::Multiply4x4(
+      ren->GetActiveCamera()->GetModelViewTransformMatrix(), act->GetMatrix(), modelView);
+    vtkMatrix4x4::Multiply4x4(modelView, shift, mcvc);
+    float m[16];
+    ColumnMajor(mcvc, m);
+    program->SetUniformMatrix4x4("MCVCMatrix", m);
+  }
 }
 
 bool vtkParticleAOMapper::GetNeedToRebuildShaders(
@@ -562,6 +642,11 @@ void vtkParticleAOMapper::SetMapperShaderParameters(
   program->SetUniformi("particleAOOnly", this->AOOnly ? 1 : 0);
   program->SetUniform2i("particleAOOrigin", origin);
   program->SetUniformi("particleAOTexture", this->Impl->Buffers.AOTextureUnit());
+}
+
+vtkIdType vtkParticleAOMapper::GetGPUBytes() const
+{
+  return static_cast<vtkIdType>(this->Impl->Scene.GPUBytes() + this->Impl->Buffers.GPUBytes());
 }
 
 bool vtkParticleAOMapper::GetAOImage(vtkFloatArray* out, int size[2])

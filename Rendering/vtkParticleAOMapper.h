@@ -168,8 +168,15 @@ public:
   int GetNumberOfSceneBuilds() const { return this->SceneBuilds; }
 
   /**
+   * Bytes the AO holds on the GPU: the hash grid, the pyramid texture and the off-screen buffers
+   * (0 in mode None before any AO render, and after ReleaseGraphicsResources).
+   */
+  vtkIdType GetGPUBytes() const;
+
+  /**
    * A of every pixel of the last AO render of this mapper's renderer viewport (row by row from
-   * the bottom, width x height of the viewport), NaN where no particle is; read back from the GPU.
+   * the bottom, width x height of the viewport), NaN where no particle is (or, RayCast, where no
+   * ray has finished yet: see the loop-budget warning); read back from the GPU.
    * Returns false (and leaves `out` empty) when there was no AO render. For tests and benchmarks.
    */
   bool GetAOImage(vtkFloatArray* out, int size[2]);
@@ -200,8 +207,12 @@ protected:
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   /// As vtkOpenGLSphereMapper's, but radii of any type are converted to float (the superclass
-  /// reads the scale array's memory as float: a double "radius" array gave garbage spheres).
+  /// reads the scale array's memory as float: a double "radius" array gave garbage spheres),
+  /// and the centres are uploaded relative to the middle of their bounds (computed in double),
+  /// so that data far from the origin keeps its precision.
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  /// As vtkOpenGLSphereMapper's, with the centres' shift (see BuildBufferObjects) added back.
+  void SetCameraShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
 
   std::string RadiusArrayName = "radius";
   int AOMode = NONE;

@@ -1,9 +1,13 @@
 """ParticleAO demo on bundled real data (Data/rho.pdb, a membrane protein system): its hashed
 uniform grid and its voxel density pyramid, built on the GPU (headless GL) and with the CPU
-reference, with grid statistics and per-stage timings."""
+reference, with grid statistics and per-stage timings; the .vdb export; and the particles
+rendered side by side without AO, cone-traced, ray-cast and with VTK's SSAO, with a table and a
+plot of frame time against AO error (Testing/Benchmarks/BenchmarkAO.py), all into out/."""
 import argparse
 import os
 import statistics
+import subprocess
+import sys
 
 import vtk
 import particleao
@@ -120,12 +124,37 @@ def vdb_export_demo(atoms, source, out_dir, resolution):
         "%s (%d active)" % (g.name, g.activeVoxelCount()) for g in grids))
 
 
+def ao_demo(path, out, size):
+    """Side-by-side AO pictures, the time-vs-error table and plot (BenchmarkAO.py)."""
+    bench = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Testing",
+                         "Benchmarks", "BenchmarkAO.py")
+    print("\nAmbient occlusion at %dx%d (ConeTraced and vtkSSAOPass against converged RayCast):"
+          % (size, size))
+    if not os.environ.get("DISPLAY"):
+        print("  skipped: rendering needs an X display (Utilities/demo.sh starts Xvfb)")
+        return
+    result = subprocess.run([sys.executable, bench, "--data", path, "--size", str(size),
+                             "--ref-rays", "256", "--runs", "3", "--cones", "3,9,16",
+                             "--apertures", "0", "--plots", out],
+                            capture_output=True, text=True)
+    lines = [l for l in result.stdout.splitlines() if not l.startswith("plot:")]
+    print("\n".join(lines))
+    if result.returncode != 0:
+        print(result.stderr[-2000:])
+        raise SystemExit("the AO demo failed")
+    with open(os.path.join(out, "ao-time-vs-error.md"), "w") as f:
+        f.write("\n".join(lines) + "\n")
+    for name in ("ao-side-by-side.png", "ao-time-vs-error.png", "ao-time-vs-error.md"):
+        print("  wrote %s" % os.path.join(out, name))
+
+
 def main():
     parser = argparse.ArgumentParser(description=__doc__)
     parser.add_argument("--data", default="Data", help="folder with the bundled data")
     parser.add_argument("--out", default="out", help="folder for the demo's output files")
     parser.add_argument("--runs", type=int, default=5, help="builds per backend (median)")
     parser.add_argument("--resolution", type=int, default=64, help="voxels along the longest edge")
+    parser.add_argument("--size", type=int, default=512, help="image size of the AO pictures")
     args = parser.parse_args()
     os.makedirs(args.out, exist_ok=True)
     path = os.path.join(args.data, "rho.pdb")
@@ -136,6 +165,7 @@ def main():
     hash_grid_demo(atoms, args.runs)
     voxelizer_demo(atoms, args.resolution)
     vdb_export_demo(atoms, path, args.out, args.resolution)
+    ao_demo(path, args.out, args.size)
 
 
 if __name__ == "__main__":

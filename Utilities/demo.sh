@@ -6,4 +6,5 @@ top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$top/Utilities/setup.sh"
 build="${PARTICLEAO_BUILD_DIR:-$top/build}"
 export PYTHONPATH="$build/lib/python3/dist-packages${PYTHONPATH:+:$PYTHONPATH}"
-exec /usr/bin/python3 "$top/Utilities/demo.py" --data "$top/Data" --out "$top/out" "$@"
+# Rendering needs an X display: Xvfb when there is none.
+exec "$top/Utilities/with-xvfb.sh" /usr/bin/python3 "$top/Utilities/demo.py" --data "$top/Data" --out "$top/out" "$@"

@@ -116,7 +116,7 @@ def main():
     m.SetAOOnly(True)
     m.SetMeasureTimes(True)
     ours.window.Render()
-    renderer = [l for l in ours.window.ReportCapabilities().splitlines() if "renderer" in l.lower()]
+    renderer = [l for l in ours.window.ReportCapabilities().splitlines() if "renderer string" in l.lower()]
     print(f"# {os.path.basename(args.data)}: {poly.GetNumberOfPoints()} particles, {size}x{size}; "
           f"{renderer[0].strip() if renderer else 'unknown renderer'}")
 

@@ -66,6 +66,18 @@ foreach (case IN ITEMS pdb_il2 pdb_rho pdb_1tii pdb_models vtk_pdb_reader pqr_ad
     FAIL_REGULAR_EXPRESSION "Traceback")
 endforeach ()
 
+# The "Particle AO" representation (pvbatch and pvpython): properties, screenshots checked
+# numerically against the mapper's AO image and against a baseline, composite and radius-less
+# input, Save Data as .vdb. Rendering: run under Xvfb.
+foreach (exe IN ITEMS pvbatch pvpython)
+  string(TOUPPER "${exe}" exe_var)
+  add_test(NAME ParaView.AORepresentation.${exe}
+    COMMAND "${${exe_var}}" --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginAORepresentation.py")
+  set_tests_properties(ParaView.AORepresentation.${exe} PROPERTIES ENVIRONMENT "${python_env}"
+    FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+endforeach ()
+
 add_test(NAME ParaView.Readers.pvbatch
   COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginReaders.py")
 set_tests_properties(ParaView.Readers.pvbatch PROPERTIES ENVIRONMENT "${python_env}"
@@ -85,4 +97,13 @@ foreach (case IN ITEMS open closed analytic cpu_reference convergence rebuilds c
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestAOMapper.py" ${case})
   set_tests_properties(AO.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "ao"
     FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+endforeach ()
+
+# The mapper under stress (label stress as well): repeated renders with changing data (no GPU or
+# memory growth), invalid and degenerate particles, coordinates offset by 1e7.
+foreach (case IN ITEMS stress_repeated stress_invalid stress_offset)
+  add_test(NAME Stress.ao_${case}
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestAOMapper.py" ${case})
+  set_tests_properties(Stress.ao_${case} PROPERTIES ENVIRONMENT "${python_env}"
+    LABELS "stress;ao" FAIL_REGULAR_EXPRESSION "Traceback")
 endforeach ()

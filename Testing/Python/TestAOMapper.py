@@ -394,6 +394,121 @@ def case_compose():
     check(not v.log["errors"], "no errors")
 
 
+def rss_mb():
+    with open("/proc/self/status") as f:
+        for line in f:
+            if line.startswith("VmRSS:"):
+                return int(line.split()[1]) / 1024.0
+    return 0.0
+
+
+def case_stress_repeated():
+    """300 renders, the data changing at every one (count, positions, radii), both AO modes:
+    every change rebuilds once, GPU bytes come back to the same value for the same sizes, the
+    process does not grow, no errors."""
+    rng = np.random.default_rng(3)
+    v = View(spheres(rng.random((100, 3)) * 10, 0.5), size=(96, 96))
+    m = v.mapper
+    sizes, gpu, rss = [1000, 3000, 2000], {}, []
+    for i in range(300):
+        n = sizes[i % 3]
+        poly = spheres(rng.random((n, 3)) * 20, 0.3 + 0.4 * rng.random(n))
+        m.SetInputData(poly)
+        if i % 2:
+            m.SetAOModeToRayCast()
+        else:
+            m.SetAOModeToConeTraced()
+        if i == 0:
+            v.renderer.ResetCamera()
+        v.window.Render()
+        gpu.setdefault((n, i % 2), set()).add(m.GetGPUBytes())
+        if i in (50, 299):
+            rss.append(rss_mb())
+    check(m.GetNumberOfSceneBuilds() == 300, f"300 data changes, {m.GetNumberOfSceneBuilds()} builds")
+    check(all(len(b) == 1 for b in gpu.values()), f"GPU bytes per (size, mode) constant: {sorted((k, sorted(b)) for k, b in gpu.items())}")
+    growth = rss[1] - rss[0]
+    check(growth < 40.0, f"resident memory from render 50 to 300: {rss[0]:.0f} -> {rss[1]:.0f} MB (< 40 MB growth)")
+    m.ReleaseGraphicsResources(v.window)
+    check(m.GetGPUBytes() == 0, f"ReleaseGraphicsResources frees the GPU side ({m.GetGPUBytes()} bytes left)")
+    v.window.Render()
+    check(m.GetNumberOfSceneBuilds() == 301, "renders again after ReleaseGraphicsResources")
+    check(not v.log["errors"], "no errors")
+
+
+def case_stress_invalid():
+    """Bad particles: NaN or Inf coordinates, negative radii: a clear error naming the particle,
+    the particles still drawn without AO, and AO back once the data is fixed. Empty input, one
+    particle, zero radii, 1e5 coincident particles: no error, the right A."""
+    v = View(spheres([[0, 0, 0], [3, 0, 0], [0, 3, 0]], 1.0))
+    v.top_down(6.0)
+    m = v.mapper
+    m.SetAOModeToConeTraced()
+    for label, centres, radii in (("NaN coordinate", [[0, 0, 0], [np.nan, 0, 0], [0, 3, 0]], 1.0),
+                                  ("Inf coordinate", [[0, 0, 0], [3, 0, 0], [0, np.inf, 0]], 1.0),
+                                  ("negative radius", [[0, 0, 0], [3, 0, 0], [0, 3, 0]], [1.0, -1.0, 1.0])):
+        v.log["errors"].clear()
+        m.SetInputData(spheres(centres, radii))
+        v.window.Render()
+        errors = " ".join(v.log["errors"])
+        check("Cannot compute ambient occlusion" in errors and ("point 1" in errors or "point 2" in errors),
+              f"{label}: error names the particle: {errors[:160]!r}")
+    m.SetInputData(spheres([[0, 0, 0], [3, 0, 0], [0, 3, 0]], 1.0))
+    v.log["errors"].clear()
+    A = v.render_ao("ConeTraced")
+    check(np.isfinite(A).sum() > 500 and not v.log["errors"], "fixed data: AO again, no error")
+    m.SetInputData(vtk.vtkPolyData())
+    v.window.Render()
+    check(not v.log["errors"], "empty input: no error")
+    m.SetInputData(spheres([[0, 0, 0]], 1.0))
+    for mode in ("ConeTraced", "RayCast"):
+        A = v.render_ao(mode, rays=32)
+        check(abs(v.around(A, [0, 0, 1], 1) - 1.0) < 0.05, f"{mode}: one particle, A = 1 at its top")
+    m.SetInputData(spheres([[0, 0, 0], [1, 1, 1]], 0.0))
+    v.window.Render()
+    check(not v.log["errors"], "zero radii: no error (nothing to draw)")
+    # 1e5 coincident particles: each covers every voxel of a grid fitted to it, so the scatter
+    # costs 1e5 x resolution^3 coverage evaluations: a coarse grid keeps llvmpipe in seconds.
+    v = View(spheres(np.zeros((100000, 3)), 1.0), size=(48, 48))
+    v.top_down(1.5)
+    m = v.mapper
+    m.SetVoxelResolution(8)
+    A = v.render_ao("ConeTraced")
+    top = v.around(A, [0, 0, 1], 1)
+    check(top > 0.85, f"ConeTraced: 1e5 coincident particles, A = {top:.3f} at the top (exact 1)")
+    check(not v.log["errors"], "no errors")
+    # Ray casting meets 1e5 spheres in one cell: beyond llvmpipe's per-pixel loop budget that is a
+    # warning naming the budget, and pixels without a finished ray show A = 1 (exact here).
+    A = v.render_ao("RayCast", rays=2, per_frame=1)
+    top = v.around(A, [0, 0, 1], 1)
+    warned = any("loop budget" in w for w in v.log["warnings"])
+    if warned:  # GetAOImage: NaN = no estimate at that pixel
+        check(np.isnan(top), "RayCast: 1e5 coincident particles beyond the loop budget: warned, no estimate")
+    else:
+        check(abs(top - 1.0) < 1e-6, f"RayCast: 1e5 coincident particles, A = {top:.3f} at the top")
+    check(not v.log["errors"], "no errors")
+
+
+def case_stress_offset():
+    """Coordinates offset by 1e7 with a small extent: the same A as at the origin (the
+    view-to-scene transform is composed in double)."""
+    rng = np.random.default_rng(11)
+    centres = rng.random((400, 3)) * 12
+    images = []
+    for offset in (0.0, 1e7):
+        v = View(spheres(centres + offset, 0.8), size=(128, 128))
+        v.camera.ParallelProjectionOn()
+        v.camera.SetFocalPoint(offset + 6, offset + 6, offset + 6)
+        v.camera.SetPosition(offset + 6, offset + 6, offset + 60)
+        v.camera.SetParallelScale(8)
+        v.camera.SetClippingRange(30, 80)
+        images.append(v.render_ao("ConeTraced"))
+    a, b = images
+    both = np.isfinite(a) & np.isfinite(b)
+    check(both.sum() > 0.9 * np.isfinite(a).sum(), f"same covered pixels ({both.sum()} of {np.isfinite(a).sum()})")
+    diff = float(np.sqrt(np.mean((a[both] - b[both]) ** 2)))
+    check(diff < 0.02, f"A at offset 1e7 vs at the origin: RMSE {diff:.4f} (< 0.02)")
+
+
 CASES = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
 
 if __name__ == "__main__":
