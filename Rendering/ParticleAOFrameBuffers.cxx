@@ -40,8 +40,7 @@ void FrameBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int height)
     return;
   }
   AllocateFloat(this->Colour, window, width, height, GL_RGBA8, GL_RGBA, 4, VTK_UNSIGNED_CHAR);
-  AllocateFloat(this->Points, window, width, height, GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT);
-  AllocateFloat(this->Normals, window, width, height, GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT);
+  AllocateFloat(this->Normals, window, width, height, GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT);
   AllocateFloat(this->AO, window, width, height, GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT);
   this->Depth->SetContext(window);
   this->Depth->AllocateDepth(width, height, vtkTextureObject::Float32);
@@ -64,10 +63,9 @@ void FrameBuffers::RenderGBuffer(vtkOpenGLRenderWindow* window, const std::funct
   this->GBuffer->SaveCurrentBindingsAndBuffers();
   this->GBuffer->Bind();
   this->GBuffer->AddColorAttachment(0, this->Colour);
-  this->GBuffer->AddColorAttachment(1, this->Points);
-  this->GBuffer->AddColorAttachment(2, this->Normals);
+  this->GBuffer->AddColorAttachment(1, this->Normals);
   this->GBuffer->AddDepthAttachment(this->Depth);
-  this->GBuffer->ActivateDrawBuffers(3);
+  this->GBuffer->ActivateDrawBuffers(2);
   this->GBuffer->StartNonOrtho(this->Size[0], this->Size[1]);
   state->vtkglDisable(GL_SCISSOR_TEST);
   state->vtkglDisable(GL_BLEND);
@@ -82,18 +80,18 @@ void FrameBuffers::RenderGBuffer(vtkOpenGLRenderWindow* window, const std::funct
 }
 
 void FrameBuffers::BindGBufferTextures(
-  vtkShaderProgram* program, const char* points, const char* normals)
+  vtkShaderProgram* program, const char* depth, const char* normals)
 {
-  this->Points->Activate();
+  this->Depth->Activate();
   this->Normals->Activate();
-  program->SetUniformi(points, this->Points->GetTextureUnit());
+  program->SetUniformi(depth, this->Depth->GetTextureUnit());
   program->SetUniformi(normals, this->Normals->GetTextureUnit());
 }
 
 void FrameBuffers::UnbindGBufferTextures()
 {
   this->Normals->Deactivate();
-  this->Points->Deactivate();
+  this->Depth->Deactivate();
 }
 
 void FrameBuffers::DrawEstimate(
@@ -146,9 +144,9 @@ void FrameBuffers::Composite(
   state->vtkglDepthMask(GL_TRUE);
   state->vtkglDepthFunc(GL_LEQUAL);
   vtkShaderProgram* program = quad->Program;
-  vtkTextureObject* textures[4] = { this->Colour, this->Points, this->Depth, this->AO };
-  const char* names[4] = { "uColour", "uPoints", "uDepth", "uAO" };
-  for (int i = 0; i < 4; ++i)
+  vtkTextureObject* textures[3] = { this->Colour, this->Depth, this->AO };
+  const char* names[3] = { "uColour", "uDepth", "uAO" };
+  for (int i = 0; i < 3; ++i)
   {
     textures[i]->Activate();
     program->SetUniformi(names[i], textures[i]->GetTextureUnit());
@@ -196,12 +194,12 @@ std::vector<float> FrameBuffers::ReadAOTexture(vtkOpenGLRenderWindow* window, in
 
 std::size_t FrameBuffers::GPUBytes() const
 {
-  return std::size_t(56) * this->Size[0] * this->Size[1];
+  return std::size_t(32) * this->Size[0] * this->Size[1];
 }
 
 void FrameBuffers::Release(vtkWindow* window)
 {
-  for (vtkTextureObject* t : { this->Colour.Get(), this->Points.Get(), this->Normals.Get(),
+  for (vtkTextureObject* t : { this->Colour.Get(), this->Normals.Get(),
          this->Depth.Get(), this->AO.Get() })
   {
     t->ReleaseGraphicsResources(window);

@@ -2,10 +2,9 @@
  * @file ParticleAOFrameBuffers.h
  * @brief vtkParticleAOMapper's off-screen buffers: the G-buffer and the AO estimate.
  *
- * G-buffer (one framebuffer of the viewport's size): colour 0 (the shaded impostors, RGBA8), 1 = view-space
- * surface point (RGBA32F, w = 1 where a particle is), 2 = view-space normal (RGBA32F), depth
- * (32F); the attachments 1 and 2 hold what vtkSSAOPass keeps in its own, so the same impostor
- * shader serves both. AO estimate: RGBA32F, per pixel (sum of A estimates, their count), filled
+ * G-buffer (one framebuffer of the viewport's size): colour 0 = the shaded impostors (RGBA8),
+ * 1 = view-space normal (RGBA16F), and depth (32F, 1 where no particle is), from which the
+ * estimators rebuild each surface point (16 bytes per pixel). AO estimate: RGBA32F, per pixel (sum of A estimates, their count), filled
  * by the estimator's full-screen pass, with additive blending when rays accumulate over frames.
  * Every method saves and restores the VTK state it changes (framebuffer bindings, viewport,
  * scissor, blending, depth test, clear colour).
@@ -39,15 +38,15 @@ public:
   void Resize(vtkOpenGLRenderWindow* window, int width, int height);
   /// Run `draw` (the impostors) into the cleared G-buffer.
   void RenderGBuffer(vtkOpenGLRenderWindow* window, const std::function<void()>& draw);
-  /// Bind the point and normal textures to the program's samplers (until Unbind).
-  void BindGBufferTextures(vtkShaderProgram* program, const char* points, const char* normals);
+  /// Bind the depth and normal textures to the program's samplers (until Unbind).
+  void BindGBufferTextures(vtkShaderProgram* program, const char* depth, const char* normals);
   void UnbindGBufferTextures();
   /// Draw the estimator's full-screen pass into the AO texture: cleared first when `clear`,
   /// added to what is there when `accumulate`, else replacing it.
   void DrawEstimate(
     vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad, bool clear, bool accumulate);
   /// Draw `quad` (glsl/AOComposite.glsl) over the current framebuffer's viewport with the
-  /// G-buffer's colour, points, depth and the AO texture bound to its samplers; depth test and
+  /// G-buffer's colour, depth and the AO texture bound to its samplers; depth test and
   /// depth writes on, no blending.
   void Composite(vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad, const int origin[2],
     bool aoOnly);
@@ -60,14 +59,13 @@ public:
   /// The AO texture read back: 4 floats per pixel (sum, count, 0, 0), row by row from the bottom.
   std::vector<float> ReadAOTexture(vtkOpenGLRenderWindow* window, int size[2]);
   void Release(vtkWindow* window);
-  /// Bytes of the textures (colour 4, points 16, normals 16, depth 4, AO 16 per pixel).
+  /// Bytes of the textures (colour 4, normals 8, depth 4, AO 16 per pixel).
   std::size_t GPUBytes() const;
 
 private:
   vtkNew<vtkOpenGLFramebufferObject> GBuffer;
   vtkNew<vtkOpenGLFramebufferObject> Estimate;
   vtkNew<vtkTextureObject> Colour;
-  vtkNew<vtkTextureObject> Points;
   vtkNew<vtkTextureObject> Normals;
   vtkNew<vtkTextureObject> Depth;
   vtkNew<vtkTextureObject> AO;

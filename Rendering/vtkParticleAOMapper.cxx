@@ -19,6 +19,7 @@
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
+#include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkInformation.h"
 #include "vtkOpenGLIndexBufferObject.h"
@@ -385,7 +386,14 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     program->SetUniformMatrix4x4("uVCToScene", m4);
     program->SetUniformMatrix3x3("uNormalToScene", m3);
     program->SetUniformf("uAORadius", static_cast<float>(this->AORadiusUsed * scale));
-    impl.Buffers.BindGBufferTextures(program, "uGPosition", "uGNormal");
+    impl.Buffers.BindGBufferTextures(program, "uGDepth", "uGNormal");
+    vtkNew<vtkMatrix4x4> dcvc;
+    vtkMatrix4x4::Invert(camera->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1), dcvc);
+    float inverseProjection[16];
+    ColumnMajor(dcvc, inverseProjection);
+    program->SetUniformMatrix4x4("uDCToVC", inverseProjection);
+    const float invSize[2] = { 1.0f / size[0], 1.0f / size[1] };
+    program->SetUniform2f("uInvSize", invSize);
 
     vtkTextureUnitManager* units = window->GetTextureUnitManager();
     int pyramidUnit = -1;
@@ -428,7 +436,7 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
       program->SetUniformf("uTanHalfAperture", static_cast<float>(tanHalf));
       program->SetUniformf("uMaxLod", static_cast<float>(impl.Scene.NumberOfLevels() - 1));
       program->SetUniformf("uStartOffset", 1.0f);
-      program->SetUniformf("uStepFactor", 0.5f);
+      program->SetUniformf("uStepFactor", getenv("PAO_STEP") ? float(atof(getenv("PAO_STEP"))) : 0.5f);
       program->SetUniformf("uLodBias", static_cast<float>(this->ConeLevelBias));
     }
     impl.Buffers.DrawEstimate(window, impl.Quad.get(), reset, raycast);
@@ -579,6 +587,24 @@ void vtkParticleAOMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
   this->Primitives[PrimitiveTriStrips].IBO->IndexCount = 0;
   this->Primitives[PrimitiveTris].IBO->IndexCount = numPts; // one impostor per point
   this->VBOBuildTime.Modified();
+}
+
+void vtkParticleAOMapper::ComputeBounds()
+{
+  this->Superclass::ComputeBounds();
+  vtkPolyData* input = this->GetInput();
+  if (!input || input->GetNumberOfPoints() == 0 || !vtkMath::AreBoundsInitialized(this->Bounds))
+  {
+    return;
+  }
+  const bool hasRadii = input->GetPointData()->GetArray(this->RadiusArrayName.c_str()) != nullptr;
+  const double r = std::max(0.0,
+    hasRadii ? LargestRadius(input, this->RadiusArrayName, this->Radius) : double(this->Radius));
+  for (int a = 0; a < 3; ++a)
+  {
+    this->Bounds[2 * a] -= r;
+    this->Bounds[2 * a + 1] += r;
+  }
 }
 
 void vtkParticleAOMapper::SetCameraShaderParameters(

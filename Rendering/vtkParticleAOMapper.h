@@ -211,6 +211,9 @@ protected:
   /// and the centres are uploaded relative to the middle of their bounds (computed in double),
   /// so that data far from the origin keeps its precision.
   void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  /// The spheres' bounds: the centres' grown by the largest radius (VTK's camera clipping range
+  /// comes from these; the centres alone let the near plane cut the front spheres).
+  void ComputeBounds() override;
   /// As vtkOpenGLSphereMapper's, with the centres' shift (see BuildBufferObjects) added back.
   void SetCameraShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
 

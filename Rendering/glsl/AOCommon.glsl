@@ -7,8 +7,10 @@
 in vec2 texCoord; // from VTK's full-screen quad (unused: texelFetch by pixel)
 //VTK::Output::Dec
 
-uniform sampler2D uGPosition; // xyz: view-coordinate surface point, w: 1 where a particle is
+uniform sampler2D uGDepth;    // window depth of the visible surface, 1 where no particle is
 uniform sampler2D uGNormal;   // xyz: view-coordinate unit normal
+uniform mat4 uDCToVC;         // inverse of the projection the impostors were drawn with
+uniform vec2 uInvSize;        // 1 / viewport size in pixels
 uniform mat4 uVCToScene;
 uniform mat3 uNormalToScene;
 uniform float uAORadius;      // R in scene units

@@ -4,7 +4,6 @@
 // Pixels without a particle are left as they are.
 in vec2 texCoord;
 uniform sampler2D uColour;
-uniform sampler2D uPoints;
 uniform sampler2D uDepth;
 uniform sampler2D uAO;
 uniform ivec2 uOrigin; // the viewport's lower-left pixel in the window
@@ -14,7 +13,8 @@ uniform int uAOOnly;
 void main()
 {
   ivec2 pixel = ivec2(gl_FragCoord.xy) - uOrigin;
-  if (texelFetch(uPoints, pixel, 0).w == 0.0 || texCoord.x < -1.0)
+  float depth = texelFetch(uDepth, pixel, 0).r;
+  if (depth >= 1.0 || texCoord.x < -1.0)
   {
     discard;
   }
@@ -22,5 +22,5 @@ void main()
   float A = sum.g > 0.0 ? sum.r / sum.g : 1.0;
   vec4 colour = texelFetch(uColour, pixel, 0);
   gl_FragData[0] = uAOOnly != 0 ? vec4(vec3(A), 1.0) : vec4(colour.rgb * A, colour.a);
-  gl_FragDepth = texelFetch(uDepth, pixel, 0).r;
+  gl_FragDepth = depth;
 }

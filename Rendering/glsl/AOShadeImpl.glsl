@@ -1,5 +1,6 @@
   // vtkParticleAOMapper (before the depth-peeling tag): the shaded colour times A, or A as
-  // grey; the G-buffer outputs are the surface point and normal, as vtkSSAOPass writes them.
+  // grey. The G-buffer's second output is the normal; in the other draws the second and third
+  // are the surface point and the normal, as vtkSSAOPass writes them.
   if (particleAOGBuffer == 0)
   {
     vec2 particleAOSum = texelFetch(particleAOTexture, ivec2(gl_FragCoord.xy) - particleAOOrigin, 0).rg;
@@ -13,5 +14,12 @@
       gl_FragData[0].rgb *= particleAOA;
     }
   }
-  gl_FragData[1] = vec4(vertexVC.xyz, 1.0);
-  gl_FragData[2] = vec4(normalVCVSOutput, 0.0);
+  if (particleAOGBuffer != 0)
+  {
+    gl_FragData[1] = vec4(normalVCVSOutput, 1.0);
+  }
+  else
+  {
+    gl_FragData[1] = vec4(vertexVC.xyz, 1.0);
+    gl_FragData[2] = vec4(normalVCVSOutput, 0.0);
+  }

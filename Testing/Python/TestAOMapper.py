@@ -404,8 +404,9 @@ def rss_mb():
 
 def case_stress_repeated():
     """300 renders, the data changing at every one (count, positions, radii), both AO modes:
-    every change rebuilds once, GPU bytes come back to the same value for the same sizes, the
-    process does not grow, no errors."""
+    every change rebuilds once, the GPU bytes for a given size do not grow (no GL object kept
+    from one build to the next), the process does not grow (llvmpipe keeps GL objects in host
+    memory, so a leaked texture or buffer shows there), no errors."""
     rng = np.random.default_rng(3)
     v = View(spheres(rng.random((100, 3)) * 10, 0.5), size=(96, 96))
     m = v.mapper
@@ -421,11 +422,14 @@ def case_stress_repeated():
         if i == 0:
             v.renderer.ResetCamera()
         v.window.Render()
-        gpu.setdefault((n, i % 2), set()).add(m.GetGPUBytes())
+        gpu.setdefault((n, i % 2), []).append(m.GetGPUBytes())
         if i in (50, 299):
             rss.append(rss_mb())
     check(m.GetNumberOfSceneBuilds() == 300, f"300 data changes, {m.GetNumberOfSceneBuilds()} builds")
-    check(all(len(b) == 1 for b in gpu.values()), f"GPU bytes per (size, mode) constant: {sorted((k, sorted(b)) for k, b in gpu.items())}")
+    # (random bounds and radii change the grid's cell count a little: bytes vary, never grow)
+    grows = {k: (max(b[: len(b) // 3]), max(b[-len(b) // 3 :])) for k, b in gpu.items()}
+    check(all(late <= early for early, late in grows.values()),
+          f"GPU bytes per (particles, mode), most in the first vs the last third of the renders: {grows}")
     growth = rss[1] - rss[0]
     check(growth < 40.0, f"resident memory from render 50 to 300: {rss[0]:.0f} -> {rss[1]:.0f} MB (< 40 MB growth)")
     m.ReleaseGraphicsResources(v.window)
