@@ -436,7 +436,7 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
       program->SetUniformf("uTanHalfAperture", static_cast<float>(tanHalf));
       program->SetUniformf("uMaxLod", static_cast<float>(impl.Scene.NumberOfLevels() - 1));
       program->SetUniformf("uStartOffset", 1.0f);
-      program->SetUniformf("uStepFactor", getenv("PAO_STEP") ? float(atof(getenv("PAO_STEP"))) : 0.5f);
+      program->SetUniformf("uStepFactor", 0.5f); // measured: 1.0 is not better overall
       program->SetUniformf("uLodBias", static_cast<float>(this->ConeLevelBias));
     }
     impl.Buffers.DrawEstimate(window, impl.Quad.get(), reset, raycast);

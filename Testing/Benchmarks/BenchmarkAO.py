@@ -220,12 +220,18 @@ def main():
     print(f"\nConeTraced scene build (hash grid + pyramid, once per data change): {build_ms:.0f} ms")
     ssao128 = [r for r in rows if r[0] == "vtkSSAOPass kernel 128"][0]
     ssao32 = [r for r in rows if r[0] == "vtkSSAOPass kernel 32"][0]
-    default = [r for r in rows if r[0] == "ConeTraced 9 cones, aperture auto"]
+    cones = [r for r in rows if r[0].startswith("ConeTraced")]
+    default = [r for r in cones if r[0] == "ConeTraced 9 cones, aperture auto"]
     if default:
         d = default[0]
-        print(f"Target: ConeTraced 9 cones frame / SSAO-32 frame = {d[1] / ssao32[1]:.2f} "
-              f"(<= 1.5), / SSAO-128 = {d[1] / ssao128[1]:.2f}; RMSE {d[3]:.4f} vs SSAO-32 {ssao32[3]:.4f}, "
+        print(f"Target (defaults, 9 cones): frame / SSAO-32 frame = {d[1] / ssao32[1]:.2f} (<= 1.5), "
+              f"/ SSAO-128 = {d[1] / ssao128[1]:.2f}; RMSE {d[3]:.4f} vs SSAO-32 {ssao32[3]:.4f}, "
               f"SSAO-128 {ssao128[3]:.4f}")
+    better = [r for r in cones if r[3] < min(ssao32[3], ssao128[3])]
+    if better:
+        f = min(better, key=lambda r: r[1])
+        print(f"Fastest ConeTraced with a lower RMSE than SSAO: {f[0]}: {f[1]:.0f} ms = "
+              f"{f[1] / ssao32[1]:.2f} x SSAO-32, {f[1] / ssao128[1]:.2f} x SSAO-128, RMSE {f[3]:.4f}")
 
     if args.plots:
         import matplotlib
