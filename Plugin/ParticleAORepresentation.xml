@@ -52,7 +52,7 @@
           data's units. 0 = 4 times the largest particle radius.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfCones" label="Number Of Cones" command="SetNumberOfCones"
-        number_of_elements="1" default_values="9">
+        number_of_elements="1" default_values="6">
         <IntRangeDomain name="range" min="1" max="32"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AOMode"

@@ -104,7 +104,8 @@ public:
 
   ///@{
   /**
-   * ConeTraced: number of cones (1...32, default 9) and each cone's full opening angle in
+   * ConeTraced: number of cones (1...32, default 6: RESULTS.md, 9 or 16 are hardly more exact and
+   * 1.5 or 2.2 times slower) and each cone's full opening angle in
    * degrees (0 = automatic, default: cones of equal solid angle 2 pi / n; at most 160).
    */
   vtkSetClampMacro(NumberOfCones, int, 1, 32);
@@ -118,7 +119,7 @@ public:
    * ConeTraced: how many pyramid levels finer than the cone's footprint each sample reads
    * (default 0: the footprint's own level). The pyramid holds mean densities, so a thin closed
    * layer of spheres (a shell, a membrane) is diluted in coarse voxels and cones see through it
-   * (measured: A = 0.67 instead of 0 inside a shell one sphere thick, 9 cones); 1 to 2 levels
+   * (measured: A = 0.70 instead of 0 inside a shell one sphere thick, 6 cones); 1 to 2 levels
    * finer fixes that (A <= 0.05 with 32 cones and 2) at the price of a slightly larger error on
    * compact molecules (RMSE 0.062 -> 0.068 on il2.pdb, RESULTS.md).
    */
@@ -221,7 +222,7 @@ protected:
   int AOMode = NONE;
   double AORadius = 0.0;
   double AORadiusUsed = 0.0;
-  int NumberOfCones = 9;
+  int NumberOfCones = 6;
   double ConeAperture = 0.0;
   double ConeLevelBias = 0.0;
   int VoxelResolution = 64;

@@ -168,7 +168,7 @@ def main():
             split = [statistics.median(p[i] for p in passes) for i in range(3)]
             label = f"ConeTraced {cones} cones, aperture {'auto' if aperture == 0 else f'{aperture:g} deg'}"
             rows.append((label, statistics.median(times), split, rmse, rmse_c, worst, f"{cones}/{aperture:g}"))
-            if args.plots and cones == 9 and aperture == 0:
+            if args.plots and cones == particleao.vtkParticleAOMapper().GetNumberOfCones() and aperture == 0:
                 ours.window.Render()
                 ours.png(os.path.join(args.plots, "ao-conetraced.png"))
     if args.plots:
@@ -221,10 +221,11 @@ def main():
     ssao128 = [r for r in rows if r[0] == "vtkSSAOPass kernel 128"][0]
     ssao32 = [r for r in rows if r[0] == "vtkSSAOPass kernel 32"][0]
     cones = [r for r in rows if r[0].startswith("ConeTraced")]
-    default = [r for r in cones if r[0] == "ConeTraced 9 cones, aperture auto"]
+    n = particleao.vtkParticleAOMapper().GetNumberOfCones()
+    default = [r for r in cones if r[0] == f"ConeTraced {n} cones, aperture auto"]
     if default:
         d = default[0]
-        print(f"Target (defaults, 9 cones): frame / SSAO-32 frame = {d[1] / ssao32[1]:.2f} (<= 1.5), "
+        print(f"Target (defaults, {n} cones): frame / SSAO-32 frame = {d[1] / ssao32[1]:.2f} (<= 1.5), "
               f"/ SSAO-128 = {d[1] / ssao128[1]:.2f}; RMSE {d[3]:.4f} vs SSAO-32 {ssao32[3]:.4f}, "
               f"SSAO-128 {ssao128[3]:.4f}")
     better = [r for r in cones if r[3] < min(ssao32[3], ssao128[3])]
@@ -264,7 +265,7 @@ def main():
             dims = reader.GetOutput().GetDimensions()
             tiles.append(img.reshape(dims[1], dims[0], -1)[::-1, :, :3])
         fig, axes = plt.subplots(1, 4, figsize=(16, 4.4))
-        for ax, tile, title in zip(axes, tiles, ["no AO (shaded)", "ConeTraced, 9 cones (A)", f"RayCast {args.ref_rays} rays (A)", "vtkSSAOPass kernel 128 (A)"]):
+        for ax, tile, title in zip(axes, tiles, ["no AO (shaded)", f"ConeTraced, {particleao.vtkParticleAOMapper().GetNumberOfCones()} cones (A)", f"RayCast {args.ref_rays} rays (A)", "vtkSSAOPass kernel 128 (A)"]):
             ax.imshow(tile)
             ax.set_title(title)
             ax.axis("off")

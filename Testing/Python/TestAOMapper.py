@@ -171,7 +171,7 @@ def case_closed():
     check(np.isfinite(A).all(), "RayCast: the shell fills the view")
     # Cone tracing on a mean-density pyramid sees through a shell one sphere thick at coarse
     # levels (documented at SetConeLevelBias): with the defaults A is far from 0 (measured
-    # 0.67), with 32 cones reading 2 levels finer it is within CONE_CLOSED.
+    # 0.70 with 6 cones), with 32 cones reading 2 levels finer it is within CONE_CLOSED.
     A = v.render_ao("ConeTraced")
     default = v.around(A, [0, 0, 1.0], 2)
     check(default < 0.75, f"ConeTraced defaults: A = {default:.4f} inside the shell (known dilution, < 0.75)")

@@ -160,25 +160,17 @@ both = covered & np.isfinite(A_ray)
 rmse = float(np.sqrt(np.mean((A_ray[both] - A[both]) ** 2)))
 print(f"Ray Cast (32 rays) vs Cone Traced: RMSE {rmse:.4f}")
 check(rmse <= 0.15, f"Ray Cast vs Cone Traced RMSE {rmse:.4f} <= 0.15")
-# Known issue, outside this representation: vtkParticleAOMapper restarts RayCast's accumulation
-# when the actor's matrix MTime changes, and vtkPVLODActor copies its matrix into the actor it
-# renders with at every render, so in ParaView every render starts again at RaysPerFrame rays.
-# Strict: once the mapper compares the matrix's values, this reports that the flag must go.
-PROGRESSIVE_RAYCAST_KNOWN_BROKEN = True
+# Progressive: rays accumulate over renders while the view stays still. (ParaView's LOD actor
+# touches its matrix at every render; the mapper compares the view by value, not by MTime.)
 display.RaysPerFrame = 8  # 32 rays: 4 renders
+display.TotalRays = 32
 Render(view)
 renders = 1
 while not mapper.IsConverged() and renders < 8:
     Render(view)
     renders += 1
-progressive = mapper.IsConverged()
 print(f"progressive Ray Cast: {mapper.GetNumberOfAccumulatedRays()} rays per pixel after {renders} renders")
-if PROGRESSIVE_RAYCAST_KNOWN_BROKEN and not progressive:
-    print("xfail progressive Ray Cast accumulation across renders (known mapper issue, see above)")
-else:
-    check(progressive and not PROGRESSIVE_RAYCAST_KNOWN_BROKEN,
-          "progressive Ray Cast reaches Total Rays" + (
-              " (it works now: remove PROGRESSIVE_RAYCAST_KNOWN_BROKEN)" if progressive else ""))
+check(mapper.IsConverged() and renders == 4, "progressive Ray Cast reaches Total Rays in 4 renders of 8 rays")
 
 # Coloured by an array through ParaView's lookup table (InterpolateScalarsBeforeMapping is on
 # by default in ParaView: it crashed VTK's sphere mapper).
