@@ -120,8 +120,8 @@ def form_factor(p, centre, a):
 # Tolerances (|A - exact|), from the measurements in RESULTS.md with a margin.
 RAY_MC = 0.03  # 512 rays x 9 pixels: 4 sigma of the Monte Carlo estimate is below 0.03
 RAY_TOP = 0.01  # a pixel centre lies up to half a pixel from the top point: neighbours graze it
-CONE_OPEN = 0.08  # measured 0.028 (lone sphere), 0.064 (plane)
-CONE_ANALYTIC = 0.07  # measured at most 0.057
+CONE_OPEN = 0.11  # measured 0.042 (lone sphere), 0.089 (plane) with 6 cones (9: 0.028, 0.064)
+CONE_ANALYTIC = 0.09  # measured at most 0.072 with 6 cones (9: 0.057)
 CONE_CLOSED = 0.05  # 32 cones, 2 levels finer (measured 0.007); defaults: see case_closed
 
 
