@@ -150,7 +150,9 @@ def main():
     rows.append(("vtkParticleAOMapper None", none_ms, None, None, None, None, "-"))
     rows.append((f"RayCast, {m.GetRaysPerFrame()} rays/frame", ray_frame, None, None, None, None, "-"))
 
-    # ConeTraced configurations.
+    # ConeTraced configurations; the picture is of the default cone count (else the last row).
+    default_cones = particleao.vtkParticleAOMapper().GetNumberOfCones()
+    pictured = None
     m.SetAOModeToConeTraced()
     ours.window.Render()
     build_ms = m.GetSceneBuildTime()
@@ -168,9 +170,14 @@ def main():
             split = [statistics.median(p[i] for p in passes) for i in range(3)]
             label = f"ConeTraced {cones} cones, aperture {'auto' if aperture == 0 else f'{aperture:g} deg'}"
             rows.append((label, statistics.median(times), split, rmse, rmse_c, worst, f"{cones}/{aperture:g}"))
-            if args.plots and cones == particleao.vtkParticleAOMapper().GetNumberOfCones() and aperture == 0:
+            if args.plots and cones == default_cones and aperture == 0:
                 ours.window.Render()
                 ours.png(os.path.join(args.plots, "ao-conetraced.png"))
+                pictured = label
+    if args.plots and pictured is None:
+        ours.window.Render()
+        ours.png(os.path.join(args.plots, "ao-conetraced.png"))
+        pictured = rows[-1][0]
     if args.plots:
         m.SetAOModeToNone()
         m.SetAOOnly(False)
@@ -265,7 +272,7 @@ def main():
             dims = reader.GetOutput().GetDimensions()
             tiles.append(img.reshape(dims[1], dims[0], -1)[::-1, :, :3])
         fig, axes = plt.subplots(1, 4, figsize=(16, 4.4))
-        for ax, tile, title in zip(axes, tiles, ["no AO (shaded)", f"ConeTraced, {particleao.vtkParticleAOMapper().GetNumberOfCones()} cones (A)", f"RayCast {args.ref_rays} rays (A)", "vtkSSAOPass kernel 128 (A)"]):
+        for ax, tile, title in zip(axes, tiles, ["no AO (shaded)", pictured.replace(", aperture auto", "") + " (A)", f"RayCast {args.ref_rays} rays (A)", "vtkSSAOPass kernel 128 (A)"]):
             ax.imshow(tile)
             ax.set_title(title)
             ax.axis("off")
