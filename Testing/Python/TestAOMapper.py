@@ -456,7 +456,16 @@ def case_stress_invalid():
         errors = " ".join(v.log["errors"])
         check("Cannot compute ambient occlusion" in errors and ("point 1" in errors or "point 2" in errors),
               f"{label}: error names the particle: {errors[:160]!r}")
+    # A voxel grid beyond the GPU's limits (llvmpipe: 128 MiB per storage buffer): an error that
+    # names the resolution that fits, drawn without AO.
     m.SetInputData(spheres([[0, 0, 0], [3, 0, 0], [0, 3, 0]], 1.0))
+    m.SetVoxelResolution(2048)
+    v.log["errors"].clear()
+    v.window.Render()
+    errors = " ".join(v.log["errors"])
+    check("Cannot compute ambient occlusion" in errors and ("at most" in errors or "GL_MAX" in errors),
+          f"resolution 2048: a clear error: {errors[-220:]!r}")
+    m.SetVoxelResolution(64)
     v.log["errors"].clear()
     A = v.render_ao("ConeTraced")
     check(np.isfinite(A).sum() > 500 and not v.log["errors"], "fixed data: AO again, no error")

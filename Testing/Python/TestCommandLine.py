@@ -72,7 +72,9 @@ print("without DISPLAY:", p.returncode, p.stderr.strip())
 failures += p.returncode != 2 or "xvfb-run" not in p.stderr
 
 p = run("bench", os.path.join(data, "il2.pdb"), "--resolution", "16", "--runs", "1")
-failures += p.returncode != 0 or "| CPU/Gather |" not in p.stdout
+failures += p.returncode != 0 or "| CPU/Gather |" not in p.stdout or "max error" not in p.stdout
+rows = [l for l in p.stdout.splitlines() if l.startswith("| GPU/") or l.startswith("| CPU/")]
+failures += not rows or any(float(r.rstrip(" |").split("|")[-1]) > 1e-5 for r in rows)
 
 for args, says in ((("voxelize", os.path.join(data, "SOURCES.md"), "-o", vti), "cannot tell the format"),
                    (("voxelize", os.path.join(data, "il2.pdb"), "-o", os.path.join(tmp, "x.png")), "must end in .vdb"),

@@ -225,11 +225,17 @@ def cmd_bench(args):
     reader = read(args.file, args.time)
     n = reader.GetOutput().GetNumberOfPoints()
     stages = ("hash", "scan", "sort", "voxelize", "pyramid", "readback", "total")
-    print("%s: %d particles, resolution %d, %s coverage; median of %d runs, ms\n"
+    print("%s: %d particles, resolution %d, %s coverage; median of %d runs, ms; max error: largest "
+          "|density - CPU reference| over the voxels\n"
           % (args.file, n, args.resolution, "Sampled(%d)" % args.samples if args.samples else "Exact",
              args.runs))
-    print("| backend/method | " + " | ".join(stages) + " |")
-    print("|---" * (len(stages) + 1) + "|")
+    print("| backend/method | " + " | ".join(stages) + " | max error |")
+    print("|---" * (len(stages) + 2) + "|")
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    args.backend, args.method = "cpu", "gather"
+    reference = voxelizer(args, reader)
+    reference.Update()  # the CPU reference every row is compared with
+    ref = vtk_to_numpy(reference.GetOutput().GetPointData().GetArray("density")).astype(float)
     for backend, method in (("gpu", "gather"), ("gpu", "scatter"), ("gpu", "scatter-sorted"),
                             ("gpu", "auto"), ("cpu", "gather")):
         args.backend, args.method = backend, method
@@ -248,7 +254,9 @@ def cmd_bench(args):
         label = "%s/%s" % (fd.GetAbstractArray("backend_used").GetValue(0),
                            fd.GetAbstractArray("method_used").GetValue(0))
         med = [statistics.median(s[i] for s in samples) for i in range(len(stages))]
-        print("| %s | %s |" % (label, " | ".join("%.1f" % m for m in med)))
+        d = vtk_to_numpy(vox.GetOutput().GetPointData().GetArray("density")).astype(float)
+        error = float(abs(d - ref).max()) if d.shape == ref.shape else float("nan")
+        print("| %s | %s | %.1e |" % (label, " | ".join("%.1f" % m for m in med), error))
 
 
 def main(argv=None):
@@ -301,9 +309,10 @@ def main(argv=None):
     common(p)
     p.add_argument("-o", "--output", required=True, help="OUT.vdb or OUT.vti")
     p.set_defaults(run=cmd_voxelize)
-    p = sub.add_parser("bench", help="time every method on a particle file",
+    p = sub.add_parser("bench", help="time every method on a particle file, with its error",
                        description="Per-stage times of Gather, Scatter, ScatterSorted, Auto (GPU) "
-                                   "and the CPU reference, as a markdown table.")
+                                   "and the CPU reference, and each one's largest difference to "
+                                   "the CPU reference, as a markdown table.")
     common(p)
     p.add_argument("--runs", type=int, default=3, help="timed runs per method (median)")
     p.set_defaults(run=cmd_bench)
