@@ -63,9 +63,6 @@ set_tests_properties(GLContext.FallbackToCPU PROPERTIES
   ENVIRONMENT "${test_env};PARTICLEAO_GL=egl;__EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl_vendor.json"
   FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 
-# All C++ test programs: what the sanitizer stage (Utilities/sanitize.sh) builds.
-get_property(cxx_tests GLOBAL PROPERTY particleao_cxx_tests)
-add_custom_target(particleao_cxx_tests DEPENDS ${cxx_tests})
 
 # vtkParticleAOMapper regression images (plain PNG baselines in Testing/Data/Baseline/; a failed
 # comparison leaves the rendered image and the difference in Testing/Temporary/).
@@ -78,7 +75,14 @@ foreach (mode IN ITEMS none cone ray)
     COMMAND TestParticleAOMapper ${mode}
       -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/TestParticleAOMapper_${mode}.png"
       -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  # Label gl too: the sanitizer stage runs them (leak checks off, as for the other test in
+  # VTK's GLX window: Mesa's driver leaves allocations LeakSanitizer cannot attribute).
   set_tests_properties(AO.Image.${mode} PROPERTIES
-    ENVIRONMENT "${test_env}" SKIP_RETURN_CODE 125 LABELS "ao"
+    ENVIRONMENT "${test_env};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"
+    SKIP_RETURN_CODE 125 LABELS "ao;gl"
     FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 endforeach ()
+
+# All C++ test programs: what the sanitizer stage (Utilities/sanitize.sh) builds.
+get_property(cxx_tests GLOBAL PROPERTY particleao_cxx_tests)
+add_custom_target(particleao_cxx_tests DEPENDS ${cxx_tests})
