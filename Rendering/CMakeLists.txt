@@ -1,13 +1,15 @@
 set(classes
   vtkParticleAOMapper)
 
-# Private helpers: the cones of cone tracing, the off-screen buffers. The GPU scene (hash grid,
+# Private helpers: the cones of cone tracing, the estimate pass, the off-screen buffers. The GPU scene (hash grid,
 # pyramid texture) is Filters' ParticleAOSceneGPU, run in the render window's context.
 set(private_sources
   ParticleAOConeSet.cxx
+  ParticleAOEstimatePass.cxx
   ParticleAOFrameBuffers.cxx)
 set(private_headers
   ParticleAOConeSet.h
+  ParticleAOEstimatePass.h
   ParticleAOFrameBuffers.h)
 
 set(shaders

@@ -4,14 +4,11 @@
 #include "vtkParticleAOMapper.h"
 
 #include "ParticleAOConeSet.h"
+#include "ParticleAOEstimatePass.h"
 #include "ParticleAOFrameBuffers.h"
 #include "ParticleAOSceneGPU.h"
 
-#include "AOCommon.h"
 #include "AOComposite.h"
-#include "AOConeTrace.h"
-#include "AOPass.h"
-#include "AORayCast.h"
 #include "AOShadeDec.h"
 #include "AOShadeImpl.h"
 
@@ -20,7 +17,6 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkMath.h"
-#include "vtkMatrix3x3.h"
 #include "vtkInformation.h"
 #include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
@@ -41,7 +37,6 @@
 #include "vtkRenderer.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
-#include "vtkTextureUnitManager.h"
 #include "vtkTimerLog.h"
 #include "vtkWeakPointer.h"
 
@@ -62,10 +57,8 @@ struct vtkParticleAOMapper::Internals
   std::string SceneKey;
   std::string SceneError; // the last build's failure, reported once
   particleao::FrameBuffers Buffers;
-  std::unique_ptr<vtkOpenGLQuadHelper> Quad; // the estimator of QuadMode
-  int QuadMode = -1;
+  particleao::EstimatePass Estimate;
   std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
-  GLuint OverBudget = 0; // storage buffer: the ray caster ran out of its loop budget
   bool OverBudgetReported = false;
   std::string ViewKey;
   unsigned int Frame = 0;
@@ -82,23 +75,15 @@ struct vtkParticleAOMapper::Internals
     {
       this->Window->MakeCurrent();
       this->Scene.Release();
-      if (this->OverBudget)
-      {
-        glDeleteBuffers(1, &this->OverBudget);
-        this->OverBudget = 0;
-      }
+      this->Estimate.Release(this->Window);
       this->Buffers.Release(this->Window);
-      for (auto* quad : { this->Quad.get(), this->CompositeQuad.get() })
+      if (this->CompositeQuad)
       {
-        if (quad)
-        {
-          quad->ReleaseGraphicsResources(this->Window);
-        }
+        this->CompositeQuad->ReleaseGraphicsResources(this->Window);
       }
     }
-    this->Quad.reset();
+    this->Estimate.Release(nullptr);
     this->CompositeQuad.reset();
-    this->QuadMode = -1;
     this->SceneBuilt = false;
     this->SceneKey.clear();
     this->ViewKey.clear();
@@ -143,18 +128,6 @@ void vtkParticleAOMapper::ReleaseGraphicsResources(vtkWindow* window)
 
 namespace
 {
-// Column-major floats of a row-major VTK matrix, for glUniformMatrix*fv(..., GL_FALSE, ...).
-void ColumnMajor(vtkMatrix4x4* m, float out[16])
-{
-  for (int c = 0; c < 4; ++c)
-  {
-    for (int r = 0; r < 4; ++r)
-    {
-      out[4 * c + r] = static_cast<float>(m->GetElement(r, c));
-    }
-  }
-}
-
 // Largest radius of the input (the array's range, else the constant).
 double LargestRadius(vtkPolyData* input, const std::string& name, double radius)
 {
@@ -333,124 +306,27 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   if (estimate)
   {
     // 4. The AO estimate of each covered pixel.
-    const int mode = this->AOMode;
-    if (!impl.Quad || impl.QuadMode != mode)
+    particleao::EstimateSettings settings;
+    settings.RayCast = raycast;
+    settings.AORadius = this->AORadiusUsed;
+    settings.Cones = &cones;
+    settings.TanHalfAperture = tanHalf;
+    settings.LevelBias = this->ConeLevelBias;
+    settings.Rays = rays;
+    settings.Frame = impl.Frame++;
+    bool overBudget = false;
+    std::string error;
+    if (!impl.Estimate.Draw(window, ren, act, impl.Scene, impl.Buffers, settings, reset,
+          overBudget, error))
     {
-      const std::string fs = std::string(AOCommon) + (raycast ? AORayCast : AOConeTrace) + AOPass;
-      impl.Quad.reset(new vtkOpenGLQuadHelper(window,
-        vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
-      impl.QuadMode = mode;
-    }
-    else
-    {
-      window->GetShaderCache()->ReadyShaderProgram(impl.Quad->Program);
-    }
-    vtkShaderProgram* program = impl.Quad->Program;
-    if (!program || !program->GetCompiled())
-    {
-      vtkErrorMacro(<< "Cannot compile the " << this->GetAOModeAsString() << " AO shader.");
+      vtkErrorMacro(<< error);
       impl.WantAO = false;
       this->Superclass::RenderPiece(ren, act);
       return;
     }
-    // View coordinates -> the estimator's scene coordinates, composed in double.
-    vtkNew<vtkMatrix4x4> mcvc, vcmc, toScene, vcScene;
-    vtkMatrix4x4::Multiply4x4(camera->GetModelViewTransformMatrix(), act->GetMatrix(), mcvc);
-    vtkMatrix4x4::Invert(mcvc, vcmc);
-    const double* o = raycast ? impl.Scene.GridOrigin() : impl.Scene.VoxelOrigin();
-    const double scale = raycast ? 1.0 : 1.0 / impl.Scene.VoxelSize();
-    for (int a = 0; a < 3; ++a)
-    {
-      toScene->SetElement(a, a, scale);
-      toScene->SetElement(a, 3, -o[a] * scale);
-    }
-    vtkMatrix4x4::Multiply4x4(toScene, vcmc, vcScene);
-    float m4[16], m3[9];
-    ColumnMajor(vcScene, m4);
-    vtkNew<vtkMatrix3x3> linear, normal;
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        linear->SetElement(r, c, vcScene->GetElement(r, c));
-      }
-    }
-    vtkMatrix3x3::Invert(linear, normal);
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        m3[3 * r + c] = static_cast<float>(normal->GetElement(c, r)); // transposed, column-major
-      }
-    }
-    program->SetUniformMatrix4x4("uVCToScene", m4);
-    program->SetUniformMatrix3x3("uNormalToScene", m3);
-    program->SetUniformf("uAORadius", static_cast<float>(this->AORadiusUsed * scale));
-    impl.Buffers.BindGBufferTextures(program, "uGDepth", "uGNormal");
-    vtkNew<vtkMatrix4x4> dcvc;
-    vtkMatrix4x4::Invert(camera->GetProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1), dcvc);
-    float inverseProjection[16];
-    ColumnMajor(dcvc, inverseProjection);
-    program->SetUniformMatrix4x4("uDCToVC", inverseProjection);
-    const float invSize[2] = { 1.0f / size[0], 1.0f / size[1] };
-    program->SetUniform2f("uInvSize", invSize);
-
-    vtkTextureUnitManager* units = window->GetTextureUnitManager();
-    int pyramidUnit = -1;
     if (raycast)
     {
-      const int* dims = impl.Scene.CellDims();
-      const int cellDims[3] = { dims[0], dims[1], dims[2] };
-      glUniform3i(program->FindUniform("uCellDims"), cellDims[0], cellDims[1], cellDims[2]);
-      program->SetUniformf("uInvCellSize", static_cast<float>(1.0 / impl.Scene.CellSize()));
-      program->SetUniformf("uMaxRadius", static_cast<float>(impl.Scene.MaxRadius()));
-      program->SetUniformi("uRays", rays);
-      glUniform1ui(program->FindUniform("uFrame"), impl.Frame++);
-      const unsigned int budget = impl.Scene.LoopBudget();
-      glUniform1ui(program->FindUniform("uBudget"), budget);
-      const GLuint zero = 0;
-      if (!impl.OverBudget)
-      {
-        glGenBuffers(1, &impl.OverBudget);
-      }
-      glBindBuffer(GL_SHADER_STORAGE_BUFFER, impl.OverBudget);
-      glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(zero), &zero, GL_DYNAMIC_READ);
-      glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, impl.Scene.CellStartsBuffer());
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, impl.Scene.SortedParticlesBuffer());
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, impl.OverBudget);
-    }
-    else
-    {
-      pyramidUnit = units->Allocate();
-      window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + pyramidUnit);
-      glBindTexture(GL_TEXTURE_3D, impl.Scene.PyramidTexture());
-      program->SetUniformi("uPyramid", pyramidUnit);
-      const int* d = impl.Scene.PaddedDims();
-      const float inv[3] = { 1.0f / d[0], 1.0f / d[1], 1.0f / d[2] };
-      program->SetUniform3f("uInvPaddedDims", inv);
-      const int n = static_cast<int>(cones.Weights.size());
-      program->SetUniformi("uCones", n);
-      program->SetUniform3fv("uConeDirs", n, cones.Directions.data());
-      program->SetUniform1fv("uConeWeights", n, cones.Weights.data());
-      program->SetUniformf("uTanHalfAperture", static_cast<float>(tanHalf));
-      program->SetUniformf("uMaxLod", static_cast<float>(impl.Scene.NumberOfLevels() - 1));
-      program->SetUniformf("uStartOffset", 1.0f);
-      program->SetUniformf("uStepFactor", 0.5f); // measured: 1.0 is not better overall
-      program->SetUniformf("uLodBias", static_cast<float>(this->ConeLevelBias));
-    }
-    impl.Buffers.DrawEstimate(window, impl.Quad.get(), reset, raycast);
-    if (raycast)
-    {
-      for (GLuint b = 0; b < 3; ++b)
-      {
-        glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, 0);
-      }
-      GLuint over = 0;
-      glBindBuffer(GL_SHADER_STORAGE_BUFFER, impl.OverBudget);
-      glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(over), &over);
-      glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-      if (over && !impl.OverBudgetReported)
+      if (overBudget && !impl.OverBudgetReported)
       {
         impl.OverBudgetReported = true;
         vtkWarningMacro(<< "RayCast: some pixels needed more than this GPU's per-pixel loop "
@@ -462,13 +338,6 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
       }
       this->AccumulatedRays += rays;
     }
-    else
-    {
-      window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + pyramidUnit);
-      glBindTexture(GL_TEXTURE_3D, 0);
-      units->Free(pyramidUnit);
-    }
-    impl.Buffers.UnbindGBufferTextures();
     impl.HaveImage = true;
     this->Times[2] = lap(since);
   }
@@ -624,7 +493,7 @@ void vtkParticleAOMapper::SetCameraShaderParameters(
       ren->GetActiveCamera()->GetModelViewTransformMatrix(), act->GetMatrix(), modelView);
     vtkMatrix4x4::Multiply4x4(modelView, shift, mcvc);
     float m[16];
-    ColumnMajor(mcvc, m);
+    particleao::ColumnMajor(mcvc, m);
     program->SetUniformMatrix4x4("MCVCMatrix", m);
   }
 }
