@@ -44,6 +44,7 @@ set(private_headers
   ParticleAOVoxelizerKernels.h)
 
 set(shaders
+  glsl/ComputeVersion.glsl
   glsl/Coverage.glsl
   glsl/CoverageExact.glsl
   glsl/HashGridHash.glsl

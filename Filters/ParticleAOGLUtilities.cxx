@@ -1,5 +1,6 @@
 #include "ParticleAOGLUtilities.h"
 
+#include "ComputeVersion.h"   // embedded glsl/ComputeVersion.glsl
 #include "ParticleAOCommon.h" // embedded glsl/ParticleAOCommon.glsl
 
 #include <chrono>
@@ -95,8 +96,9 @@ void ComputeProgram::Build(const char* name, const std::vector<const char*>& sou
   this->Name = name;
   this->LocalSize = localSize;
   std::vector<const char*> all;
-  const std::string header = "#version 430 core\n#define PARTICLEAO_LOCAL_SIZE " +
-    std::to_string(localSize) + "u\n" + defines;
+  const std::string header =
+    "#define PARTICLEAO_LOCAL_SIZE " + std::to_string(localSize) + "u\n" + defines;
+  all.push_back(ComputeVersion);
   all.push_back(header.c_str());
   all.push_back(ParticleAOCommon);
   all.insert(all.end(), sources.begin(), sources.end());

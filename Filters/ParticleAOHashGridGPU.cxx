@@ -40,7 +40,7 @@ void CheckFits(const char* what, std::size_t bytes, long long maxBytes)
     std::ostringstream s;
     s << "the hash grid's " << what << " buffer needs " << bytes
       << " bytes, more than this GL context's GL_MAX_SHADER_STORAGE_BLOCK_SIZE (" << maxBytes
-      << " bytes). Use fewer particles per grid, larger cells (SetCellSize) or the CPU backend.";
+      << " bytes). Use fewer particles per grid or larger cells (SetCellSize).";
     throw std::runtime_error(s.str());
   }
 }

@@ -140,25 +140,13 @@ void LineReader::FailAt(std::size_t line, const std::string& message) const
   throw ParseError(this->Name + ":" + std::to_string(line) + ": " + message);
 }
 
-bool LineReader::ParseDouble(std::string_view token, double& value)
+namespace
 {
-  token = Trim(token);
-  if (!token.empty() && token.front() == '+')
-  {
-    token.remove_prefix(1);
-  }
-  if (token.empty())
-  {
-    return false;
-  }
-  const char* end = token.data() + token.size();
-  auto result = std::from_chars(token.data(), end, value);
-  return result.ec == std::errc() && result.ptr == end && std::isfinite(value);
-}
-
-bool LineReader::ParseInteger(std::string_view token, long long& value)
+// A whole token (spaces around it and a leading '+' allowed) as a number, nothing left over.
+template <typename T>
+bool ParseWhole(std::string_view token, T& value)
 {
-  token = Trim(token);
+  token = LineReader::Trim(token);
   if (!token.empty() && token.front() == '+')
   {
     token.remove_prefix(1);
@@ -170,6 +158,17 @@ bool LineReader::ParseInteger(std::string_view token, long long& value)
   const char* end = token.data() + token.size();
   auto result = std::from_chars(token.data(), end, value);
   return result.ec == std::errc() && result.ptr == end;
+}
+}
+
+bool LineReader::ParseDouble(std::string_view token, double& value)
+{
+  return ParseWhole(token, value) && std::isfinite(value);
+}
+
+bool LineReader::ParseInteger(std::string_view token, long long& value)
+{
+  return ParseWhole(token, value);
 }
 
 void LineReader::FailNotNumber(

@@ -127,23 +127,8 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
     vs.SimdLanes = SimdLanesFor(impl.Renderer);
     const bool atomicFloat =
       HasExtension("GL_NV_shader_atomic_float") && !std::getenv("PARTICLEAO_NO_ATOMIC_FLOAT");
-    try
-    {
-      impl.Voxelizer.Voxelize(impl.Grid, frame, vs, VoxelizerGPU::Method::ScatterSorted,
-        atomicFloat, maxBlock, impl.VoxelizeMs);
-    }
-    catch (const std::runtime_error& e)
-    {
-      // The voxelizer's advice names its CPU backend, which the render context does not have.
-      std::string what = e.what();
-      const std::string cpu = ", or the CPU backend.";
-      const std::size_t at = what.find(cpu);
-      if (at != std::string::npos)
-      {
-        what.replace(at, cpu.size(), " (the mapper's VoxelResolution).");
-      }
-      throw std::runtime_error(what);
-    }
+    impl.Voxelizer.Voxelize(impl.Grid, frame, vs, VoxelizerGPU::Method::ScatterSorted,
+      atomicFloat, maxBlock, impl.VoxelizeMs);
     impl.Voxelizer.BuildPyramid(levels, impl.PyramidMs);
 
     // One mipmapped texture holding every level, copied on the GPU.

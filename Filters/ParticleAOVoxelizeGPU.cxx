@@ -62,7 +62,7 @@ void CheckBuffer(std::size_t bytes, long long maxBytes, const VoxelGridLayout& v
     s << "the density grid " << v.Dims[0] << " x " << v.Dims[1] << " x " << v.Dims[2] << " needs "
       << bytes << " bytes in one buffer, more than this GL context's "
       << "GL_MAX_SHADER_STORAGE_BLOCK_SIZE (" << maxBytes << " bytes). Use a resolution of at "
-      << "most " << int(longest * scale) << ", or the CPU backend.";
+      << "most " << int(longest * scale) << ".";
     throw std::runtime_error(s.str());
   }
 }

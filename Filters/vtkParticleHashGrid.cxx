@@ -183,7 +183,8 @@ bool vtkParticleHashGrid::Build()
     }
     catch (const std::exception& e)
     {
-      vtkErrorMacro(<< "GPU hash grid failed: " << e.what());
+      vtkErrorMacro(<< "GPU hash grid failed: " << e.what()
+                    << " The CPU backend (SetBackendToCPU()) has no GL limits.");
       impl.ReleaseGPU();
       return false;
     }

@@ -491,7 +491,8 @@ int vtkParticleVoxelizer::RequestData(
     }
     catch (const std::exception& e)
     {
-      vtkErrorMacro(<< "GPU voxelization failed: " << e.what());
+      vtkErrorMacro(<< "GPU voxelization failed: " << e.what()
+                    << " The CPU backend (SetBackendToCPU()) has no GL limits.");
       impl.ReleaseGPU();
       return 0;
     }

@@ -33,6 +33,33 @@ void AllocateFloat(vtkTextureObject* texture, vtkOpenGLRenderWindow* window, int
 }
 }
 
+namespace
+{
+// What an off-screen pass changes in VTK's state, restored when it goes out of scope.
+struct SavedState
+{
+  explicit SavedState(vtkOpenGLState* state)
+    : Viewport(state)
+    , Scissor(state)
+    , ClearColour(state)
+    , Blend(state, GL_BLEND)
+    , DepthTest(state, GL_DEPTH_TEST)
+    , ScissorTest(state, GL_SCISSOR_TEST)
+    , DepthMask(state)
+    , BlendFunc(state)
+  {
+  }
+  vtkOpenGLState::ScopedglViewport Viewport;
+  vtkOpenGLState::ScopedglScissor Scissor;
+  vtkOpenGLState::ScopedglClearColor ClearColour;
+  vtkOpenGLState::ScopedglEnableDisable Blend;
+  vtkOpenGLState::ScopedglEnableDisable DepthTest;
+  vtkOpenGLState::ScopedglEnableDisable ScissorTest;
+  vtkOpenGLState::ScopedglDepthMask DepthMask;
+  vtkOpenGLState::ScopedglBlendFuncSeparate BlendFunc;
+};
+}
+
 void FrameBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int height)
 {
   if (width == this->Size[0] && height == this->Size[1] && this->AO->GetHandle())
@@ -53,13 +80,7 @@ void FrameBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int height)
 void FrameBuffers::RenderGBuffer(vtkOpenGLRenderWindow* window, const std::function<void()>& draw)
 {
   vtkOpenGLState* state = window->GetState();
-  vtkOpenGLState::ScopedglViewport viewport(state);
-  vtkOpenGLState::ScopedglScissor scissor(state);
-  vtkOpenGLState::ScopedglClearColor clearColour(state);
-  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable scissorTest(state, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglDepthMask depthMask(state);
+  const SavedState saved(state);
   this->GBuffer->SaveCurrentBindingsAndBuffers();
   this->GBuffer->Bind();
   this->GBuffer->AddColorAttachment(0, this->Colour);
@@ -98,13 +119,7 @@ void FrameBuffers::DrawEstimate(
   vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad, bool clear, bool accumulate)
 {
   vtkOpenGLState* state = window->GetState();
-  vtkOpenGLState::ScopedglViewport viewport(state);
-  vtkOpenGLState::ScopedglScissor scissor(state);
-  vtkOpenGLState::ScopedglClearColor clearColour(state);
-  vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
-  vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
-  vtkOpenGLState::ScopedglEnableDisable scissorTest(state, GL_SCISSOR_TEST);
-  vtkOpenGLState::ScopedglBlendFuncSeparate blendFunc(state);
+  const SavedState saved(state);
   this->Estimate->SaveCurrentBindingsAndBuffers();
   this->Estimate->Bind();
   this->Estimate->AddColorAttachment(0, this->AO);

@@ -14,7 +14,7 @@ import vtk
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 import particleao
-from particleao_testing import observe
+from particleao_testing import observe, spheres
 
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 FAILURES = []
@@ -24,24 +24,6 @@ def check(ok, what):
     print(("ok   " if ok else "FAIL ") + what)
     if not ok:
         FAILURES.append(what)
-
-
-def spheres(centres, radii):
-    """vtkPolyData of spheres: points, one vertex each, a "radius" point array (double)."""
-    centres = np.asarray(centres, dtype=float).reshape(-1, 3)
-    poly = vtk.vtkPolyData()
-    points = vtk.vtkPoints()
-    points.SetData(numpy_to_vtk(centres, deep=1))
-    poly.SetPoints(points)
-    verts = vtk.vtkCellArray()
-    for i in range(len(centres)):
-        verts.InsertNextCell(1)
-        verts.InsertCellPoint(i)
-    poly.SetVerts(verts)
-    r = numpy_to_vtk(np.broadcast_to(np.asarray(radii, dtype=float), (len(centres),)).copy(), deep=1)
-    r.SetName("radius")
-    poly.GetPointData().AddArray(r)
-    return poly
 
 
 class View:

@@ -6,23 +6,12 @@ import sys
 
 import numpy as np
 import vtk
-from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+from vtk.util.numpy_support import vtk_to_numpy
 
 import particleao
+from particleao_testing import spheres
 
 TOL = 1e-5
-
-
-def spheres(centres, radii):
-    centres = np.ascontiguousarray(np.asarray(centres, dtype=np.float64).reshape(-1, 3))
-    pts = vtk.vtkPoints()
-    pts.SetData(numpy_to_vtk(centres, deep=True))
-    poly = vtk.vtkPolyData()
-    poly.SetPoints(pts)
-    r = numpy_to_vtk(np.broadcast_to(np.asarray(radii, dtype=np.float64), (len(centres),)).copy(), deep=True)
-    r.SetName("radius")
-    poly.GetPointData().AddArray(r)
-    return poly
 
 
 def voxelize(poly, backend="GPU", method="Gather", resolution=32, bounds=None, samples=0):
