@@ -47,6 +47,7 @@ set(shaders
   glsl/ComputeVersion.glsl
   glsl/Coverage.glsl
   glsl/CoverageExact.glsl
+  glsl/FixedPoint.glsl
   glsl/HashGridHash.glsl
   glsl/HashGridSort.glsl
   glsl/ParticleAOCommon.glsl

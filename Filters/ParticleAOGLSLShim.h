@@ -30,6 +30,7 @@ using namespace glm;
 #endif
 #include "glsl/CoverageExact.glsl"
 #include "glsl/Coverage.glsl"
+#include "glsl/FixedPoint.glsl"
 #if defined(__GNUC__)
 #pragma GCC diagnostic pop
 #endif

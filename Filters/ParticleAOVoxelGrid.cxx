@@ -57,6 +57,38 @@ VoxelizeFrame MakeVoxelizeFrame(
   return frame;
 }
 
+VoxelizeFrame RestrictFrame(const VoxelizeFrame& frame, const int extent[6])
+{
+  VoxelizeFrame box = frame;
+  for (int a = 0; a < 3; ++a)
+  {
+    box.IndexOffset[a] = frame.IndexOffset[a] + extent[2 * a];
+    box.Voxels.Dims[a] = std::max(0, extent[2 * a + 1] - extent[2 * a] + 1);
+    box.Voxels.Origin[a] = frame.Voxels.Origin[a] + extent[2 * a] * frame.Voxels.Spacing;
+  }
+  return box;
+}
+
+std::vector<float> CropBox(const std::vector<float>& values, const int dims[3], const int extent[6])
+{
+  const int nx = extent[1] - extent[0] + 1, ny = extent[3] - extent[2] + 1, nz = extent[5] - extent[4] + 1;
+  std::vector<float> out;
+  if (nx <= 0 || ny <= 0 || nz <= 0)
+  {
+    return out;
+  }
+  out.reserve(std::size_t(nx) * ny * nz);
+  for (int k = extent[4]; k <= extent[5]; ++k)
+  {
+    for (int j = extent[2]; j <= extent[3]; ++j)
+    {
+      const std::size_t row = extent[0] + std::size_t(dims[0]) * (j + std::size_t(dims[1]) * k);
+      out.insert(out.end(), values.begin() + row, values.begin() + row + nx);
+    }
+  }
+  return out;
+}
+
 unsigned int CoverageLoopIterations(int k)
 {
   // A loop entered once with n iterations counts n + 1 against llvmpipe's limit (the exit test).

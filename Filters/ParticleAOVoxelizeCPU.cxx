@@ -28,7 +28,8 @@ std::vector<float> GatherCPU(
         {
           const glm::vec3 lo = glm::vec3(frame.VoxelOffset[0], frame.VoxelOffset[1],
                                  frame.VoxelOffset[2]) +
-            glm::vec3(float(i), float(j), float(k)) * h;
+            glm::vec3(float(int(i) + frame.IndexOffset[0]), float(int(j) + frame.IndexOffset[1]),
+              float(int(k) + frame.IndexOffset[2])) * h;
           float loMinus[3], hiPlus[3];
           for (int a = 0; a < 3; ++a)
           {
@@ -41,7 +42,7 @@ std::vector<float> GatherCPU(
             c0[a] = cells.CellAxis(loMinus[a], a);
             c1[a] = cells.CellAxis(hiPlus[a], a);
           }
-          float sum = 0.0f;
+          glm::uint sum = 0u; // fixed point, as the shader
           for (int z = c0[2]; z <= c1[2]; ++z)
           {
             for (int y = c0[1]; y <= c1[1]; ++y)
@@ -52,12 +53,12 @@ std::vector<float> GatherCPU(
               for (std::uint32_t p = first; p < last; ++p)
               {
                 const float* q = &grid.SortedParticles[4 * std::size_t(p)];
-                sum += pao_glsl::paoVoxelCoverage(
-                  glm::vec4(q[0], q[1], q[2], q[3]), lo, invH, settings.SamplesPerAxis);
+                sum = pao_glsl::paoAddFixed(sum, pao_glsl::paoToFixed(pao_glsl::paoVoxelCoverage(
+                  glm::vec4(q[0], q[1], q[2], q[3]), lo, invH, settings.SamplesPerAxis)));
               }
             }
           }
-          density[i + nx * (j + ny * k)] = std::min(sum, 1.0f);
+          density[i + nx * (j + ny * k)] = pao_glsl::paoFixedToDensity(sum);
         }
       }
     }
@@ -78,7 +79,8 @@ std::vector<float> ScatterCPU(const float* particles, std::size_t count, const V
   {
     const glm::vec4 q(particles[4 * p], particles[4 * p + 1], particles[4 * p + 2], particles[4 * p + 3]);
     // The voxel box of the sphere, as VoxelizeScatter.glsl computes it.
-    const glm::vec3 rel = (glm::vec3(q) - offset) * invH;
+    const glm::vec3 rel = (glm::vec3(q) - offset) * invH -
+      glm::vec3(float(frame.IndexOffset[0]), float(frame.IndexOffset[1]), float(frame.IndexOffset[2]));
     const float r = q.w * invH;
     int v0[3], v1[3];
     bool outside = false;
@@ -98,7 +100,9 @@ std::vector<float> ScatterCPU(const float* particles, std::size_t count, const V
       {
         for (int x = v0[0]; x <= v1[0]; ++x)
         {
-          const glm::vec3 lo = offset + glm::vec3(float(x), float(y), float(z)) * h;
+          const glm::vec3 lo = offset +
+            glm::vec3(float(x + frame.IndexOffset[0]), float(y + frame.IndexOffset[1]),
+              float(z + frame.IndexOffset[2])) * h;
           density[x + nx * (y + ny * std::size_t(z))] +=
             pao_glsl::paoVoxelCoverage(q, lo, invH, settings.SamplesPerAxis);
         }

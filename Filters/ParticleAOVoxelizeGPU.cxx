@@ -4,6 +4,7 @@
 
 #include "Coverage.h"          // embedded glsl/Coverage.glsl
 #include "CoverageExact.h"     // embedded glsl/CoverageExact.glsl
+#include "FixedPoint.h"        // embedded glsl/FixedPoint.glsl
 #include "PyramidDownsample.h" // embedded glsl/PyramidDownsample.glsl
 #include "VoxelizeClamp.h"     // embedded glsl/VoxelizeClamp.glsl
 #include "VoxelizeGather.h"    // embedded glsl/VoxelizeGather.glsl
@@ -45,6 +46,8 @@ void SetFrameUniforms(const ComputeProgram& program, const VoxelizeFrame& frame,
 {
   const VoxelGridLayout& v = frame.Voxels;
   glUniform3i(program.Uniform("uVoxelDims"), v.Dims[0], v.Dims[1], v.Dims[2]);
+  glUniform3i(program.Uniform("uIndexOffset"), frame.IndexOffset[0], frame.IndexOffset[1],
+    frame.IndexOffset[2]);
   glUniform3f(program.Uniform("uVoxelOffset"), frame.VoxelOffset[0], frame.VoxelOffset[1],
     frame.VoxelOffset[2]);
   glUniform1f(program.Uniform("uVoxelSize"), frame.VoxelSize);
@@ -72,11 +75,12 @@ void CheckBuffer(std::size_t bytes, long long maxBytes, const VoxelGridLayout& v
 namespace
 {
 
-// Gather into level 0: its sum, or (accumulate) add it, in passes of bounded work.
+// Gather into level 0 (fixed-point sums, see glsl/FixedPoint.glsl), in passes of bounded work;
+// ClampStep(fixedPoint = true) turns the sums into densities.
 void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
-  const VoxelizeFrame& frame, const VoxelizeSettings& settings, bool accumulate)
+  const VoxelizeFrame& frame, const VoxelizeSettings& settings)
 {
-  impl.Gather.Build("VoxelizeGather", { CoverageExact, Coverage, VoxelizeGather }, 64);
+  impl.Gather.Build("VoxelizeGather", { CoverageExact, Coverage, FixedPoint, VoxelizeGather }, 64);
   const std::size_t voxels = frame.Voxels.NumberOfVoxels();
   // Work units per voxel and pass: the budget less the row loop's own iterations.
   GLuint budget = 0;
@@ -96,7 +100,6 @@ void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
   glUniform3i(impl.Gather.Uniform("uCellDims"), frame.Cells.Dims[0], frame.Cells.Dims[1],
     frame.Cells.Dims[2]);
   glUniform1f(impl.Gather.Uniform("uMaxRadius"), frame.MaxRadius);
-  glUniform1i(impl.Gather.Uniform("uAccumulate"), accumulate ? 1 : 0);
   glUniform1ui(impl.Gather.Uniform("uBudget"), budget);
   glUniform1ui(impl.Gather.Uniform("uPerCall"), 1 + CoverageLoopIterations(settings.SamplesPerAxis));
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, grid.CellStartsBuffer());
@@ -173,12 +176,13 @@ void ScatterStep(VoxelizerGPU::Internals& impl, GLuint particles, std::size_t co
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 }
 
-// d = min(1, d) over level 0.
-void ClampStep(VoxelizerGPU::Internals& impl, std::size_t voxels)
+// d = min(1, d) over level 0; fixedPoint: level 0 holds a gather's fixed-point sums.
+void ClampStep(VoxelizerGPU::Internals& impl, std::size_t voxels, bool fixedPoint)
 {
-  impl.Clamp.Build("VoxelizeClamp", { VoxelizeClamp }, 256);
+  impl.Clamp.Build("VoxelizeClamp", { FixedPoint, VoxelizeClamp }, 256);
   impl.Clamp.Use();
   glUniform1ui(impl.Clamp.Uniform("uCount"), static_cast<GLuint>(voxels));
+  glUniform1i(impl.Clamp.Uniform("uFixedPoint"), fixedPoint ? 1 : 0);
   impl.Levels[0].Bind(0);
   impl.Clamp.DispatchLinear(voxels);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
@@ -206,15 +210,15 @@ void VoxelizerGPU::Voxelize(const HashGridGPU& grid, const VoxelizeFrame& frame,
   const double t0 = FinishAndNowMs();
   if (method == Method::Gather)
   {
-    GatherStep(impl, grid, frame, settings, false);
-    ClampStep(impl, frame.Voxels.NumberOfVoxels());
+    GatherStep(impl, grid, frame, settings);
+    ClampStep(impl, frame.Voxels.NumberOfVoxels(), true);
   }
   else
   {
     ScatterStep(impl,
       method == Method::ScatterSorted ? grid.SortedParticlesBuffer() : grid.ParticlesBuffer(),
       grid.NumberOfParticles(), frame, settings, atomicFloat);
-    ClampStep(impl, frame.Voxels.NumberOfVoxels());
+    ClampStep(impl, frame.Voxels.NumberOfVoxels(), false);
   }
   CheckGL("voxelizing");
   impl.Progress.Release();
@@ -228,10 +232,12 @@ void VoxelizerGPU::VoxelizeSplit(const HashGridGPU& small, const VoxelizeFrame& 
   Internals& impl = *this->Impl;
   Begin(impl, smallFrame.Voxels, maxBufferBytes);
   const double t0 = FinishAndNowMs();
-  GatherStep(impl, small, smallFrame, settings, true);
+  // min(1, min(1, G) + S) = min(1, G + S) for S >= 0: the gathered part is clamped first.
+  GatherStep(impl, small, smallFrame, settings);
+  ClampStep(impl, smallFrame.Voxels.NumberOfVoxels(), true);
   ScatterStep(impl, large.SortedParticlesBuffer(), large.NumberOfParticles(),
     largeFrame, settings, atomicFloat);
-  ClampStep(impl, smallFrame.Voxels.NumberOfVoxels());
+  ClampStep(impl, smallFrame.Voxels.NumberOfVoxels(), false);
   CheckGL("voxelizing (split gather and scatter)");
   impl.Progress.Release();
   voxelizeMs += FinishAndNowMs() - t0;

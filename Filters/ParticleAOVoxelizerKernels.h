@@ -72,10 +72,14 @@ unsigned int LoopBudgetFor(const std::string& renderer);
 unsigned int SimdLanesFor(const std::string& renderer);
 
 /// Where a voxel grid sits in a hash grid's frame: the voxel origin minus the hash-grid origin
-/// (computed in double, then float), the voxel edge, and the hash grid's cells.
+/// (computed in double, then float), the voxel edge, and the hash grid's cells. The kernels
+/// compute the box `Voxels` of the grid, whose first voxel is `IndexOffset` in the grid (0 for
+/// the whole grid; a rank's share for vtkPParticleVoxelizer): voxel (i,j,k) of the box is the
+/// cube at VoxelOffset + (IndexOffset + (i,j,k)) h, the same floats whatever the box.
 struct VoxelizeFrame
 {
   float VoxelOffset[3] = { 0, 0, 0 };
+  int IndexOffset[3] = { 0, 0, 0 };
   float VoxelSize = 1.0f;
   float MaxRadius = 0.0f;
   VoxelGridLayout Voxels;
@@ -85,7 +89,16 @@ struct VoxelizeFrame
 VoxelizeFrame MakeVoxelizeFrame(
   const VoxelGridLayout& voxels, const HashGridLayout& cells, double maxRadius);
 
-/// CPU reference: gather through the CPU hash grid (vtkSMPTools over z-slabs). Returns d(v).
+/// The frame restricted to the voxels extent[0..1] x extent[2..3] x extent[4..5] (inclusive
+/// indices into frame.Voxels, which must be the whole grid).
+VoxelizeFrame RestrictFrame(const VoxelizeFrame& frame, const int extent[6]);
+
+/// The sub-box extent[6] (inclusive indices into a grid of `dims`) of `values`, x fastest.
+std::vector<float> CropBox(const std::vector<float>& values, const int dims[3], const int extent[6]);
+
+/// CPU reference: gather through the CPU hash grid (vtkSMPTools over z-slabs), summing in the
+/// shader's fixed point (glsl/FixedPoint.glsl), so the bits do not depend on particle order.
+/// Returns d(v).
 std::vector<float> GatherCPU(
   const HashGridCPU& grid, const VoxelizeFrame& frame, const VoxelizeSettings& settings);
 

@@ -1,13 +1,16 @@
-// After a scatter: d(v) = min(1, accumulated coverage), in place (float bits).
-layout(std430, binding = 0) buffer Density { float density[]; };
+// d(v) = min(1, accumulated coverage), in place. uFixedPoint 1: the buffer holds a gather's
+// fixed-point sums (FixedPoint.glsl); 0: a scatter's float sums (their bits).
+layout(std430, binding = 0) buffer Density { uint density[]; };
 
 uniform uint uCount;
+uniform int uFixedPoint;
 
 void main()
 {
   uint v = ParticleAOLinearIndex();
   if (v < uCount)
   {
-    density[v] = min(density[v], 1.0);
+    float d = uFixedPoint != 0 ? paoFixedToDensity(density[v]) : min(uintBitsToFloat(density[v]), 1.0);
+    density[v] = floatBitsToUint(d);
   }
 }

@@ -1,5 +1,8 @@
 // Gather: one invocation per voxel, no atomics. The voxel reads only the hash-grid cells that
-// its cube grown by the largest radius reaches, and sums the coverage of their particles.
+// its cube grown by the largest radius reaches, and sums the coverage of their particles in
+// fixed point (FixedPoint.glsl): the sum's bits do not depend on the order in which particles
+// are visited, so a gather is reproducible run to run and over any split of the particles
+// (passes, MPI ranks). VoxelizeClamp.glsl turns the sums into densities.
 //
 // Bounded work per invocation: some GL implementations cap the loop iterations of one shader
 // invocation (Mesa's llvmpipe: 65,535 for all loops together, after which loops silently stop).
@@ -11,19 +14,19 @@
 // the lanes (VoxelizeSettings::SimdLanes).
 layout(std430, binding = 0) readonly buffer CellStarts { uint cellStarts[]; };
 layout(std430, binding = 1) readonly buffer SortedParticles { vec4 sortedParticles[]; };
-layout(std430, binding = 2) buffer Density { float density[]; };
+layout(std430, binding = 2) buffer Sums { uint sums[]; }; // fixed point, see above
 layout(std430, binding = 3) writeonly buffer More { uint more; };
 layout(std430, binding = 4) buffer Progress { uint progress[]; }; // next candidate, or ~0u: done
 
 uniform uint uCount;          // voxels
-uniform ivec3 uVoxelDims;
+uniform ivec3 uVoxelDims;     // the voxels computed: a box of the grid
+uniform ivec3 uIndexOffset;   // the box's first voxel in the grid
 uniform vec3 uVoxelOffset;    // voxel grid origin relative to the hash grid origin
 uniform float uVoxelSize;
 uniform float uInvCellSize;
 uniform ivec3 uCellDims;
 uniform float uMaxRadius;
 uniform int uSamplesPerAxis;  // 0 = exact
-uniform int uAccumulate;      // 0: the first pass writes the voxel; 1: passes add to it
 uniform uint uPass;           // 0 for the first pass
 uniform uint uBudget;         // work units per voxel and pass, 0 = unlimited
 uniform uint uPerCall;        // units of a candidate that cuts the voxel
@@ -37,7 +40,7 @@ void main()
   }
   uint nx = uint(uVoxelDims.x), ny = uint(uVoxelDims.y);
   ivec3 ijk = ivec3(int(v % nx), int((v / nx) % ny), int(v / (nx * ny)));
-  vec3 lo = uVoxelOffset + vec3(ijk) * uVoxelSize;
+  vec3 lo = uVoxelOffset + vec3(ijk + uIndexOffset) * uVoxelSize;
   vec3 reach = vec3(uMaxRadius);
   ivec3 c0 = ParticleAOCellOf(lo - reach, vec3(uInvCellSize), uCellDims);
   ivec3 c1 = ParticleAOCellOf(lo + vec3(uVoxelSize) + reach, vec3(uInvCellSize), uCellDims);
@@ -51,7 +54,7 @@ void main()
       return;
     }
   }
-  float sum = 0.0;
+  uint sum = 0u;
   uint seen = 0u; // candidates before the current row
   uint used = 0u; // work units spent by this pass
   uint stop = 0u; // where this pass stopped, when full
@@ -83,7 +86,7 @@ void main()
         used += cost;
         if (!misses)
         {
-          sum += paoVoxelCoverage(particle, lo, invVoxelSize, uSamplesPerAxis);
+          sum = paoAddFixed(sum, paoToFixed(paoVoxelCoverage(particle, lo, invVoxelSize, uSamplesPerAxis)));
         }
       }
       seen += last - first;
@@ -97,12 +100,12 @@ void main()
   {
     more = 1u; // every writer writes the same value
   }
-  if (uAccumulate != 0 || uPass > 0u)
+  if (uPass > 0u)
   {
-    density[v] += sum;
+    sums[v] = paoAddFixed(sums[v], sum);
   }
   else
   {
-    density[v] = sum;
+    sums[v] = sum;
   }
 }

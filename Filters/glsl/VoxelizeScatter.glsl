@@ -14,7 +14,8 @@ uniform uint uCount;          // particles x uTiles invocations
 uniform uint uTiles;          // tiles per particle (1 when uTileSize is 0)
 uniform uint uTileSize;       // voxels of the box per invocation, 0 = the whole box. Bounded work
                               // per invocation: llvmpipe stops loops after 65,535 iterations.
-uniform ivec3 uVoxelDims;
+uniform ivec3 uVoxelDims;     // the voxels computed: a box of the grid
+uniform ivec3 uIndexOffset;   // the box's first voxel in the grid
 uniform vec3 uVoxelOffset;
 uniform float uVoxelSize;
 uniform int uSamplesPerAxis;
@@ -49,7 +50,7 @@ void main()
   uint tile = invocation % uTiles;
   vec4 p = particles[i];
   float invVoxelSize = 1.0 / uVoxelSize;
-  vec3 rel = (p.xyz - uVoxelOffset) * invVoxelSize;
+  vec3 rel = (p.xyz - uVoxelOffset) * invVoxelSize - vec3(uIndexOffset); // in the box
   float r = p.w * invVoxelSize;
   ivec3 v0 = clamp(ivec3(floor(rel - vec3(r))), ivec3(0), uVoxelDims - ivec3(1));
   ivec3 v1 = clamp(ivec3(floor(rel + vec3(r))), ivec3(0), uVoxelDims - ivec3(1));
@@ -65,7 +66,7 @@ void main()
   for (int n = begin; n < end; ++n)
   {
     ivec3 v = v0 + ivec3(n % box.x, (n / box.x) % box.y, n / (box.x * box.y));
-    vec3 lo = uVoxelOffset + vec3(v) * uVoxelSize;
+    vec3 lo = uVoxelOffset + vec3(v + uIndexOffset) * uVoxelSize;
     float c = paoVoxelCoverage(p, lo, invVoxelSize, uSamplesPerAxis);
     if (c > 0.0)
     {
