@@ -10,6 +10,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkPointSet.h"
 
+#include <algorithm>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkParticleHashGrid);
@@ -100,6 +101,28 @@ vtkSmartPointer<vtkIdTypeArray> ToIdArray(const std::vector<T>& values, const ch
 }
 }
 
+void vtkParticleHashGrid::SetLayoutHint(const double sphereBounds[6], double maxRadius, vtkIdType count)
+{
+  if (!this->UseLayoutHint || !std::equal(sphereBounds, sphereBounds + 6, this->HintBounds) ||
+    maxRadius != this->HintMaxRadius || count != this->HintCount)
+  {
+    std::copy(sphereBounds, sphereBounds + 6, this->HintBounds);
+    this->HintMaxRadius = maxRadius;
+    this->HintCount = count;
+    this->UseLayoutHint = true;
+    this->Modified();
+  }
+}
+
+void vtkParticleHashGrid::ClearLayoutHint()
+{
+  if (this->UseLayoutHint)
+  {
+    this->UseLayoutHint = false;
+    this->Modified();
+  }
+}
+
 bool vtkParticleHashGrid::Build()
 {
   Internals& impl = *this->Impl;
@@ -121,10 +144,13 @@ bool vtkParticleHashGrid::Build()
 
   // Particles relative to the bounds' minimum, validated.
   const double t0 = particleao::NowMs();
+  // With a layout hint, relative to the hinted box's minimum (the whole set's origin).
+  const bool hint = this->UseLayoutHint && this->HintBounds[0] <= this->HintBounds[1];
+  const double hintOrigin[3] = { this->HintBounds[0], this->HintBounds[2], this->HintBounds[4] };
   particleao::ParticleSet particles;
   std::string error;
   if (!particleao::ExtractParticles(impl.DataSet, this->RadiusArrayName.c_str(), this->Radius,
-        nullptr, particles, error))
+        hint ? hintOrigin : nullptr, particles, error))
   {
     vtkErrorMacro(<< "Cannot build the hash grid: " << error);
     return false;
@@ -133,9 +159,12 @@ bool vtkParticleHashGrid::Build()
   settings.CellSize = this->CellSize;
   settings.MaxNumberOfCells = static_cast<std::size_t>(this->MaxNumberOfCells);
   std::string warning;
-  impl.Layout = particleao::ComputeHashGridLayout(
-    particles.Bounds, particles.MaxRadius, particles.Count, settings, warning);
-  if (particles.Count == 0)
+  impl.Layout = hint
+    ? particleao::ComputeHashGridLayout(this->HintBounds,
+        std::max(this->HintMaxRadius, particles.MaxRadius), std::size_t(this->HintCount), settings, warning)
+    : particleao::ComputeHashGridLayout(
+        particles.Bounds, particles.MaxRadius, particles.Count, settings, warning);
+  if (particles.Count == 0 && !hint)
   {
     for (int a = 0; a < 3; ++a)
     {
@@ -147,7 +176,7 @@ bool vtkParticleHashGrid::Build()
     vtkWarningMacro(<< warning);
   }
   impl.Count = particles.Count;
-  impl.MaxRadius = particles.MaxRadius;
+  impl.MaxRadius = hint ? std::max(this->HintMaxRadius, particles.MaxRadius) : particles.MaxRadius;
   std::copy(particles.Bounds, particles.Bounds + 6, impl.Bounds);
   const double prepare = particleao::NowMs() - t0;
 

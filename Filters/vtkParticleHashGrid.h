@@ -109,6 +109,19 @@ public:
   vtkGetMacro(MaxNumberOfCells, vtkIdType);
   ///@}
 
+  ///@{
+  /**
+   * Lay the grid out for a larger set of particles than the data set holds: the box of all its
+   * spheres, its largest radius and its particle count (vtkPParticleVoxelizer passes those of
+   * all MPI ranks). The grid then has the origin, the cells and the float particle coordinates
+   * that a grid of the whole set would have, so kernels reading it compute the same numbers;
+   * particles outside the box go to the border cells. ClearLayoutHint() returns to a grid of
+   * the data set's own particles (the default).
+   */
+  void SetLayoutHint(const double sphereBounds[6], double maxRadius, vtkIdType count);
+  void ClearLayoutHint();
+  ///@}
+
   enum Backends
   {
     AUTO = 0,
@@ -210,7 +223,7 @@ public:
 #endif
 
   /**
-   * The largest radius of the last Build()'s particles.
+   * The largest radius of the last Build()'s particles (or the layout hint's, when larger).
    */
   double GetMaxRadius();
 
@@ -229,6 +242,10 @@ protected:
   double CellSize = 0.0;
   vtkIdType MaxNumberOfCells = vtkIdType(1) << 24;
   int Backend = AUTO;
+  bool UseLayoutHint = false;
+  double HintBounds[6] = { 0, -1, 0, -1, 0, -1 };
+  double HintMaxRadius = 0.0;
+  vtkIdType HintCount = 0;
   std::string BackendUsed;
   double UploadTime = 0, HashTime = 0, ScanTime = 0, SortTime = 0;
 

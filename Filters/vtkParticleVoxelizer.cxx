@@ -344,9 +344,48 @@ int vtkParticleVoxelizer::RequestData(
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkImageData* output = vtkImageData::GetData(outInfo);
   vtkMultiBlockDataSet* levels = vtkMultiBlockDataSet::GetData(outputVector, 1);
-  Internals& impl = *this->Impl;
   const double t0 = particleao::NowMs();
   this->UpdateProgress(0.0);
+  Result result;
+  if (!this->VoxelizeBox(input, this->UseBounds ? this->Bounds : nullptr, nullptr,
+        this->NumberOfLevels, nullptr, result))
+  {
+    return 0;
+  }
+  particleao::VoxelGridLayout voxels;
+  std::copy(result.Grid, result.Grid + 3, voxels.Origin);
+  voxels.Spacing = result.Grid[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    voxels.Dims[a] = int(result.Grid[4 + a]);
+  }
+  SetImageInformation(outInfo, voxels);
+  this->UpdateProgress(0.9);
+
+  // Outputs: level 0 on port 0, all levels on port 1, field data on both.
+  levels->SetNumberOfBlocks(static_cast<unsigned int>(result.Values.size()));
+  for (std::size_t l = 0; l < result.Values.size(); ++l)
+  {
+    vtkSmartPointer<vtkImageData> image = MakeLevel(voxels, int(l), result.Dims[l], result.Values[l]);
+    levels->SetBlock(static_cast<unsigned int>(l), image);
+    levels->GetMetaData(static_cast<unsigned int>(l))
+      ->Set(vtkCompositeDataSet::NAME(), l == 0 ? "density" : ("density_L" + std::to_string(l)).c_str());
+    if (l == 0)
+    {
+      output->ShallowCopy(image);
+    }
+  }
+  const double totalMs = particleao::NowMs() - t0;
+  this->AddFieldData(output, result, totalMs);
+  this->AddFieldData(levels, result, totalMs);
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+bool vtkParticleVoxelizer::VoxelizeBox(vtkPointSet* input, const double gridBounds[6],
+  const int box[6], int numberOfLevels, const WholeSet* whole, Result& result)
+{
+  Internals& impl = *this->Impl;
 
   // 1. The hash grid (GPU or CPU) of the input.
   vtkDataArray* radii = this->GetInputArrayToProcess(0, input);
@@ -357,6 +396,14 @@ int vtkParticleVoxelizer::RequestData(
   grid->SetBackend(this->Backend == BACKEND_GPU ? vtkParticleHashGrid::GPU
       : this->Backend == BACKEND_CPU           ? vtkParticleHashGrid::CPU
                                                : vtkParticleHashGrid::AUTO);
+  if (whole)
+  {
+    grid->SetLayoutHint(whole->SphereBounds, whole->MaxRadius, whole->Count);
+  }
+  else
+  {
+    grid->ClearLayoutHint();
+  }
   grid->Modified(); // the input's contents may have changed without its MTime on this object
   impl.GridError.clear();
   impl.GridWarnings.clear();
@@ -368,25 +415,31 @@ int vtkParticleVoxelizer::RequestData(
   if (!built)
   {
     vtkErrorMacro(<< "Cannot voxelize: " << impl.GridError);
-    return 0;
+    return false;
   }
   this->UpdateProgress(0.3);
   const bool gpu = std::string(grid->GetBackendUsed()) == "GPU";
 
-  // 2. The voxel grid.
+  // 2. The voxel grid, and the box of it to compute.
   double b[6];
-  if (this->UseBounds)
+  if (gridBounds)
   {
-    std::copy(this->Bounds, this->Bounds + 6, b);
+    std::copy(gridBounds, gridBounds + 6, b);
   }
   else
   {
     grid->GetParticleBounds(b);
   }
   const particleao::VoxelGridLayout voxels = particleao::ComputeVoxelGrid(b, this->Resolution);
-  SetImageInformation(outInfo, voxels);
-  const particleao::VoxelizeFrame frame =
-    particleao::MakeVoxelizeFrame(voxels, grid->GetLayout(), grid->GetMaxRadius());
+  std::copy(voxels.Origin, voxels.Origin + 3, result.Grid);
+  result.Grid[3] = voxels.Spacing;
+  for (int a = 0; a < 3; ++a)
+  {
+    result.Grid[4 + a] = voxels.Dims[a];
+  }
+  const int all[6] = { 0, voxels.Dims[0] - 1, 0, voxels.Dims[1] - 1, 0, voxels.Dims[2] - 1 };
+  const particleao::VoxelizeFrame frame = particleao::RestrictFrame(
+    particleao::MakeVoxelizeFrame(voxels, grid->GetLayout(), grid->GetMaxRadius()), box ? box : all);
   particleao::VoxelizeSettings settings; // LoopBudget set below for the GPU
   settings.SamplesPerAxis = this->Coverage == SAMPLED ? this->SamplesPerAxis : 0;
 
@@ -397,7 +450,8 @@ int vtkParticleVoxelizer::RequestData(
   bool useSplit = false;
   if (method == AUTO || (gpu && method == GATHER))
   {
-    const std::vector<double> sortedRadii = SortedRadiiIfPolydisperse(input, radii, this->Radius);
+    const std::vector<double> sortedRadii =
+      whole ? std::vector<double>() : SortedRadiiIfPolydisperse(input, radii, this->Radius);
     const double edges[3] = { b[1] - b[0], b[3] - b[2], b[5] - b[4] };
     const double scatterCost = 1.0 / std::max(this->AutoGatherFactor, 1e-12);
     if (!sortedRadii.empty())
@@ -407,7 +461,7 @@ int vtkParticleVoxelizer::RequestData(
     }
     if (method == AUTO)
     {
-      const double n = static_cast<double>(grid->GetNumberOfParticles());
+      const double n = whole ? double(whole->Count) : double(grid->GetNumberOfParticles());
       const double h = voxels.Spacing, cs = grid->GetCellSize(), rmax = grid->GetMaxRadius();
       double gatherWork = useSplit ? split.Work() : 0.0;
       if (!useSplit)
@@ -437,28 +491,28 @@ int vtkParticleVoxelizer::RequestData(
     if (!impl.SmallGrid->Build() || !impl.LargeGrid->Build())
     {
       vtkErrorMacro(<< "Cannot voxelize (split into small and large particles): " << impl.GridError);
-      return 0;
+      return false;
     }
   }
-  const char* methodName = useSplit ? "Gather+ScatterLarge"
-    : method == GATHER          ? "Gather"
-    : method == SCATTER         ? "Scatter"
-                                : "ScatterSorted";
+  result.Method = useSplit ? "Gather+ScatterLarge"
+    : method == GATHER     ? "Gather"
+    : method == SCATTER    ? "Scatter"
+                           : "ScatterSorted";
+  result.GPU = gpu;
+  result.Split = useSplit;
 
-  // 4. Density and pyramid.
-  double voxelizeMs = 0, pyramidMs = 0, readbackMs = 0;
-  std::vector<std::vector<float>> values;
-  std::vector<std::array<int, 3>> dims;
-  std::string atomics;
+  // 4. Density and pyramid of the box.
   if (gpu)
   {
     vtkParticleGLContext* context = grid->GetContext();
     const bool atomicFloat = context->HasAtomicFloat() && !std::getenv("PARTICLEAO_NO_ATOMIC_FLOAT");
-    atomics = atomicFloat ? "GL_NV_shader_atomic_float" : "compare-and-swap";
+    if (method != GATHER || useSplit)
+    {
+      result.Atomics = atomicFloat ? "GL_NV_shader_atomic_float" : "compare-and-swap";
+    }
     const long long maxBytes = context->GetMaxStorageBlockSize();
     settings.LoopBudget = particleao::LoopBudgetFor(context->GetRendererString());
     settings.SimdLanes = particleao::SimdLanesFor(context->GetRendererString());
-    const int numberOfLevels = this->NumberOfLevels;
     try
     {
       context->Run([&] {
@@ -471,22 +525,26 @@ int vtkParticleVoxelizer::RequestData(
                                         : particleao::VoxelizerGPU::Method::ScatterSorted;
         if (useSplit)
         {
-          const particleao::VoxelizeFrame smallFrame = particleao::MakeVoxelizeFrame(
-            voxels, impl.SmallGrid->GetLayout(), impl.SmallGrid->GetMaxRadius());
-          const particleao::VoxelizeFrame largeFrame = particleao::MakeVoxelizeFrame(
-            voxels, impl.LargeGrid->GetLayout(), impl.LargeGrid->GetMaxRadius());
+          const particleao::VoxelizeFrame smallFrame = particleao::RestrictFrame(
+            particleao::MakeVoxelizeFrame(
+              voxels, impl.SmallGrid->GetLayout(), impl.SmallGrid->GetMaxRadius()), box ? box : all);
+          const particleao::VoxelizeFrame largeFrame = particleao::RestrictFrame(
+            particleao::MakeVoxelizeFrame(
+              voxels, impl.LargeGrid->GetLayout(), impl.LargeGrid->GetMaxRadius()), box ? box : all);
           impl.GPU->VoxelizeSplit(*impl.SmallGrid->GetGPUGrid(), smallFrame,
-            *impl.LargeGrid->GetGPUGrid(), largeFrame, settings, atomicFloat, maxBytes, voxelizeMs);
+            *impl.LargeGrid->GetGPUGrid(), largeFrame, settings, atomicFloat, maxBytes,
+            result.VoxelizeMs);
         }
         else
         {
-          impl.GPU->Voxelize(*grid->GetGPUGrid(), frame, settings, m, atomicFloat, maxBytes, voxelizeMs);
+          impl.GPU->Voxelize(
+            *grid->GetGPUGrid(), frame, settings, m, atomicFloat, maxBytes, result.VoxelizeMs);
         }
-        impl.GPU->BuildPyramid(numberOfLevels, pyramidMs);
+        impl.GPU->BuildPyramid(numberOfLevels, result.PyramidMs);
         const double r0 = particleao::NowMs();
-        values = impl.GPU->ReadLevels();
-        dims = impl.GPU->LevelDims();
-        readbackMs = particleao::NowMs() - r0;
+        result.Values = impl.GPU->ReadLevels();
+        result.Dims = impl.GPU->LevelDims();
+        result.ReadbackMs = particleao::NowMs() - r0;
       });
     }
     catch (const std::exception& e)
@@ -494,8 +552,13 @@ int vtkParticleVoxelizer::RequestData(
       vtkErrorMacro(<< "GPU voxelization failed: " << e.what()
                     << " The CPU backend (SetBackendToCPU()) has no GL limits.");
       impl.ReleaseGPU();
-      return 0;
+      return false;
     }
+    if (method == GATHER || useSplit)
+    {
+      result.GatherPasses = impl.GPU->GatherPasses();
+    }
+    result.GPUBytes = double(grid->GetGPUBytes()) + double(impl.GPU->GPUBytes());
   }
   else
   {
@@ -507,60 +570,49 @@ int vtkParticleVoxelizer::RequestData(
     std::vector<float> level0 = method == GATHER
       ? particleao::GatherCPU(cpuGrid, frame, settings)
       : particleao::ScatterCPU(cpuGrid.SortedParticles.data(), cpuGrid.SortedIds.size(), frame, settings);
-    voxelizeMs = particleao::NowMs() - v0;
+    result.VoxelizeMs = particleao::NowMs() - v0;
     v0 = particleao::NowMs();
-    values = particleao::BuildPyramidCPU(std::move(level0), voxels.Dims, this->NumberOfLevels);
-    dims = particleao::PyramidDims(voxels.Dims, this->NumberOfLevels);
-    pyramidMs = particleao::NowMs() - v0;
+    result.Values = particleao::BuildPyramidCPU(std::move(level0), frame.Voxels.Dims, numberOfLevels);
+    result.Dims = particleao::PyramidDims(frame.Voxels.Dims, numberOfLevels);
+    result.PyramidMs = particleao::NowMs() - v0;
   }
-  this->UpdateProgress(0.9);
+  if (useSplit)
+  {
+    result.SplitRadius = split.SplitRadius;
+    result.LargeParticles = double(split.Large);
+  }
+  return true;
+}
 
-  // 5. Outputs: level 0 on port 0, all levels on port 1, field data on both.
-  levels->SetNumberOfBlocks(static_cast<unsigned int>(values.size()));
-  for (std::size_t l = 0; l < values.size(); ++l)
+void vtkParticleVoxelizer::AddFieldData(vtkDataObject* output, const Result& result, double totalMs)
+{
+  vtkParticleHashGrid* grid = this->Impl->Grid;
+  vtkFieldData* fd = output->GetFieldData();
+  fd->Initialize();
+  AddValue(fd, "time_hash_ms", grid->GetUploadTime() + grid->GetHashTime());
+  AddValue(fd, "time_scan_ms", grid->GetScanTime());
+  AddValue(fd, "time_sort_ms", grid->GetSortTime());
+  AddValue(fd, "time_voxelize_ms", result.VoxelizeMs);
+  AddValue(fd, "time_pyramid_ms", result.PyramidMs);
+  AddValue(fd, "time_readback_ms", result.ReadbackMs);
+  AddValue(fd, "time_total_ms", totalMs);
+  AddString(fd, "method_used", result.Method.c_str());
+  AddString(fd, "backend_used", result.GPU ? "GPU" : "CPU");
+  AddString(fd, "coverage_used", this->Coverage == SAMPLED ? "Sampled" : "Exact");
+  if (!result.Atomics.empty())
   {
-    vtkSmartPointer<vtkImageData> image = MakeLevel(voxels, int(l), dims[l], values[l]);
-    levels->SetBlock(static_cast<unsigned int>(l), image);
-    levels->GetMetaData(static_cast<unsigned int>(l))
-      ->Set(vtkCompositeDataSet::NAME(), l == 0 ? "density" : ("density_L" + std::to_string(l)).c_str());
-    if (l == 0)
-    {
-      output->ShallowCopy(image);
-    }
+    AddString(fd, "atomics_used", result.Atomics.c_str());
   }
-  const double totalMs = particleao::NowMs() - t0;
-  for (vtkDataObject* out : { static_cast<vtkDataObject*>(output), static_cast<vtkDataObject*>(levels) })
+  if (result.GPU && result.GatherPasses > 0)
   {
-    vtkFieldData* fd = out->GetFieldData();
-    fd->Initialize();
-    AddValue(fd, "time_hash_ms", grid->GetUploadTime() + grid->GetHashTime());
-    AddValue(fd, "time_scan_ms", grid->GetScanTime());
-    AddValue(fd, "time_sort_ms", grid->GetSortTime());
-    AddValue(fd, "time_voxelize_ms", voxelizeMs);
-    AddValue(fd, "time_pyramid_ms", pyramidMs);
-    AddValue(fd, "time_readback_ms", readbackMs);
-    AddValue(fd, "time_total_ms", totalMs);
-    AddString(fd, "method_used", methodName);
-    AddString(fd, "backend_used", gpu ? "GPU" : "CPU");
-    AddString(fd, "coverage_used", settings.SamplesPerAxis > 0 ? "Sampled" : "Exact");
-    if (gpu && (method != GATHER || useSplit))
-    {
-      AddString(fd, "atomics_used", atomics.c_str());
-    }
-    if (gpu && impl.GPU && (method == GATHER || useSplit))
-    {
-      AddValue(fd, "gather_passes", impl.GPU->GatherPasses());
-    }
-    if (useSplit)
-    {
-      AddValue(fd, "split_radius", split.SplitRadius);
-      AddValue(fd, "large_particles", double(split.Large));
-    }
-    AddValue(fd, "gpu_bytes",
-      gpu ? double(grid->GetGPUBytes()) + double(impl.GPU ? impl.GPU->GPUBytes() : 0) : 0.0);
+    AddValue(fd, "gather_passes", result.GatherPasses);
   }
-  this->UpdateProgress(1.0);
-  return 1;
+  if (result.Split)
+  {
+    AddValue(fd, "split_radius", result.SplitRadius);
+    AddValue(fd, "large_particles", result.LargeParticles);
+  }
+  AddValue(fd, "gpu_bytes", result.GPUBytes);
 }
 
 void vtkParticleVoxelizer::PrintSelf(ostream& os, vtkIndent indent)

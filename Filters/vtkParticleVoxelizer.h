@@ -54,9 +54,13 @@
 #include "particleaoFiltersModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
+#include <array>  // For Result
 #include <memory> // For the private implementation
+#include <string> // For Result
+#include <vector> // For Result
 
 class vtkParticleGLContext;
+class vtkPointSet;
 
 class PARTICLEAOFILTERS_EXPORT vtkParticleVoxelizer : public vtkImageAlgorithm
 {
@@ -228,6 +232,39 @@ protected:
   int RequestInformation(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+#ifndef __VTK_WRAP__
+  /// What one voxelization made, for RequestData here and in vtkPParticleVoxelizer.
+  struct Result
+  {
+    double Grid[7] = { 0, 0, 0, 1, 1, 1, 1 }; ///< origin o (3), h, dims (3) of the whole grid
+    std::vector<std::vector<float>> Values;   ///< each level of the box, x fastest
+    std::vector<std::array<int, 3>> Dims;     ///< their dimensions
+    std::string Method, Atomics;
+    bool GPU = false;
+    bool Split = false;
+    double SplitRadius = 0, LargeParticles = 0, GatherPasses = 0, GPUBytes = 0;
+    double VoxelizeMs = 0, PyramidMs = 0, ReadbackMs = 0;
+  };
+  /// The whole set of particles when the input is a part of it (an MPI rank's share).
+  struct WholeSet
+  {
+    double SphereBounds[6];
+    double MaxRadius;
+    vtkIdType Count;
+  };
+  /**
+   * RequestData's steps: the hash grid of `input`, then the density of the voxels `box`
+   * (inclusive extent into the grid; nullptr = all of it) of the grid laid over `gridBounds`
+   * (nullptr = the box of the input's spheres) and `levels` pyramid levels of that box. With
+   * `whole`, the hash grid is laid out and Auto decides as for the whole set, and the
+   * polydisperse split is off (it would decide on a part). Returns false after an error.
+   */
+  bool VoxelizeBox(vtkPointSet* input, const double gridBounds[6], const int box[6], int levels,
+    const WholeSet* whole, Result& result);
+  /// The field data of the class description for `result`, on `output`.
+  void AddFieldData(vtkDataObject* output, const Result& result, double totalMs);
+#endif
 
   double Radius = 1.0;
   int Resolution = 128;
