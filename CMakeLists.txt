@@ -1,6 +1,6 @@
 # ParticleAO: GPU particle voxelization and ambient occlusion for VTK and ParaView.
 #
-# Out-of-tree VTK modules (Filters, Rendering) built against ParaView 5.11's VTK, wrapped into the
+# Out-of-tree VTK modules (Filters, Filters/Parallel, Rendering) built against ParaView 5.11's VTK, wrapped into the
 # Python package `particleao`, and packaged as the ParaView plugin `ParticleAO` from the same
 # libraries (one copy of each). See README.md for the two set-up commands.
 cmake_minimum_required(VERSION 3.16)
@@ -51,7 +51,8 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 vtk_module_find_modules(particleao_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES     ${particleao_module_files}
-  REQUEST_MODULES  ParticleAO::Filters ParticleAO::Rendering ParticleAO::Representation
+  REQUEST_MODULES  ParticleAO::Filters ParticleAO::FiltersParallel ParticleAO::Rendering
+                   ParticleAO::Representation
   PROVIDES_MODULES particleao_modules
   ENABLE_TESTS     OFF) # tests live in Testing/ at the top level (DESIGN.md layout)
 vtk_module_build(
@@ -67,7 +68,7 @@ vtk_module_build(
 # RemotingViews, which `import particleao` must not.
 set(particleao_python_build_dir "${CMAKE_BINARY_DIR}/python")
 vtk_module_wrap_python(
-  MODULES           ParticleAO::Filters ParticleAO::Rendering
+  MODULES           ParticleAO::Filters ParticleAO::FiltersParallel ParticleAO::Rendering
   TARGET            ParticleAO::Python
   PYTHON_PACKAGE    particleao
   MODULE_DESTINATION "${particleao_python_destination}"

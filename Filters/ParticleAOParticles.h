@@ -10,6 +10,8 @@
 #ifndef ParticleAOParticles_h
 #define ParticleAOParticles_h
 
+#include "particleaoFiltersModule.h" // For export macro
+
 #include <cstddef>
 #include <string>
 #include <vector>
@@ -34,7 +36,7 @@ struct ParticleSet
  * is negative (the message names the first bad point and how many there are). `origin` may be
  * nullptr: then the spheres' bounds minimum is the origin.
  */
-bool ExtractParticles(vtkPointSet* input, const char* radiusArray, double radius,
+PARTICLEAOFILTERS_EXPORT bool ExtractParticles(vtkPointSet* input, const char* radiusArray, double radius,
   const double* origin, ParticleSet& out, std::string& error);
 
 }

@@ -5,10 +5,12 @@
 #ifndef ParticleAOTimer_h
 #define ParticleAOTimer_h
 
+#include "particleaoFiltersModule.h" // For export macro
+
 namespace particleao
 {
 /// Milliseconds since a fixed, arbitrary point (std::chrono::steady_clock).
-double NowMs();
+PARTICLEAOFILTERS_EXPORT double NowMs();
 }
 
 #endif

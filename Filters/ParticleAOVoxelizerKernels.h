@@ -13,6 +13,7 @@
 #define ParticleAOVoxelizerKernels_h
 
 #include "ParticleAOHashGridKernels.h"
+#include "particleaoFiltersModule.h" // For export macro
 
 #include <array>
 #include <cstddef>
@@ -37,10 +38,10 @@ struct VoxelGridLayout
 
 /// h = longest edge / resolution, dims = max(1, ceil(edge / h)). Empty or degenerate bounds give a
 /// 1×1×1 grid of edge 1 at the bounds' minimum.
-VoxelGridLayout ComputeVoxelGrid(const double bounds[6], int resolution);
+PARTICLEAOFILTERS_EXPORT VoxelGridLayout ComputeVoxelGrid(const double bounds[6], int resolution);
 
 /// Dimensions of each pyramid level, level 0 first, down to 1×1×1 or `levels` levels (0 = all).
-std::vector<std::array<int, 3>> PyramidDims(const int dims[3], int levels);
+PARTICLEAOFILTERS_EXPORT std::vector<std::array<int, 3>> PyramidDims(const int dims[3], int levels);
 
 /// What to compute: samplesPerAxis 0 = Exact coverage, k > 0 = Sampled(k). LoopBudget: the most
 /// loop iterations one shader invocation may run (0 = no limit). Mesa's llvmpipe stops all loops
@@ -94,7 +95,7 @@ VoxelizeFrame MakeVoxelizeFrame(
 VoxelizeFrame RestrictFrame(const VoxelizeFrame& frame, const int extent[6]);
 
 /// The sub-box extent[6] (inclusive indices into a grid of `dims`) of `values`, x fastest.
-std::vector<float> CropBox(const std::vector<float>& values, const int dims[3], const int extent[6]);
+PARTICLEAOFILTERS_EXPORT std::vector<float> CropBox(const std::vector<float>& values, const int dims[3], const int extent[6]);
 
 /// CPU reference: gather through the CPU hash grid (vtkSMPTools over z-slabs), summing in the
 /// shader's fixed point (glsl/FixedPoint.glsl), so the bits do not depend on particle order.
@@ -109,7 +110,7 @@ std::vector<float> ScatterCPU(const float* particles, std::size_t count, const V
   const VoxelizeSettings& settings);
 
 /// CPU pyramid: levels[0] = `level0` (moved in), then each coarser level.
-std::vector<std::vector<float>> BuildPyramidCPU(std::vector<float> level0, const int dims[3], int levels);
+PARTICLEAOFILTERS_EXPORT std::vector<std::vector<float>> BuildPyramidCPU(std::vector<float> level0, const int dims[3], int levels);
 
 /// The GPU voxelizer; call with the hash grid's GL context current. Throws std::runtime_error
 /// with the reason (GL error, a buffer beyond `maxBufferBytes`).

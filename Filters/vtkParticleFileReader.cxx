@@ -8,6 +8,7 @@
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkNew.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -71,10 +72,30 @@ int vtkParticleFileReader::GetCurrentFrame()
   return this->Impl->CurrentFrame;
 }
 
+namespace
+{
+// Keep the points [piece N / pieces, (piece + 1) N / pieces) and their point data.
+void KeepPiece(vtkPolyData* data, int piece, int pieces)
+{
+  const vtkIdType n = data->GetNumberOfPoints();
+  const vtkIdType begin = n * piece / pieces, end = n * (piece + 1) / pieces;
+  vtkNew<vtkPoints> points;
+  points->SetDataType(data->GetPoints()->GetDataType());
+  points->SetNumberOfPoints(end - begin);
+  points->InsertPoints(0, end - begin, begin, data->GetPoints());
+  vtkNew<vtkPointData> pd;
+  pd->CopyAllocate(data->GetPointData(), end - begin);
+  pd->CopyData(data->GetPointData(), 0, end - begin, begin);
+  data->SetPoints(points);
+  data->GetPointData()->ShallowCopy(pd);
+}
+}
+
 int vtkParticleFileReader::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  outInfo->Set(vtkAlgorithm::CAN_HANDLE_PIECE_REQUEST(), 1);
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_STEPS());
   outInfo->Remove(vtkStreamingDemandDrivenPipeline::TIME_RANGE());
 
@@ -187,6 +208,16 @@ int vtkParticleFileReader::RequestData(
     vtkErrorMacro(<< this->FileName << ": cannot read the file (" << e.what() << ")");
     this->SetErrorCode(vtkErrorCode::FileFormatError);
     return 1;
+  }
+
+  // Piece p of n (MPI ranks, streaming): the particles [p N / n, (p + 1) N / n) in file order.
+  const int pieces = outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    ? outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES())
+    : 1;
+  if (pieces > 1 && output->GetPoints())
+  {
+    const int piece = outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER());
+    KeepPiece(output, piece, pieces);
   }
 
   // One vertex per point: offsets 0..n and connectivity 0..n-1, built without a cell loop.

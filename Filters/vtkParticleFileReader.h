@@ -15,6 +15,10 @@
  * at most the requested time, clamped to the first and last) and reads only that frame. The scan
  * is repeated only when the file name, size or modification time changes.
  *
+ * Pieces (MPI ranks under pvbatch/pvserver, streaming): piece p of n holds the particles
+ * [p N / n, (p + 1) N / n) of the frame in file order, with their point data. Every piece parses
+ * the whole frame (text formats have no index to seek to) and keeps its share.
+ *
  * Errors: a file that cannot be opened or parsed gives one vtkErrorMacro per update, of the form
  * "<file>:<line>: <what is wrong>; expected <what the format wants>", an empty output, and
  * GetErrorCode() = vtkErrorCode::FileFormatError (CannotOpenFileError when the file cannot be

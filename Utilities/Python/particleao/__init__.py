@@ -5,6 +5,7 @@
 VTK (Debian's ``python3-paraview``), so they connect to any VTK pipeline in the same process.
 """
 from .particleaoFilters import *  # noqa: F401,F403
+from .particleaoFiltersParallel import *  # noqa: F401,F403
 from .particleaoRendering import *  # noqa: F401,F403
 
 __version__ = "0.1.0"

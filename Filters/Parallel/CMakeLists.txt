@@ -1,0 +1,6 @@
+# The voxelizer over MPI ranks. Only VTK's ParallelCore (vtkMultiProcessController): the same
+# library runs serially (no controller, or one process) and under pvbatch/pvserver's MPI.
+vtk_module_add_module(ParticleAO::FiltersParallel
+  CLASSES vtkPParticleVoxelizer
+  SOURCES ParticleAOParticleExchange.cxx
+  HEADERS ParticleAOParticleExchange.h)
