@@ -75,7 +75,7 @@ int RoundUp(int value, int multiple)
 }
 
 void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius, int resolution,
-  int levels, bool pyramid)
+  int levels, bool pyramid, const double* gridBounds)
 {
   Internals& impl = *this->Impl;
   // VTK's render context: GLX under glvnd shares EGL's dispatch, so the loader as for EGL.
@@ -120,7 +120,7 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
   impl.ReleaseTexture();
   if (pyramid)
   {
-    const VoxelGridLayout voxels = ComputeVoxelGrid(particles.Bounds, resolution);
+    const VoxelGridLayout voxels = ComputeVoxelGrid(gridBounds ? gridBounds : particles.Bounds, resolution);
     const VoxelizeFrame frame = MakeVoxelizeFrame(voxels, impl.Layout, particles.MaxRadius);
     VoxelizeSettings vs;
     vs.LoopBudget = LoopBudgetFor(impl.Renderer);

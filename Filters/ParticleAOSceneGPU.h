@@ -42,10 +42,11 @@ public:
    * Build from `input` (radius: point-data array `radiusArray`, else `radius`). `resolution`
    * and `levels` (0 = all) are the voxelizer's; `pyramid` false builds only the hash grid (what
    * ray casting needs). Call with a GL 4.3 context current; throws std::runtime_error with the
-   * reason (invalid particles, a grid beyond GL limits, a GL error).
+   * reason (invalid particles, a grid beyond GL limits, a GL error). `gridBounds` (nullptr =
+   * the box of the input's spheres) is the box the voxel grid is laid over.
    */
   void Build(vtkPointSet* input, const char* radiusArray, double radius, int resolution,
-    int levels, bool pyramid);
+    int levels, bool pyramid, const double* gridBounds = nullptr);
   /// Free every GL object (the context must be current).
   void Release();
 

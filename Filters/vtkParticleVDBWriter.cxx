@@ -101,6 +101,11 @@ int vtkParticleVDBWriter::FillInputPortInformation(int, vtkInformation* info)
 
 void vtkParticleVDBWriter::WriteData()
 {
+  this->WriteDataObject(this->GetInput());
+}
+
+void vtkParticleVDBWriter::WriteDataObject(vtkDataObject* input)
+{
   this->SetErrorCode(vtkErrorCode::NoError);
   this->NumberOfGrids = 0;
   this->NumberOfActiveVoxels = 0;
@@ -116,7 +121,6 @@ void vtkParticleVDBWriter::WriteData()
   const std::string target = this->FileName;
 
   // 1. The images: one, or one per block.
-  vtkDataObject* input = this->GetInput();
   std::vector<Level> levels;
   const bool pyramid = vtkMultiBlockDataSet::SafeDownCast(input) != nullptr;
   if (auto* image = vtkImageData::SafeDownCast(input))

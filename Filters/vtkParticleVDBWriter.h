@@ -132,6 +132,8 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   void WriteData() override;
+  /// WriteData() for `input` (vtkPParticleVDBWriter passes the pieces gathered on rank 0).
+  void WriteDataObject(vtkDataObject* input);
 
   char* FileName = nullptr;
   char* ArrayName = nullptr;

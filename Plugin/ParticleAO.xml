@@ -86,7 +86,7 @@
     </SourceProxy>
   </ProxyGroup>
   <ProxyGroup name="filters">
-    <SourceProxy name="ParticleVoxelizer" class="vtkParticleVoxelizer" label="Particle Voxelizer">
+    <SourceProxy name="ParticleVoxelizer" class="vtkPParticleVoxelizer" label="Particle Voxelizer">
       <Documentation
         short_help="Voxel density of spheres (particles) on the GPU, with its mip pyramid."
         long_help="Voxel density of particles given as points (sphere centres) with a radius array.">

@@ -1,7 +1,8 @@
 <ServerManagerConfiguration>
-  <!-- File › Save Data › *.vdb (only in builds with OpenVDB). -->
+  <!-- File › Save Data › *.vdb (only in builds with OpenVDB). A PWriterProxy: ParaView offers it in
+       parallel sessions; vtkPParticleVDBWriter gathers the pieces and rank 0 writes one file. -->
   <ProxyGroup name="writers">
-    <WriterProxy name="ParticleVDBWriter" class="vtkParticleVDBWriter"
+    <PWriterProxy name="ParticleVDBWriter" class="vtkPParticleVDBWriter"
       label="ParticleAO OpenVDB">
       <Documentation short_help="Sparse OpenVDB fog volumes, one grid per pyramid level.">
         Writes an image, or the Particle Voxelizer's pyramid (its Pyramid port), as OpenVDB
@@ -30,6 +31,6 @@
       <Hints>
         <WriterFactory extensions="vdb" file_description="ParticleAO OpenVDB"/>
       </Hints>
-    </WriterProxy>
+    </PWriterProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

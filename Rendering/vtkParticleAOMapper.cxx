@@ -21,6 +21,7 @@
 #include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkOpenGLRenderPass.h"
+#include "vtkPointSet.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
 #include "vtkMatrix4x4.h"
@@ -67,6 +68,9 @@ struct vtkParticleAOMapper::Internals
   int GBufferPass = 0;
   bool HaveImage = false;
   double Shift[3] = { 0, 0, 0 }; // subtracted from the centres before they become float
+  vtkSmartPointer<vtkPointSet> Occluders; // SetAOScene: the scene, when it is not the input
+  double SceneBounds[6] = { 0, -1, 0, -1, 0, -1 };
+  double SceneMaxRadius = 0.0;
   vtkWeakPointer<vtkOpenGLRenderWindow> Window;
 
   void Release(vtkWindow* window)
@@ -142,6 +146,52 @@ double LargestRadius(vtkPolyData* input, const std::string& name, double radius)
 }
 }
 
+int vtkParticleAOMapper::ConeLevels(const double gridBounds[6]) const
+{
+  // The widest footprint a cone reaches at R, in voxels of level 0; its level is the last read.
+  const particleao::ConeSet cones = particleao::MakeConeSet(this->NumberOfCones, this->ConeAperture);
+  const double tanHalf = std::tan(0.5 * cones.ApertureDegrees * 3.14159265358979323846 / 180.0);
+  const double* b = gridBounds;
+  const double edge = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
+  const double h = std::max(edge, 1e-30) / this->VoxelResolution;
+  const double widest = std::max(1.0, 2.0 * this->AORadiusUsed * tanHalf / h);
+  return 2 + static_cast<int>(std::ceil(std::log2(widest)));
+}
+
+void vtkParticleAOMapper::SetAOScene(vtkPointSet* occluders, const double gridBounds[6], double maxRadius)
+{
+  Internals& impl = *this->Impl;
+  impl.Occluders = occluders;
+  std::copy(gridBounds, gridBounds + 6, impl.SceneBounds);
+  impl.SceneMaxRadius = maxRadius;
+  this->Modified();
+}
+
+void vtkParticleAOMapper::ClearAOScene()
+{
+  if (this->Impl->Occluders)
+  {
+    this->Impl->Occluders = nullptr;
+    this->Modified();
+  }
+}
+
+double vtkParticleAOMapper::GetAOReach(const double gridBounds[6], double maxRadius)
+{
+  const double radius = this->AORadius > 0.0 ? this->AORadius : 4.0 * maxRadius;
+  if (this->AOMode != CONE_TRACED)
+  {
+    return radius;
+  }
+  const double saved = this->AORadiusUsed;
+  this->AORadiusUsed = radius;
+  const int levels = this->ConeLevels(gridBounds);
+  this->AORadiusUsed = saved;
+  const double* b = gridBounds;
+  const double h = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4], 1e-30 }) / this->VoxelResolution;
+  return radius + 2.0 * std::ldexp(h, levels - 1) + h;
+}
+
 void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 {
   vtkPolyData* input = this->GetInput();
@@ -190,34 +240,50 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   std::fill(this->Times, this->Times + 4, 0.0);
 
   // 1. The GPU scene, rebuilt only when the data or the voxel settings change.
-  const double largest = LargestRadius(input, this->RadiusArrayName, this->Radius);
+  vtkPointSet* scene = impl.Occluders ? impl.Occluders.Get() : input;
+  const double largest = impl.Occluders ? impl.SceneMaxRadius
+                                        : LargestRadius(input, this->RadiusArrayName, this->Radius);
+  double gridBounds[6];
+  if (impl.Occluders)
+  {
+    std::copy(impl.SceneBounds, impl.SceneBounds + 6, gridBounds);
+  }
+  else
+  {
+    input->GetBounds(gridBounds);
+    for (int a = 0; a < 6; ++a)
+    {
+      gridBounds[a] += (a % 2 ? largest : -largest);
+    }
+  }
   this->AORadiusUsed = this->AORadius > 0.0 ? this->AORadius : 4.0 * largest;
   const particleao::ConeSet cones = particleao::MakeConeSet(this->NumberOfCones, this->ConeAperture);
   const double tanHalf = std::tan(0.5 * cones.ApertureDegrees * 3.14159265358979323846 / 180.0);
-  int levels = 0;
-  if (this->AOMode == CONE_TRACED)
-  {
-    // The widest footprint a cone reaches at R, in voxels of level 0; its level is the last read.
-    double b[6];
-    input->GetBounds(b);
-    const double edge =
-      std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] }) + 2.0 * largest;
-    const double h = std::max(edge, 1e-30) / this->VoxelResolution;
-    const double widest = std::max(1.0, 2.0 * this->AORadiusUsed * tanHalf / h);
-    levels = 2 + static_cast<int>(std::ceil(std::log2(widest)));
-  }
+  const int levels = this->AOMode == CONE_TRACED ? this->ConeLevels(gridBounds) : 0;
+  const bool sceneRadii = impl.Occluders
+    ? impl.Occluders->GetPointData()->GetArray(this->RadiusArrayName.c_str()) != nullptr
+    : hasRadii;
   std::ostringstream sceneKey;
-  sceneKey << input->GetMTime() << ' ' << this->RadiusArrayName << ' ' << this->Radius << ' '
-           << hasRadii << ' ' << (this->AOMode == CONE_TRACED) << ' ' << this->VoxelResolution
+  sceneKey.precision(17);
+  sceneKey << scene->GetMTime() << ' ' << this->RadiusArrayName << ' ' << this->Radius << ' '
+           << sceneRadii << ' ' << (this->AOMode == CONE_TRACED) << ' ' << this->VoxelResolution
            << ' ' << levels;
+  if (impl.Occluders)
+  {
+    for (double v : impl.SceneBounds)
+    {
+      sceneKey << ' ' << v;
+    }
+  }
   if (sceneKey.str() != impl.SceneKey)
   {
     impl.SceneKey = sceneKey.str();
     impl.SceneBuilt = false;
     try
     {
-      impl.Scene.Build(input, hasRadii ? this->RadiusArrayName.c_str() : "", this->Radius,
-        this->VoxelResolution, levels, this->AOMode == CONE_TRACED);
+      impl.Scene.Build(scene, sceneRadii ? this->RadiusArrayName.c_str() : "", this->Radius,
+        this->VoxelResolution, levels, this->AOMode == CONE_TRACED,
+        impl.Occluders ? impl.SceneBounds : nullptr);
       impl.SceneBuilt = true;
       impl.SceneError.clear();
       ++this->SceneBuilds;

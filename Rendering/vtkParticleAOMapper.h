@@ -55,6 +55,7 @@
 #include <string> // For ivars
 
 class vtkFloatArray;
+class vtkPointSet;
 
 class PARTICLEAORENDERING_EXPORT vtkParticleAOMapper : public vtkOpenGLSphereMapper
 {
@@ -162,6 +163,28 @@ public:
   int GetNumberOfAccumulatedRays() const { return this->AccumulatedRays; }
   bool IsConverged() const;
 
+  ///@{
+  /**
+   * The AO scene, when it is not the input: `occluders` (points = centres, radii in the
+   * RadiusArrayName array, else Radius) occlude, the input's particles are drawn, the voxel grid
+   * is laid over `gridBounds`, and `maxRadius` stands for the largest radius (AORadius 0 = 4 x
+   * it). ParaView's parallel representation passes, on each MPI rank, the rank's particles plus
+   * the other ranks' within GetAOReach(), with the box and largest radius of all ranks: every
+   * rank then reads the same global pyramid where its pixels look, and shading does not change
+   * at rank boundaries. ClearAOScene() (the default): the input is the scene.
+   */
+  void SetAOScene(vtkPointSet* occluders, const double gridBounds[6], double maxRadius);
+  void ClearAOScene();
+  ///@}
+
+  /**
+   * How far beyond a particle the AO of its pixels reads the scene, with the current settings,
+   * for a scene over `gridBounds` with radii up to `maxRadius`: AORadius for RayCast (and None);
+   * for ConeTraced, AORadius plus two voxels of the coarsest pyramid level the cones read (the
+   * trilinear footprint of their last sample) plus one of level 0.
+   */
+  double GetAOReach(const double gridBounds[6], double maxRadius);
+
   /**
    * How many times the hash grid (and, for ConeTraced, the pyramid) has been built: once per
    * change of input, radius or voxel settings, not per render.
@@ -200,6 +223,9 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
+  /// Pyramid levels the cones read for a grid over gridBounds (with AORadiusUsed).
+  int ConeLevels(const double gridBounds[6]) const;
+
   vtkParticleAOMapper();
   ~vtkParticleAOMapper() override;
 

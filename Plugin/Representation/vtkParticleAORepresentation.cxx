@@ -11,9 +11,12 @@
 #include "vtkMath.h"
 #include "vtkMatrix4x4.h"
 #include "vtkNew.h"
+#include "vtkMultiProcessController.h"
 #include "vtkObjectFactory.h"
 #include "vtkPVLODActor.h"
 #include "vtkPVRenderView.h"
+#include "ParticleAOParticleExchange.h"
+#include "ParticleAOParticles.h"
 #include "vtkParticleAOMapper.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -85,6 +88,13 @@ vtkSmartPointer<vtkPolyData> WithVertices(vtkPolyData* poly)
   return copy;
 }
 
+// More than one MPI rank?
+bool Parallel()
+{
+  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+  return c && c->GetNumberOfProcesses() > 1;
+}
+
 // Largest radius of the particles in `data`: the named array's range, else the constant.
 double LargestRadius(vtkDataObject* data, const std::string& name, double radius)
 {
@@ -116,6 +126,7 @@ class vtkParticleAORepresentationParticles : public vtkPolyDataAlgorithm
 public:
   static vtkParticleAORepresentationParticles* New();
   vtkTypeMacro(vtkParticleAORepresentationParticles, vtkPolyDataAlgorithm);
+  vtkParticleAORepresentation* Owner = nullptr; // owns this algorithm
 
 protected:
   int FillInputPortInformation(int, vtkInformation* info) override
@@ -153,6 +164,10 @@ protected:
       append->Update();
       output->ShallowCopy(append->GetOutput());
     }
+    if (this->Owner)
+    {
+      this->Owner->UpdateAOScene(output);
+    }
     return 1;
   }
 };
@@ -171,7 +186,9 @@ vtkParticleAORepresentation::vtkParticleAORepresentation()
   this->LODMapper = vtkParticleAOMapper::New();
   this->SetArrayIdNames(nullptr, nullptr);
   this->MultiBlockMaker->Delete();
-  this->MultiBlockMaker = vtkParticleAORepresentationParticles::New();
+  auto* particles = vtkParticleAORepresentationParticles::New();
+  particles->Owner = this;
+  this->MultiBlockMaker = particles;
   this->MultiBlockMaker->AddObserver(vtkCommand::ProgressEvent, this,
     &vtkParticleAORepresentation::HandleGeometryRepresentationProgress);
   this->SetupDefaults();
@@ -226,6 +243,10 @@ void vtkParticleAORepresentation::SetAOMode(int mode)
   {
     m->SetAOMode(mode);
   }
+  if (Parallel())
+  {
+    this->MarkModified(); // the AO reach, hence the ghost particles, change
+  }
 }
 
 void vtkParticleAORepresentation::SetAORadius(double radius)
@@ -233,6 +254,10 @@ void vtkParticleAORepresentation::SetAORadius(double radius)
   for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
   {
     m->SetAORadius(radius);
+  }
+  if (Parallel())
+  {
+    this->MarkModified(); // the AO reach, hence the ghost particles, change
   }
 }
 
@@ -242,6 +267,10 @@ void vtkParticleAORepresentation::SetNumberOfCones(int cones)
   {
     m->SetNumberOfCones(cones);
   }
+  if (Parallel())
+  {
+    this->MarkModified(); // the AO reach, hence the ghost particles, change
+  }
 }
 
 void vtkParticleAORepresentation::SetConeAperture(double degrees)
@@ -249,6 +278,10 @@ void vtkParticleAORepresentation::SetConeAperture(double degrees)
   for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
   {
     m->SetConeAperture(degrees);
+  }
+  if (Parallel())
+  {
+    this->MarkModified(); // the AO reach, hence the ghost particles, change
   }
 }
 
@@ -265,6 +298,10 @@ void vtkParticleAORepresentation::SetVoxelResolution(int resolution)
   for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
   {
     m->SetVoxelResolution(resolution);
+  }
+  if (Parallel())
+  {
+    this->MarkModified(); // the AO reach, hence the ghost particles, change
   }
 }
 
@@ -289,6 +326,56 @@ void vtkParticleAORepresentation::SetAOOnly(bool aoOnly)
   for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
   {
     m->SetAOOnly(aoOnly);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParticleAORepresentation::UpdateAOScene(vtkPolyData* local)
+{
+  vtkMultiProcessController* c = vtkMultiProcessController::GetGlobalController();
+  if (!c || c->GetNumberOfProcesses() <= 1)
+  {
+    for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+    {
+      m->ClearAOScene();
+    }
+    return;
+  }
+  // The figures of all ranks' particles, then the others' particles within reach of ours.
+  vtkParticleAOMapper* mapper = this->GetAOMapper();
+  const std::string name = mapper->GetRadiusArrayName() ? mapper->GetRadiusArrayName() : "";
+  vtkDataArray* radii = name.empty() ? nullptr : local->GetPointData()->GetArray(name.c_str());
+  particleao::ParticleSet mine;
+  std::string error;
+  const bool ok = particleao::ExtractParticles(
+    local, radii ? name.c_str() : "", mapper->GetRadius(), nullptr, mine, error);
+  particleao::GlobalParticles all;
+  if (!particleao::ReduceParticles(
+        c, ok, mine.Bounds, mine.MaxRadius, ok ? vtkIdType(mine.Count) : 0, all))
+  {
+    // The mapper reports invalid particles itself; without the global scene, each rank's AO
+    // would see only its own particles.
+    for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+    {
+      m->ClearAOScene();
+    }
+    return;
+  }
+  particleao::Box box = { 0, -1, 0, -1, 0, -1 };
+  if (mine.Count > 0)
+  {
+    const double reach = mapper->GetAOReach(all.SphereBounds, all.MaxRadius) + all.MaxRadius;
+    for (int a = 0; a < 6; ++a)
+    {
+      box[a] = mine.Bounds[a] + (a % 2 ? reach : -reach);
+    }
+  }
+  vtkIdType ghosts = 0;
+  vtkSmartPointer<vtkPolyData> occluders = particleao::ExchangeParticles(
+    c, local, radii, mapper->GetRadius(), particleao::GatherBoxes(c, box), ghosts);
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetAOScene(occluders, all.SphereBounds, all.MaxRadius);
   }
 }
 

@@ -18,8 +18,17 @@
  *
  * Level of detail is never used (a decimated copy would lose the radii): interaction renders the
  * full data. The backface representation is ignored (impostors have no back faces). The view's
- * bounds include the spheres (padded by the largest radius). In parallel, each rank's AO sees
- * only its own particles; hardware selection (picking) is not specialised for the impostors.
+ * bounds include the spheres (padded by the largest radius). Hardware selection (picking) is not
+ * specialised for the impostors.
+ *
+ * In parallel (pvbatch, pvserver: more than one MPI rank), each rank draws its own particles and
+ * IceT composites the images by depth. The AO of each rank reads the one global scene: the
+ * ranks agree on the box of all spheres and the largest radius (so the voxel grid, its pyramid
+ * and the default AO radius are those of one process), and each rank receives the other ranks'
+ * particles within reach of its own (vtkParticleAOMapper::GetAOReach() plus the largest radius,
+ * ParticleAOParticleExchange.h) as occluders. Shading therefore does not change at rank
+ * boundaries. The exchange is collective and runs when the data or a setting that changes the
+ * reach (AOMode, AORadius, cones, aperture, voxel resolution, radii) changes.
  *
  * @sa vtkParticleAOMapper vtkGeometryRepresentation
  */
@@ -30,6 +39,7 @@
 #include "vtkGeometryRepresentationWithFaces.h"
 
 class vtkParticleAOMapper;
+class vtkPolyData;
 
 class PARTICLEAOREPRESENTATION_EXPORT vtkParticleAORepresentation
   : public vtkGeometryRepresentationWithFaces
@@ -91,6 +101,10 @@ protected:
   void UpdateColoringParameters() override;
 
 private:
+  friend class vtkParticleAORepresentationParticles;
+  /// Under MPI: the occluders and global grid of every rank's AO (collective; see above).
+  void UpdateAOScene(vtkPolyData* local);
+
   vtkParticleAORepresentation(const vtkParticleAORepresentation&) = delete;
   void operator=(const vtkParticleAORepresentation&) = delete;
 };

@@ -107,3 +107,29 @@ foreach (case IN ITEMS stress_repeated stress_invalid stress_offset)
   set_tests_properties(Stress.ao_${case} PROPERTIES ENVIRONMENT "${python_env}"
     LABELS "stress;ao" FAIL_REGULAR_EXPRESSION "Traceback")
 endforeach ()
+
+# ParaView over MPI (ctest -L mpi): TestParallel.py under `mpiexec -n 2` and `-n 3`
+# `pvbatch --symmetric`, against one process: the voxelizer's pieces bit for bit (Gather), the
+# .vdb and .pvti written from the distributed image, collective errors, and IceT-composited
+# screenshots of the "Particle AO" representation and of a Volume against the serial run's
+# (Parallel.render.1, a fixture). Every rank's output is checked; any VTK error fails the entry.
+find_program(MPIEXEC mpiexec REQUIRED)
+set(parallel_tmp "${CMAKE_CURRENT_BINARY_DIR}/parallel")
+file(MAKE_DIRECTORY "${parallel_tmp}")
+set(parallel_env ${python_env} "PARTICLEAO_TEST_TMP=${parallel_tmp}")
+add_test(NAME Parallel.render.1
+  COMMAND "${PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestParallel.py" render "${parallel_tmp}")
+set_tests_properties(Parallel.render.1 PROPERTIES ENVIRONMENT "${parallel_env}" LABELS "mpi"
+  FIXTURES_SETUP parallel_render_reference FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+foreach (ranks IN ITEMS 2 3)
+  foreach (case IN ITEMS voxels vdb pvti errors render)
+    add_test(NAME Parallel.${case}.${ranks}
+      COMMAND "${MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
+              "${PVBATCH}" --symmetric --force-offscreen-rendering
+              "${CMAKE_CURRENT_SOURCE_DIR}/TestParallel.py" ${case} "${parallel_tmp}")
+    set_tests_properties(Parallel.${case}.${ranks} PROPERTIES ENVIRONMENT "${parallel_env}"
+      LABELS "mpi" PROCESSORS ${ranks} FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+  endforeach ()
+  set_tests_properties(Parallel.render.${ranks} PROPERTIES FIXTURES_REQUIRED parallel_render_reference)
+endforeach ()

@@ -1,0 +1,350 @@
+"""ParaView over MPI: the plugin under `mpiexec -n N pvbatch --symmetric`, against one process.
+
+    mpiexec --allow-run-as-root --oversubscribe -n 3 pvbatch --symmetric TestParallel.py CASE [DIR]
+
+Cases (every rank runs the script; ParaView's pipeline hands each rank its piece):
+- voxels: the plugin's PDB reader (pieces in file order) -> "Particle Voxelizer" on real data
+  (1tii.pdb, rho.pdb); every rank's piece of every pyramid level equals the same voxels of the
+  serial vtkParticleVoxelizer (run on each rank on the whole file) bit for bit for Gather (GPU
+  and CPU backends) and to 2 ulp for ScatterSorted; the shares cover the whole grid; the
+  distributed image's whole extent is the serial grid's. Also particles that are all on rank 0.
+- vdb: the pyramid saved with Save Data as one .vdb from the distributed image; read back with
+  pyopenvdb on rank 0, every grid equals the serial writer's file of the serial voxelizer.
+- pvti: the distributed image saved with ParaView's parallel XML image writer, read back on
+  rank 0, equals the serial density (ParaView's writers take the distributed image).
+- errors: a NaN radius on the last rank only: every rank reports an error and returns (none
+  waits forever), the next update with valid data works.
+- render DIR: screenshots of the "Particle AO" representation (Cone Traced, Ray Cast; AO only)
+  and of the voxelizer's density as a Volume, composited by IceT; with one rank they are written
+  to DIR as the reference, with more they are compared with DIR's (ctest runs the serial case
+  first, as a fixture).
+A failed check or any VTK error/warning (ctest's FAIL_REGULAR_EXPRESSION) fails the test.
+"""
+import math
+import os
+import sys
+import tempfile
+
+import numpy as np
+from paraview import servermanager
+from paraview.simple import (CreateView, Delete, GetColorTransferFunction, GetOpacityTransferFunction, LoadPlugin, OutputPort, ProgrammableSource, Render,
+                             SaveData, SaveScreenshot, Show, UpdatePipeline)
+
+LoadPlugin(os.environ["PARTICLEAO_PLUGIN"], remote=False, ns=globals())
+import particleao  # noqa: E402  before the first GetClientSideObject()
+import vtk  # noqa: E402
+from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+from vtkmodules.vtkParallelCore import vtkMultiProcessController  # noqa: E402
+
+CONTROLLER = vtkMultiProcessController.GetGlobalController()
+RANK = CONTROLLER.GetLocalProcessId()
+RANKS = CONTROLLER.GetNumberOfProcesses()
+DATA = os.environ["PARTICLEAO_DATA"]
+FAILURES = []
+
+
+def check(ok, what):
+    print("[rank %d/%d] %s %s" % (RANK, RANKS, "ok  " if ok else "FAIL", what), flush=True)
+    if not ok:
+        FAILURES.append(what)
+
+
+def all_ranks(ok):
+    """True on every rank when `ok` is true on all (collective)."""
+    out = vtk.vtkIntArray()
+    mine = vtk.vtkIntArray()
+    mine.InsertNextValue(1 if ok else 0)
+    CONTROLLER.AllReduce(mine, out, 1)  # 1 = MIN_OP
+    return out.GetValue(0) == 1
+
+
+def values(image):
+    """Point scalars of an image piece as a (z, y, x) array, with its extent."""
+    e = image.GetExtent()
+    shape = (e[5] - e[4] + 1, e[3] - e[2] + 1, e[1] - e[0] + 1)
+    a = image.GetPointData().GetScalars()
+    if a is None or min(shape) <= 0:
+        return e, np.zeros((0, 0, 0), np.float32)
+    return e, vtk_to_numpy(a).reshape(shape)
+
+
+def serial(path, resolution, method, backend):
+    """The serial vtkParticleVoxelizer on the whole file (the reference), its pyramid blocks."""
+    reader = particleao.vtkParticlePDBReader()
+    reader.SetFileName(path)
+    vox = particleao.vtkParticleVoxelizer()
+    vox.SetInputConnection(reader.GetOutputPort())
+    vox.SetResolution(resolution)
+    getattr(vox, "SetMethodTo" + method)()
+    getattr(vox, "SetBackendTo" + backend)()
+    vox.Update()
+    mb = vox.GetOutputDataObject(1)
+    return [values(mb.GetBlock(i))[1] for i in range(mb.GetNumberOfBlocks())], vox
+
+
+def compare_levels(pieces, reference, exact, what):
+    """Each rank's piece of each level against the same voxels of the serial levels."""
+    worst, bitwise = 0.0, True
+    for level, piece in enumerate(pieces):
+        e, got = values(piece)
+        if got.size == 0:
+            continue
+        want = reference[level][e[4]:e[5] + 1, e[2]:e[3] + 1, e[0]:e[1] + 1]
+        if want.shape != got.shape:
+            check(False, "%s: level %d piece %s has shape %s, serial %s" % (what, level, e, got.shape, want.shape))
+            return
+        bitwise = bitwise and np.array_equal(got.view(np.uint32), want.view(np.uint32))
+        worst = max(worst, float(np.abs(got - want).max()))
+    if exact:
+        check(bitwise, "%s: every level's piece has the serial bits (max |diff| %.3g)" % (what, worst))
+    else:
+        check(worst <= 2.4e-7, "%s: every level's piece within 2 ulp of serial (max |diff| %.3g)" % (what, worst))
+
+
+def coverage_of_shares(extent, whole):
+    """Rank 0: do the ranks' level-0 extents cover the whole extent (and each a part of it)?"""
+    gathered = vtk.vtkIntArray()
+    mine = vtk.vtkIntArray()
+    for v in extent:
+        mine.InsertNextValue(v)
+    CONTROLLER.AllGather(mine, gathered)
+    extents = [[gathered.GetValue(6 * r + i) for i in range(6)] for r in range(RANKS)]
+    covered = np.zeros((whole[5] + 1, whole[3] + 1, whole[1] + 1), bool)
+    for e in extents:
+        if e[1] >= e[0]:
+            covered[e[4]:e[5] + 1, e[2]:e[3] + 1, e[0]:e[1] + 1] = True
+    parts = all(e != list(whole) for e in extents)
+    return bool(covered.all()), parts, extents
+
+
+def case_voxels():
+    for name, resolution in (("1tii.pdb", 96), ("rho.pdb", 80)):
+        path = os.path.join(DATA, name)
+        reader = ParticleAOPDBReader(FileName=path)  # noqa: F821 (defined by LoadPlugin)
+        for method, backend, exact in (("Gather", "GPU", True), ("Gather", "CPU", True),
+                                       ("ScatterSorted", "GPU", False)):
+            vox = ParticleVoxelizer(Input=reader)  # noqa: F821
+            vox.Resolution = resolution
+            vox.Method = {"Gather": "Gather", "ScatterSorted": "Scatter (sorted)"}[method]
+            vox.Backend = {"GPU": "GPU", "CPU": "CPU (reference)"}[backend]
+            UpdatePipeline(proxy=vox)
+            local = vox.GetClientSideObject()
+            mb = local.GetOutputDataObject(1)
+            image = local.GetOutputDataObject(0)
+            what = "%s %s/%s on %d ranks" % (name, method, backend, RANKS)
+            reference, direct = serial(path, resolution, method, backend)
+            fd = image.GetFieldData()
+            print("[rank %d] %s: extent %s, ghost particles %d, distributed levels %d, method %s" % (
+                RANK, what, image.GetExtent(), fd.GetArray("ghost_particles").GetValue(0),
+                fd.GetArray("distributed_levels").GetValue(0),
+                fd.GetAbstractArray("method_used").GetValue(0)), flush=True)
+            compare_levels([mb.GetBlock(i) for i in range(mb.GetNumberOfBlocks())], reference, exact, what)
+            whole = list(direct.GetOutput().GetExtent())
+            key = vtk.vtkStreamingDemandDrivenPipeline.WHOLE_EXTENT()
+            advertised = list(local.GetOutputInformation(0).Get(key))
+            check(advertised == whole, "%s: the pipeline's WHOLE_EXTENT %s is the serial grid's %s" % (
+                what, advertised, whole))
+            covered, parts, extents = coverage_of_shares(list(image.GetExtent()), whole)
+            check(covered and parts, "%s: the shares %s cover the grid, each a part of it" % (what, extents))
+            Delete(vox)
+        Delete(reader)
+
+    # All particles on rank 0 (as ParaView's sources that cannot split make them).
+    reader = particleao.vtkParticlePDBReader()
+    reader.SetFileName(os.path.join(DATA, "1tii.pdb"))
+    reader.Update()
+    data = reader.GetOutput() if RANK == 0 else vtk.vtkPolyData()
+    vox = particleao.vtkPParticleVoxelizer()
+    vox.SetInputData(data)
+    vox.SetResolution(64)
+    vox.SetMethodToGather()
+    vox.UpdatePiece(RANK, RANKS, 0)
+    reference, _ = serial(os.path.join(DATA, "1tii.pdb"), 64, "Gather", "GPU")
+    mb = vox.GetOutputDataObject(1)
+    compare_levels([mb.GetBlock(i) for i in range(mb.GetNumberOfBlocks())], reference, True,
+                   "1tii.pdb all on rank 0, Gather")
+
+
+def read_vdb(path):
+    import pyopenvdb
+    grids, _ = pyopenvdb.readAll(path)
+    out = {}
+    for g in grids:
+        lo, hi = g.evalActiveVoxelBoundingBox()
+        shape = tuple(int(hi[i] - lo[i] + 1) for i in range(3))
+        a = np.zeros(shape, np.float32)
+        if g.activeVoxelCount() > 0:
+            g.copyToArray(a, ijk=lo)
+        out[g.name] = (tuple(lo), a)
+    return out
+
+
+def case_vdb():
+    if not hasattr(particleao, "vtkPParticleVDBWriter"):
+        check(True, "this build has no OpenVDB: nothing to write")
+        return
+    path = os.path.join(DATA, "1tii.pdb")
+    tmp = os.environ.get("PARTICLEAO_TEST_TMP", tempfile.gettempdir())
+    parallel_file = os.path.join(tmp, "parallel-%d.vdb" % RANKS)
+    serial_file = os.path.join(tmp, "serial-%d.vdb" % RANKS)
+    reader = ParticleAOPDBReader(FileName=path)  # noqa: F821
+    vox = ParticleVoxelizer(Input=reader)  # noqa: F821
+    vox.Resolution = 64
+    vox.Method = "Gather"
+    SaveData(parallel_file, proxy=OutputPort(vox, 1))
+    if RANK == 0:
+        _, direct = serial(path, 64, "Gather", "GPU")
+        writer = particleao.vtkParticleVDBWriter()
+        writer.SetInputConnection(direct.GetOutputPort(1))
+        writer.SetFileName(serial_file)
+        check(writer.Write() == 1, "serial writer wrote %s" % serial_file)
+        try:
+            import pyopenvdb  # noqa: F401
+        except ImportError:
+            check(os.path.getsize(parallel_file) > 0, "wrote %s (pyopenvdb missing: not read back)" % parallel_file)
+            return
+        got, want = read_vdb(parallel_file), read_vdb(serial_file)
+        check(sorted(got) == sorted(want), "grids %s (serial %s)" % (sorted(got), sorted(want)))
+        same = all(k in got and got[k][0] == want[k][0] and np.array_equal(got[k][1], want[k][1]) for k in want)
+        check(same, "%d grids read back from the distributed write equal the serial file's" % len(want))
+
+
+def case_pvti():
+    path = os.path.join(DATA, "rho.pdb")
+    tmp = os.environ.get("PARTICLEAO_TEST_TMP", tempfile.gettempdir())
+    out = os.path.join(tmp, "rho-%d.pvti" % RANKS)
+    reader = ParticleAOPDBReader(FileName=path)  # noqa: F821
+    vox = ParticleVoxelizer(Input=reader)  # noqa: F821
+    vox.Resolution = 64
+    vox.Method = "Gather"
+    # Inline binary: Debian's VTK cannot read back the default appended data (its XML parser
+    # stops at the raw bytes: "not well-formed (invalid token)"; shared/STACK.md).
+    SaveData(out, proxy=OutputPort(vox, 0), DataMode="Binary")
+    CONTROLLER.Barrier()
+    if RANK == 0:
+        r = vtk.vtkXMLPImageDataReader()
+        r.SetFileName(out)
+        r.Update()
+        got = values(r.GetOutput())[1]
+        want = serial(path, 64, "Gather", "GPU")[0][0]
+        check(got.shape == want.shape and np.array_equal(got, want),
+              "the .pvti of %d pieces read back equals the serial density %s" % (RANKS, want.shape))
+
+
+def case_errors():
+    errors = []
+
+    def on_error(obj, event, data=None):
+        errors.append(str(data))
+
+    on_error.CallDataType = vtk.VTK_STRING
+    reader = particleao.vtkParticlePDBReader()
+    reader.SetFileName(os.path.join(DATA, "il2.pdb"))
+    reader.UpdatePiece(RANK, RANKS, 0)
+    data = vtk.vtkPolyData()
+    data.DeepCopy(reader.GetOutput())
+    vox = particleao.vtkPParticleVoxelizer()
+    vox.SetInputData(data)
+    vox.SetResolution(32)
+    vox.AddObserver("ErrorEvent", on_error)
+    executive = vox.GetExecutive()
+    executive.AddObserver("ErrorEvent", on_error)
+    if RANK == RANKS - 1:
+        data.GetPointData().GetArray("radius").SetValue(3, math.nan)
+    vox.UpdatePiece(RANK, RANKS, 0)
+    mine = [e for e in errors if "radius" in e or "another rank" in e]
+    check(len(mine) >= 1, "an error on every rank: %s" % (mine[:1],))
+    if RANK == RANKS - 1:
+        check(any("rank %d" % RANK in e and "radius" in e for e in errors), "the bad rank's error names it and the radius")
+    # Fixed: the next update works on every rank.
+    errors.clear()
+    if RANK == RANKS - 1:
+        data.GetPointData().GetArray("radius").SetValue(3, 1.5)
+        data.Modified()
+    vox.Modified()
+    vox.UpdatePiece(RANK, RANKS, 0)
+    check(not errors and vox.GetOutput().GetNumberOfPoints() > 0, "after the fix every rank has its piece")
+
+
+def screenshot(view, path):
+    SaveScreenshot(path, view, ImageResolution=[300, 300], TransparentBackground=0)
+
+
+def png(path):
+    r = vtk.vtkPNGReader()
+    r.SetFileName(path)
+    r.Update()
+    w, h, _ = r.GetOutput().GetDimensions()
+    return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(float)
+
+
+def case_render(folder):
+    view = CreateView("RenderView")
+    view.ViewSize = [300, 300]
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.0, 0.0, 0.0]
+    view.UseFXAA = 0
+    reader = ParticleAOPDBReader(FileName=os.path.join(DATA, "1tii.pdb"))  # noqa: F821
+    display = Show(reader, view)
+    display.SetRepresentationType("Particle AO")
+    display.AOOnly = 1
+    view.ResetCamera()
+    view.CameraPosition = [view.CameraFocalPoint[0] + 40, view.CameraFocalPoint[1] + 120, view.CameraFocalPoint[2] + 60]
+    view.ResetCamera()
+    shots = []
+    display.AOMode = "Cone Traced"
+    Render(view)
+    shots.append(("ao-cone", "AO only, Cone Traced (6 cones)"))
+    screenshot(view, os.path.join(folder, "parallel-%d-ao-cone.png" % RANKS))
+    # 16 rays per render, 4 renders: a rank also shades its particles that others hide (IceT
+    # drops them later), deep pixels whose 64 rays at once would exceed llvmpipe's loop budget.
+    display.AOMode = "Ray Cast"
+    display.RaysPerFrame = 16
+    display.TotalRays = 64
+    for _ in range(4):
+        Render(view)
+    shots.append(("ao-ray", "AO only, Ray Cast (64 rays)"))
+    screenshot(view, os.path.join(folder, "parallel-%d-ao-ray.png" % RANKS))
+    display.Visibility = 0
+    vox = ParticleVoxelizer(Input=reader)  # noqa: F821
+    vox.Resolution = 64
+    vox.Method = "Gather"
+    volume = Show(vox, view)
+    volume.SetRepresentationType("Volume")
+    volume.ColorArrayName = ["POINTS", "density"]
+    # One fixed transfer function and opacity unit distance (the automatic ones come from the data
+    # information, which under --symmetric is each rank's piece).
+    lut = GetColorTransferFunction("density")
+    lut.RescaleTransferFunction(0.0, 1.0)
+    GetOpacityTransferFunction("density").RescaleTransferFunction(0.0, 1.0)
+    lut.AutomaticRescaleRangeMode = "Never"
+    volume.ScalarOpacityUnitDistance = 2.0
+    Render(view)
+    shots.append(("volume", "the voxelizer's density as a Volume"))
+    screenshot(view, os.path.join(folder, "parallel-%d-volume.png" % RANKS))
+    Delete(view)
+    del view
+    if RANKS == 1 or RANK != 0:
+        return
+    for key, what in shots:
+        got = png(os.path.join(folder, "parallel-%d-%s.png" % (RANKS, key)))
+        want = png(os.path.join(folder, "parallel-1-%s.png" % key))
+        diff = np.abs(got - want)
+        lit = float((want > 8).mean())
+        check(lit > 0.05, "%s: the serial image shows the data (%.0f %% of channels lit)" % (what, 100 * lit))
+        bad = float((diff > 24).mean())
+        check(diff.mean() < 1.0 and bad < 0.002,
+              "%s on %d ranks vs 1: mean |diff| %.3f / 255, %.3f %% of channels off by > 24" % (
+                  what, RANKS, diff.mean(), 100 * bad))
+
+
+case = sys.argv[1]
+if case == "render":
+    case_render(sys.argv[2])
+else:
+    {"voxels": case_voxels, "vdb": case_vdb, "pvti": case_pvti, "errors": case_errors}[case]()
+ok = all_ranks(not FAILURES)
+print("[rank %d] %s" % (RANK, "ok" if ok else "FAILED: %s" % FAILURES), flush=True)
+if not ok:
+    sys.exit(1)  # (success ends the script normally: pvbatch's sys.exit(0) skips MPI_Finalize)
