@@ -7,7 +7,10 @@
  * grid, and its mip pyramid (each coarser voxel the mean of its 2×2×2 children). It first bins the
  * particles in a vtkParticleHashGrid, then fills the voxels by one of:
  * - Gather: one GPU invocation per voxel; it reads only the hash-grid cells that its cube grown by
- *   the largest radius reaches. No atomics.
+ *   the largest radius reaches. No atomics. The coverages are summed in fixed point (units of
+ *   2^-30, saturating; glsl/FixedPoint.glsl), so the density has the same bits whatever the order
+ *   of the particles: run to run, on either backend's hash grid, and over MPI ranks
+ *   (vtkPParticleVoxelizer).
  * - Scatter: one invocation per particle, in input order, adding to the voxels its sphere touches
  *   with atomic float adds (GL_NV_shader_atomic_float where present, else a compare-and-swap loop).
  * - ScatterSorted: the same over the hash grid's counting-sorted particles (coalesced writes).
@@ -46,7 +49,7 @@
  * pyramid = vox.GetOutputDataObject(1) # all levels
  * @endcode
  *
- * @sa vtkParticleHashGrid vtkPointDensityFilter
+ * @sa vtkParticleHashGrid vtkPointDensityFilter vtkPParticleVoxelizer
  */
 #ifndef vtkParticleVoxelizer_h
 #define vtkParticleVoxelizer_h

@@ -12,6 +12,7 @@ debian_packages=(
   libglm-dev                                # GLSL types for the CPU reference
   libopenvdb-dev libboost-iostreams-dev libtbb-dev python3-openvdb  # .vdb export; pyopenvdb for its tests
   xvfb xauth                                # an X server for rendering tests
+  openmpi-bin                               # mpiexec for the MPI tests (ParaView uses Open MPI)
   # ParaView's VTK CMake config looks for the development files of its dependencies:
   libopenmpi-dev python3-dev python3-mpi4py libdouble-conversion-dev libutfcpp-dev liblz4-dev
   libexpat1-dev liblzma-dev libfreetype-dev libgl2ps-dev libglew-dev libhdf5-dev libjpeg-dev
