@@ -1,7 +1,7 @@
 """vtkPParticleVoxelizer over MPI ranks: time per stage on 1, 2, ... ranks, ghost particles, bytes.
 
-    /usr/bin/python3 Testing/Benchmarks/BenchmarkParallel.py [--ranks 1,2] [--resolution 128]
-        [--runs 3] [--method Gather] [--markdown out.md]
+    /usr/bin/python3 Testing/Benchmarks/BenchmarkParallel.py [--ranks 1,2] [--resolution 64]
+        [--runs 2] [--method Gather] [--markdown out.md]
 
 The driver starts `mpiexec -n N pvbatch --symmetric` on this script (--worker) for each N. The
 workers voxelize Data/bigbox.gro.bz2 (132,303 water atoms, real MD data; decompressed once) in
@@ -21,7 +21,6 @@ import os
 import shutil
 import statistics
 import subprocess
-import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -34,7 +33,7 @@ def worker(args):
     import numpy as np
     import particleao
     import vtk
-    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
     from vtkmodules.vtkParallelCore import vtkMultiProcessController
 
     c = vtkMultiProcessController.GetGlobalController()
@@ -52,17 +51,14 @@ def worker(args):
             z = vtk_to_numpy(whole.GetPoints().GetData())[:, 2]
             edges = np.quantile(z, np.linspace(0, 1, ranks + 1))
             keep = (z >= edges[rank]) & ((z < edges[rank + 1]) | (rank == ranks - 1))
-            ids = vtk.vtkIdList()
-            for i in np.nonzero(keep)[0]:
-                ids.InsertNextId(int(i))
+            xyz = vtk_to_numpy(whole.GetPoints().GetData())[keep]
+            r = vtk_to_numpy(whole.GetPointData().GetArray("radius"))[keep]
             extract = vtk.vtkPolyData()
             points = vtk.vtkPoints()
-            points.SetDataTypeToDouble()
-            whole.GetPoints().GetPoints(ids, points)
+            points.SetData(numpy_to_vtk(np.ascontiguousarray(xyz, dtype=np.float64), deep=True))
             extract.SetPoints(points)
-            radius = vtk.vtkDoubleArray()
+            radius = numpy_to_vtk(np.ascontiguousarray(r, dtype=np.float64), deep=True)
             radius.SetName("radius")
-            whole.GetPointData().GetArray("radius").GetTuples(ids, radius)
             extract.GetPointData().AddArray(radius)
             local = extract
         data = vtk.vtkPolyData()
@@ -123,8 +119,8 @@ def table(runs):
 def main():
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--ranks", default="1,2")
-    p.add_argument("--resolution", type=int, default=128)
-    p.add_argument("--runs", type=int, default=3)
+    p.add_argument("--resolution", type=int, default=64)
+    p.add_argument("--runs", type=int, default=2)
     p.add_argument("--method", default="Gather", choices=["Gather", "ScatterSorted"])
     p.add_argument("--markdown", help="also write the table to this file")
     p.add_argument("--worker", action="store_true", help=argparse.SUPPRESS)
@@ -160,4 +156,4 @@ def main():
 
 
 if __name__ == "__main__":
-    sys.exit(main())
+    main()  # (no sys.exit: in pvbatch it skips MPI_Finalize)
