@@ -255,24 +255,6 @@ void SetImageInformation(vtkInformation* info, const particleao::VoxelGridLayout
   vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_FLOAT, 1);
 }
 
-vtkSmartPointer<vtkImageData> MakeLevel(
-  const particleao::VoxelGridLayout& grid, int level, const std::array<int, 3>& dims,
-  std::vector<float>& values)
-{
-  // Level L's voxel edge is 2^L h; its point (i,j,k) is the centre of that bigger voxel.
-  const double h = grid.Spacing * std::ldexp(1.0, level);
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(dims[0], dims[1], dims[2]);
-  image->SetSpacing(h, h, h);
-  image->SetOrigin(grid.Origin[0] + h / 2, grid.Origin[1] + h / 2, grid.Origin[2] + h / 2);
-  vtkNew<vtkFloatArray> density;
-  density->SetName("density");
-  density->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), density->GetPointer(0));
-  image->GetPointData()->SetScalars(density);
-  return image;
-}
-
 void AddValue(vtkFieldData* fd, const char* name, double value)
 {
   vtkNew<vtkDoubleArray> a;
@@ -366,14 +348,9 @@ int vtkParticleVoxelizer::RequestData(
   levels->SetNumberOfBlocks(static_cast<unsigned int>(result.Values.size()));
   for (std::size_t l = 0; l < result.Values.size(); ++l)
   {
-    vtkSmartPointer<vtkImageData> image = MakeLevel(voxels, int(l), result.Dims[l], result.Values[l]);
-    levels->SetBlock(static_cast<unsigned int>(l), image);
-    levels->GetMetaData(static_cast<unsigned int>(l))
-      ->Set(vtkCompositeDataSet::NAME(), l == 0 ? "density" : ("density_L" + std::to_string(l)).c_str());
-    if (l == 0)
-    {
-      output->ShallowCopy(image);
-    }
+    const int extent[6] = { 0, result.Dims[l][0] - 1, 0, result.Dims[l][1] - 1, 0, result.Dims[l][2] - 1 };
+    vtkSmartPointer<vtkImageData> image = MakeLevelImage(result.Grid, int(l), extent, result.Values[l]);
+    SetLevel(levels, output, static_cast<unsigned int>(l), image);
   }
   const double totalMs = particleao::NowMs() - t0;
   this->AddFieldData(output, result, totalMs);
@@ -613,6 +590,40 @@ void vtkParticleVoxelizer::AddFieldData(vtkDataObject* output, const Result& res
     AddValue(fd, "large_particles", result.LargeParticles);
   }
   AddValue(fd, "gpu_bytes", result.GPUBytes);
+}
+
+vtkSmartPointer<vtkImageData> vtkParticleVoxelizer::MakeLevelImage(
+  const double grid[7], int level, const int extent[6], const std::vector<float>& values)
+{
+  // Level L's voxel edge is 2^L h; its point (i,j,k) is the centre of that bigger voxel.
+  const double h = grid[3] * std::ldexp(1.0, level);
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetExtent(const_cast<int*>(extent));
+  image->SetSpacing(h, h, h);
+  image->SetOrigin(grid[0] + h / 2, grid[1] + h / 2, grid[2] + h / 2);
+  vtkNew<vtkFloatArray> density;
+  density->SetName("density");
+  density->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), density->GetPointer(0));
+  image->GetPointData()->SetScalars(density);
+  return image;
+}
+
+void vtkParticleVoxelizer::SetLevel(
+  vtkMultiBlockDataSet* levels, vtkImageData* output, unsigned int level, vtkImageData* image)
+{
+  levels->SetBlock(level, image);
+  levels->GetMetaData(level)->Set(vtkCompositeDataSet::NAME(),
+    level == 0 ? "density" : ("density_L" + std::to_string(level)).c_str());
+  if (level == 0)
+  {
+    output->ShallowCopy(image);
+  }
+}
+
+void vtkParticleVoxelizer::AddFieldValue(vtkFieldData* fd, const char* name, double value)
+{
+  AddValue(fd, name, value);
 }
 
 void vtkParticleVoxelizer::PrintSelf(ostream& os, vtkIndent indent)

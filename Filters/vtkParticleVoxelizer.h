@@ -56,12 +56,16 @@
 
 #include "particleaoFiltersModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
+#include "vtkSmartPointer.h" // For MakeLevelImage
 
 #include <array>  // For Result
 #include <memory> // For the private implementation
 #include <string> // For Result
 #include <vector> // For Result
 
+class vtkFieldData;
+class vtkImageData;
+class vtkMultiBlockDataSet;
 class vtkParticleGLContext;
 class vtkPointSet;
 
@@ -267,6 +271,16 @@ protected:
     const WholeSet* whole, Result& result);
   /// The field data of the class description for `result`, on `output`.
   void AddFieldData(vtkDataObject* output, const Result& result, double totalMs);
+  /// Level `level` of the grid `grid` (as Result::Grid) as an image holding the voxels `extent`
+  /// (inclusive; the point (i,j,k) at the centre of the level's voxel), values x fastest.
+  static vtkSmartPointer<vtkImageData> MakeLevelImage(
+    const double grid[7], int level, const int extent[6], const std::vector<float>& values);
+  /// Block `level` of the pyramid output `levels`, named as the class description says; level
+  /// 0 is also the `output` of port 0.
+  static void SetLevel(vtkMultiBlockDataSet* levels, vtkImageData* output, unsigned int level,
+    vtkImageData* image);
+  /// A one-value double array `name` in `fd`.
+  static void AddFieldValue(vtkFieldData* fd, const char* name, double value);
 #endif
 
   double Radius = 1.0;

@@ -68,30 +68,6 @@ Extent PieceOf(const Extent& whole, int rank, int n)
     vtkExtentTranslator::BLOCK_MODE, 0);
   return e;
 }
-
-vtkSmartPointer<vtkImageData> MakePiece(const particleao::VoxelGridLayout& grid, int level,
-  const Extent& extent, const std::vector<float>& values)
-{
-  const double h = grid.Spacing * std::ldexp(1.0, level);
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetExtent(const_cast<int*>(extent.data()));
-  image->SetSpacing(h, h, h);
-  image->SetOrigin(grid.Origin[0] + h / 2, grid.Origin[1] + h / 2, grid.Origin[2] + h / 2);
-  vtkNew<vtkFloatArray> density;
-  density->SetName("density");
-  density->SetNumberOfValues(static_cast<vtkIdType>(values.size()));
-  std::copy(values.begin(), values.end(), density->GetPointer(0));
-  image->GetPointData()->SetScalars(density);
-  return image;
-}
-
-void AddValue(vtkFieldData* fd, const char* name, double value)
-{
-  vtkNew<vtkDoubleArray> a;
-  a->SetName(name);
-  a->InsertNextValue(value);
-  fd->AddArray(a);
-}
 }
 
 int vtkPParticleVoxelizer::RequestInformation(
@@ -369,42 +345,39 @@ int vtkPParticleVoxelizer::RequestData(
   const double gatherMs = particleao::NowMs() - g0;
 
   // 7. Outputs: port 0 this rank's share of level 0, port 1 every level's share.
+  const double g[7] = { grid.Origin[0], grid.Origin[1], grid.Origin[2], grid.Spacing,
+    double(grid.Dims[0]), double(grid.Dims[1]), double(grid.Dims[2]) };
   levels->SetNumberOfBlocks(static_cast<unsigned int>(dims.size()));
   for (std::size_t l = 0; l < dims.size(); ++l)
   {
     vtkSmartPointer<vtkImageData> image;
     if (int(l) <= K)
     {
-      image = MakePiece(grid, int(l), shares[l], pieces[l]);
+      image = MakeLevelImage(g, int(l), shares[l].data(), pieces[l]);
     }
     else if (rank == 0)
     {
-      image = MakePiece(grid, int(l), { 0, dims[l][0] - 1, 0, dims[l][1] - 1, 0, dims[l][2] - 1 },
-        coarse[l - K]);
+      const int all[6] = { 0, dims[l][0] - 1, 0, dims[l][1] - 1, 0, dims[l][2] - 1 };
+      image = MakeLevelImage(g, int(l), all, coarse[l - K]);
     }
     else
     {
-      image = MakePiece(grid, int(l), { 0, -1, 0, -1, 0, -1 }, {});
+      const int none[6] = { 0, -1, 0, -1, 0, -1 };
+      image = MakeLevelImage(g, int(l), none, {});
     }
-    levels->SetBlock(static_cast<unsigned int>(l), image);
-    levels->GetMetaData(static_cast<unsigned int>(l))
-      ->Set(vtkCompositeDataSet::NAME(), l == 0 ? "density" : ("density_L" + std::to_string(l)).c_str());
-    if (l == 0)
-    {
-      output->ShallowCopy(image);
-    }
+    SetLevel(levels, output, static_cast<unsigned int>(l), image);
   }
   const double totalMs = particleao::NowMs() - t0;
   for (vtkDataObject* out : { static_cast<vtkDataObject*>(output), static_cast<vtkDataObject*>(levels) })
   {
     this->AddFieldData(out, result, totalMs);
     vtkFieldData* fd = out->GetFieldData();
-    AddValue(fd, "time_reduce_ms", reduceMs);
-    AddValue(fd, "time_exchange_ms", exchangeMs);
-    AddValue(fd, "time_gather_ms", gatherMs);
-    AddValue(fd, "ghost_particles", double(ghosts));
-    AddValue(fd, "distributed_levels", K + 1);
-    AddValue(fd, "number_of_ranks", ranks);
+    AddFieldValue(fd, "time_reduce_ms", reduceMs);
+    AddFieldValue(fd, "time_exchange_ms", exchangeMs);
+    AddFieldValue(fd, "time_gather_ms", gatherMs);
+    AddFieldValue(fd, "ghost_particles", double(ghosts));
+    AddFieldValue(fd, "distributed_levels", K + 1);
+    AddFieldValue(fd, "number_of_ranks", ranks);
   }
   this->UpdateProgress(1.0);
   return 1;
