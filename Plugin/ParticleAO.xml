@@ -96,7 +96,9 @@
         gathering (one GPU thread per voxel, no atomics) or scattering (one per particle, atomic
         adds). Output port 0 is the finest level (point scalars "density", the point (i,j,k) at
         the centre of voxel (i,j,k)); port 1 holds every level as a multiblock. Field data carries
-        per-stage times, the method and the backend used.
+        per-stage times, the method and the backend used. In parallel (pvbatch, pvserver) every
+        rank computes its share of one global grid, with the other ranks' particles that reach
+        it; the output is a distributed image, voxel for voxel the one-process result.
       </Documentation>
       <InputProperty name="Input" command="SetInputConnection">
         <ProxyGroupDomain name="groups">
