@@ -92,33 +92,23 @@ vtkSmartPointer<vtkPolyData> ExchangeParticles(vtkMultiProcessController* contro
     }
   }
 
-  // Who sends how much to whom: row s of the matrix is rank s's counts.
-  std::vector<vtkIdType> counts(static_cast<std::size_t>(n)), matrix(std::size_t(n) * n);
-  for (int d = 0; d < n; ++d)
-  {
-    counts[d] = static_cast<vtkIdType>(outgoing[d].size());
-  }
-  controller->AllGather(counts.data(), matrix.data(), n);
-
-  // One gather per destination rank.
+  // One gather per destination rank: first how much each rank sends it (a gather of one count,
+  // so no rank holds more than P counts), then the particles.
   std::vector<double> incoming;
+  std::vector<vtkIdType> lengths(static_cast<std::size_t>(n)), offsets(static_cast<std::size_t>(n));
   for (int d = 0; d < n; ++d)
   {
-    std::vector<vtkIdType> lengths(static_cast<std::size_t>(n)), offsets(static_cast<std::size_t>(n));
+    vtkIdType count = static_cast<vtkIdType>(outgoing[d].size());
+    controller->Gather(&count, lengths.data(), 1, d);
     vtkIdType total = 0;
-    for (int s = 0; s < n; ++s)
+    for (int s = 0; s < n && d == me; ++s)
     {
-      lengths[s] = matrix[std::size_t(s) * n + d];
       offsets[s] = total;
       total += lengths[s];
     }
-    if (total == 0)
-    {
-      continue; // every rank computes the same total: all skip together
-    }
     std::vector<double> received(d == me ? static_cast<std::size_t>(total) : 0);
-    controller->GatherV(outgoing[d].data(), d == me ? received.data() : nullptr,
-      counts[d], lengths.data(), offsets.data(), d);
+    controller->GatherV(outgoing[d].data(), d == me ? received.data() : nullptr, count,
+      lengths.data(), offsets.data(), d);
     if (d == me)
     {
       incoming.swap(received);

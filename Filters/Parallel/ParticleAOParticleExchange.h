@@ -6,8 +6,9 @@
  * Every rank names one axis-aligned box; every rank sends each of its particles whose centre lies
  * in a box (closed) to that box's rank, itself included. A rank whose region is R and whose
  * particles have radii up to r_max asks for the box R grown by r_max: it then holds every sphere
- * that touches R. The exchange is written on vtkMultiProcessController's collectives (one
- * all-gather of counts, then one gather per rank), not on vtkRedistributeDataSetFilter: in
+ * that touches R. The exchange is written on vtkMultiProcessController's collectives (for each
+ * destination rank a gather of the counts, then of the particles: no rank holds more than P
+ * counts), not on vtkRedistributeDataSetFilter: in
  * ParaView 5.11 as Debian builds it, that filter's data transfer between ranks fails to parse
  * its own XML ("not well-formed (invalid token)") and drops most of the data it sends.
  *
