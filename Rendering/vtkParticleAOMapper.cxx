@@ -146,7 +146,7 @@ double LargestRadius(vtkPolyData* input, const std::string& name, double radius)
 }
 }
 
-int vtkParticleAOMapper::ConeLevels(const double gridBounds[6]) const
+int vtkParticleAOMapper::ConeLevels(const double gridBounds[6], double aoRadius) const
 {
   // The widest footprint a cone reaches at R, in voxels of level 0; its level is the last read.
   const particleao::ConeSet cones = particleao::MakeConeSet(this->NumberOfCones, this->ConeAperture);
@@ -154,7 +154,7 @@ int vtkParticleAOMapper::ConeLevels(const double gridBounds[6]) const
   const double* b = gridBounds;
   const double edge = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
   const double h = std::max(edge, 1e-30) / this->VoxelResolution;
-  const double widest = std::max(1.0, 2.0 * this->AORadiusUsed * tanHalf / h);
+  const double widest = std::max(1.0, 2.0 * aoRadius * tanHalf / h);
   return 2 + static_cast<int>(std::ceil(std::log2(widest)));
 }
 
@@ -183,10 +183,7 @@ double vtkParticleAOMapper::GetAOReach(const double gridBounds[6], double maxRad
   {
     return radius;
   }
-  const double saved = this->AORadiusUsed;
-  this->AORadiusUsed = radius;
-  const int levels = this->ConeLevels(gridBounds);
-  this->AORadiusUsed = saved;
+  const int levels = this->ConeLevels(gridBounds, radius);
   const double* b = gridBounds;
   const double h = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4], 1e-30 }) / this->VoxelResolution;
   return radius + 2.0 * std::ldexp(h, levels - 1) + h;
@@ -259,7 +256,7 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   this->AORadiusUsed = this->AORadius > 0.0 ? this->AORadius : 4.0 * largest;
   const particleao::ConeSet cones = particleao::MakeConeSet(this->NumberOfCones, this->ConeAperture);
   const double tanHalf = std::tan(0.5 * cones.ApertureDegrees * 3.14159265358979323846 / 180.0);
-  const int levels = this->AOMode == CONE_TRACED ? this->ConeLevels(gridBounds) : 0;
+  const int levels = this->AOMode == CONE_TRACED ? this->ConeLevels(gridBounds, this->AORadiusUsed) : 0;
   const bool sceneRadii = impl.Occluders
     ? impl.Occluders->GetPointData()->GetArray(this->RadiusArrayName.c_str()) != nullptr
     : hasRadii;

@@ -223,8 +223,8 @@ public:
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
-  /// Pyramid levels the cones read for a grid over gridBounds (with AORadiusUsed).
-  int ConeLevels(const double gridBounds[6]) const;
+  /// Pyramid levels the cones read for a grid over gridBounds and an AO radius.
+  int ConeLevels(const double gridBounds[6], double aoRadius) const;
 
   vtkParticleAOMapper();
   ~vtkParticleAOMapper() override;

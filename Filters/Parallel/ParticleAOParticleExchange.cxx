@@ -74,15 +74,30 @@ vtkSmartPointer<vtkPolyData> ExchangeParticles(vtkMultiProcessController* contro
   const int me = controller->GetLocalProcessId();
   const vtkIdType count = local ? local->GetNumberOfPoints() : 0;
 
-  // (x, y, z, r) of this rank's particles for each destination.
+  // (x, y, z, r) of this rank's particles for each destination. Only the boxes that meet this
+  // rank's points are tested (a few neighbours for spatially decomposed data, not all P).
   std::vector<std::vector<double>> outgoing(static_cast<std::size_t>(n));
+  std::vector<int> candidates;
+  if (count > 0)
+  {
+    double pb[6];
+    local->GetPoints()->GetBounds(pb);
+    for (int d = 0; d < n; ++d)
+    {
+      const Box& b = boxes[d];
+      if (b[0] <= pb[1] && b[1] >= pb[0] && b[2] <= pb[3] && b[3] >= pb[2] && b[4] <= pb[5] && b[5] >= pb[4])
+      {
+        candidates.push_back(d);
+      }
+    }
+  }
   fromOthers = 0;
-  for (vtkIdType i = 0; i < count; ++i)
+  for (vtkIdType i = 0; i < count && !candidates.empty(); ++i)
   {
     double p[3];
     local->GetPoint(i, p);
     const double r = radii ? radii->GetComponent(i, 0) : radius;
-    for (int d = 0; d < n; ++d)
+    for (int d : candidates)
     {
       const Box& b = boxes[d];
       if (p[0] >= b[0] && p[0] <= b[1] && p[1] >= b[2] && p[1] <= b[3] && p[2] >= b[4] && p[2] <= b[5])

@@ -243,10 +243,7 @@ void vtkParticleAORepresentation::SetAOMode(int mode)
   {
     m->SetAOMode(mode);
   }
-  if (Parallel())
-  {
-    this->MarkModified(); // the AO reach, hence the ghost particles, change
-  }
+  this->AOReachChanged();
 }
 
 void vtkParticleAORepresentation::SetAORadius(double radius)
@@ -255,10 +252,7 @@ void vtkParticleAORepresentation::SetAORadius(double radius)
   {
     m->SetAORadius(radius);
   }
-  if (Parallel())
-  {
-    this->MarkModified(); // the AO reach, hence the ghost particles, change
-  }
+  this->AOReachChanged();
 }
 
 void vtkParticleAORepresentation::SetNumberOfCones(int cones)
@@ -267,10 +261,7 @@ void vtkParticleAORepresentation::SetNumberOfCones(int cones)
   {
     m->SetNumberOfCones(cones);
   }
-  if (Parallel())
-  {
-    this->MarkModified(); // the AO reach, hence the ghost particles, change
-  }
+  this->AOReachChanged();
 }
 
 void vtkParticleAORepresentation::SetConeAperture(double degrees)
@@ -279,10 +270,7 @@ void vtkParticleAORepresentation::SetConeAperture(double degrees)
   {
     m->SetConeAperture(degrees);
   }
-  if (Parallel())
-  {
-    this->MarkModified(); // the AO reach, hence the ghost particles, change
-  }
+  this->AOReachChanged();
 }
 
 void vtkParticleAORepresentation::SetConeLevelBias(double bias)
@@ -299,10 +287,7 @@ void vtkParticleAORepresentation::SetVoxelResolution(int resolution)
   {
     m->SetVoxelResolution(resolution);
   }
-  if (Parallel())
-  {
-    this->MarkModified(); // the AO reach, hence the ghost particles, change
-  }
+  this->AOReachChanged();
 }
 
 void vtkParticleAORepresentation::SetRaysPerFrame(int rays)
@@ -326,6 +311,15 @@ void vtkParticleAORepresentation::SetAOOnly(bool aoOnly)
   for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
   {
     m->SetAOOnly(aoOnly);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkParticleAORepresentation::AOReachChanged()
+{
+  if (Parallel())
+  {
+    this->MarkModified(); // the ghost particles are chosen by the reach: exchange them again
   }
 }
 

@@ -104,6 +104,8 @@ private:
   friend class vtkParticleAORepresentationParticles;
   /// Under MPI: the occluders and global grid of every rank's AO (collective; see above).
   void UpdateAOScene(vtkPolyData* local);
+  /// Under MPI, a setting that changes vtkParticleAOMapper::GetAOReach() re-runs the exchange.
+  void AOReachChanged();
 
   vtkParticleAORepresentation(const vtkParticleAORepresentation&) = delete;
   void operator=(const vtkParticleAORepresentation&) = delete;

@@ -26,8 +26,8 @@ import sys
 import tempfile
 
 import numpy as np
-from paraview import servermanager
-from paraview.simple import (CreateView, Delete, GetColorTransferFunction, GetOpacityTransferFunction, LoadPlugin, OutputPort, ProgrammableSource, Render,
+from paraview.simple import (CreateView, Delete, GetColorTransferFunction, GetOpacityTransferFunction,
+                             LoadPlugin, OutputPort, Render,
                              SaveData, SaveScreenshot, Show, UpdatePipeline)
 
 LoadPlugin(os.environ["PARTICLEAO_PLUGIN"], remote=False, ns=globals())
