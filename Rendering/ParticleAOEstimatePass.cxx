@@ -74,7 +74,8 @@ void SetViewToScene(vtkShaderProgram* program, vtkRenderer* ren, vtkActor* act,
   {
     for (int c = 0; c < 3; ++c)
     {
-      m3[3 * r + c] = static_cast<float>(inverse->GetElement(c, r)); // transposed, column-major
+      // N = (L^-1)^T in column-major order: element (row c, column r) of N is L^-1(r, c).
+      m3[3 * r + c] = static_cast<float>(inverse->GetElement(r, c));
     }
   }
   program->SetUniformMatrix4x4("uVCToScene", m4);

@@ -24,6 +24,7 @@
 #include "vtkPointSet.h"
 #include "vtkSmartPointer.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
@@ -61,7 +62,29 @@ struct vtkParticleAOMapper::Internals
   particleao::EstimatePass Estimate;
   std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
   bool OverBudgetReported = false;
-  std::string ViewKey;
+  std::string ViewKey;        // what must match exactly for the AO estimate to go on
+  double ViewMatrix[16] = {}; // ... and what must match to a relative 1e-6
+
+  // Whether (key, matrix) is the view the estimate started from; if not, it starts from this
+  // one. A change of at most 1e-6 of the matrix's largest entry moves no point by more than a
+  // thousandth of a pixel (below 1000 pixels across); it is not compared with the last frame
+  // but with the start, so that a slow drift still restarts once it adds up.
+  bool SameView(const std::string& key, const double matrix[16])
+  {
+    double largest = 0.0, change = 0.0;
+    for (int i = 0; i < 16; ++i)
+    {
+      largest = std::max(largest, std::abs(matrix[i]));
+      change = std::max(change, std::abs(matrix[i] - this->ViewMatrix[i]));
+    }
+    if (key == this->ViewKey && change <= 1e-6 * largest)
+    {
+      return true;
+    }
+    this->ViewKey = key;
+    std::copy(matrix, matrix + 16, this->ViewMatrix);
+    return false;
+  }
   unsigned int Frame = 0;
   bool WantAO = false;  // the next draw's shader has the AO code
   bool ShaderAO = false; // the current program has it
@@ -307,26 +330,20 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
   impl.Buffers.Resize(window, size[0], size[1]);
 
-  // 2. Has the view changed since the AO of the last frame? Then start again.
+  // 2. Has the view changed since the AO of the last frame? Then start again. The view is the
+  // model -> clip matrix (projection x camera x actor) and the viewport's size, compared by value
+  // to a relative 1e-6 (SameView): a screenshot (vtkWindowToImageFilter renders through a copy of the
+  // camera whose view angle went through asin(sin())) or ParaView's LOD actor (which copies, and
+  // so touches, its matrix at every render) must not restart a converged estimate.
   vtkCamera* camera = ren->GetActiveCamera();
-  // By value, not by MTime: ParaView's LOD actor copies its matrix (and so touches it) at
-  // every render, which would restart the accumulation every frame.
-  std::ostringstream viewKey;
-  viewKey.precision(17);
-  viewKey << impl.SceneKey << ' ' << this->GetMTime() << ' ' << size[0] << ' ' << size[1] << ' '
-          << this->AOMode << ' ' << camera->GetParallelProjection() << ' '
-          << camera->GetViewAngle() << ' ' << camera->GetParallelScale();
-  for (const double* v : { camera->GetPosition(), camera->GetFocalPoint(), camera->GetViewUp() })
-  {
-    viewKey << ' ' << v[0] << ' ' << v[1] << ' ' << v[2];
-  }
-  vtkMatrix4x4* actorMatrix = act->GetMatrix();
-  for (int i = 0; i < 16; ++i)
-  {
-    viewKey << ' ' << actorMatrix->GetElement(i / 4, i % 4);
-  }
-  const bool reset = viewKey.str() != impl.ViewKey;
-  impl.ViewKey = viewKey.str();
+  std::ostringstream settingsKey;
+  settingsKey << impl.SceneKey << ' ' << this->GetMTime() << ' ' << size[0] << ' ' << size[1]
+              << ' ' << this->AOMode;
+  vtkNew<vtkMatrix4x4> modelToClip;
+  vtkMatrix4x4::Multiply4x4(
+    camera->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1),
+    act->GetMatrix(), modelToClip);
+  const bool reset = !impl.SameView(settingsKey.str(), modelToClip->GetData());
   if (reset)
   {
     this->AccumulatedRays = 0;
@@ -559,6 +576,21 @@ void vtkParticleAOMapper::SetCameraShaderParameters(
     particleao::ColumnMajor(mcvc, m);
     program->SetUniformMatrix4x4("MCVCMatrix", m);
   }
+  if (program->IsUniformUsed("particleAORadiusScale"))
+  {
+    // A uniform scale s has |det| = s^3; a non-uniform one gets the geometric mean of its axes.
+    vtkMatrix4x4* m = act->GetMatrix();
+    vtkNew<vtkMatrix3x3> linear;
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        linear->SetElement(r, c, m->GetElement(r, c));
+      }
+    }
+    program->SetUniformf(
+      "particleAORadiusScale", static_cast<float>(std::cbrt(std::abs(linear->Determinant()))));
+  }
 }
 
 bool vtkParticleAOMapper::GetNeedToRebuildShaders(
@@ -572,6 +604,16 @@ void vtkParticleAOMapper::ReplaceShaderValues(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
   this->Impl->ShaderAO = this->Impl->WantAO;
+  // The actor's scale applies to the radii too (VTK's sphere mapper leaves them in model units,
+  // so a scaled actor would draw spheres that do not match its AO scene).
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  if (vtkShaderProgram::Substitute(vs, "radiusVCVSOutput = radiusMC;",
+        "radiusVCVSOutput = radiusMC * particleAORadiusScale;"))
+  {
+    vtkShaderProgram::Substitute(
+      vs, "//VTK::Camera::Dec", "uniform float particleAORadiusScale;\n//VTK::Camera::Dec");
+    shaders[vtkShader::Vertex]->SetSource(vs);
+  }
   if (this->Impl->WantAO)
   {
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
