@@ -68,13 +68,20 @@ set_tests_properties(GLContext.FallbackToCPU PROPERTIES
 # comparison leaves the rendered image and the difference in Testing/Temporary/).
 particleao_add_test_executable(TestParticleAOMapper ParticleAO::Rendering ${filters_deps}
   VTK::RenderingOpenGL2 VTK::RenderingUI VTK::RenderingCore VTK::TestingRendering
-  VTK::FiltersSources)
+  VTK::FiltersSources VTK::IOXML)
 vtk_module_autoinit(TARGETS TestParticleAOMapper MODULES VTK::RenderingOpenGL2 VTK::RenderingUI)
+# cone and ray also compare the float A with TestParticleAOMapper_<mode>_A.vti (see the test;
+# --write-a <file> writes a new one).
 foreach (mode IN ITEMS none cone ray)
+  set(a_baseline)
+  if (NOT mode STREQUAL "none")
+    set(a_baseline --a-baseline
+      "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/TestParticleAOMapper_${mode}_A.vti")
+  endif ()
   add_test(NAME AO.Image.${mode}
     COMMAND TestParticleAOMapper ${mode}
       -V "${CMAKE_SOURCE_DIR}/Testing/Data/Baseline/TestParticleAOMapper_${mode}.png"
-      -T "${CMAKE_BINARY_DIR}/Testing/Temporary")
+      -T "${CMAKE_BINARY_DIR}/Testing/Temporary" ${a_baseline})
   # Label gl too: the sanitizer stage runs them (leak checks off, as for the other test in
   # VTK's GLX window: Mesa's driver leaves allocations LeakSanitizer cannot attribute).
   set_tests_properties(AO.Image.${mode} PROPERTIES
