@@ -133,3 +133,20 @@ foreach (ranks IN ITEMS 2 3)
   endforeach ()
   set_tests_properties(Parallel.render.${ranks} PROPERTIES FIXTURES_REQUIRED parallel_render_reference)
 endforeach ()
+
+# Saved images keep what converged (ctest -L ao; x: needs an X display): a converged Ray Cast
+# estimate saved through vtkWindowToImageFilter, the CLI's PNG and ParaView's SaveScreenshot; and
+# the "Particle AO" representation's AO after interactive rotation, then still, against the serial
+# mapper and the Embree reference (TestPluginAOCamera.py).
+foreach (case IN ITEMS window_to_image cli)
+  add_test(NAME SavedImages.${case}
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestSavedImages.py" ${case})
+endforeach ()
+add_test(NAME SavedImages.screenshot
+  COMMAND "${PVPYTHON}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestSavedImages.py" screenshot)
+add_test(NAME ParaView.AOCamera.pvbatch
+  COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginAOCamera.py")
+set_tests_properties(SavedImages.window_to_image SavedImages.cli SavedImages.screenshot
+  ParaView.AOCamera.pvbatch PROPERTIES
+  ENVIRONMENT "${python_env};PARTICLEAO_REFERENCE_AO=$<TARGET_FILE:ParticleAOReferenceAO>"
+  LABELS "ao;x" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
