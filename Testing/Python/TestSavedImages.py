@@ -14,7 +14,8 @@ Each image is AO only (grey = A), from a turned camera (Azimuth 30, Elevation 20
 TotalRays 64: a converged A is k/64, so the PNG has up to 65 grey levels; one frame of R rays has
 at most R + 1. Checked: the rays are still TotalRays after saving, the grey levels over the
 covered pixels are many (> LEVELS), and the PNG's grey / 255 against the mapper's GetAOImage()
-has RMSE <= RMSE_8BIT (8-bit rounding is 0.29/255 RMS).
+has RMSE <= RMSE_8BIT (8-bit rounding is 0.29/255 RMS). The CLI's mapper is out of reach: its
+PNG is compared with the same scene rendered here as the CLI renders it.
 
 At another resolution than the view's, ParaView's SaveScreenshot resizes the view and renders it
 once (vtkSMRenderViewProxy::RenderForImageCapture: one StillRender, no progressive loop); the
@@ -36,7 +37,7 @@ TOTAL = 64
 PER_FRAME = 4
 AZIMUTH, ELEVATION = 30.0, 20.0
 LEVELS = TOTAL // 2  # measured 65 (all of k/64); a restarted frame has at most PER_FRAME + 1
-RMSE_8BIT = 1.5 / 255  # measured 0.26/255 (w2i, cli) ; a restarted 4-ray image: about 40/255
+RMSE_8BIT = 1.5 / 255  # measured 0.26-0.27/255; restarted: 50.8/255 (4 rays), 36.6/255 (8, cli)
 TMP = tempfile.mkdtemp()
 FAILURES = []
 
@@ -70,16 +71,18 @@ def read_png(path):
 
 
 def compare(name, grey, A, rays, total=TOTAL):
-    """The checks of every saved image: rays kept, many grey levels, grey = A."""
+    """The checks of every saved image: rays kept (rays None: the saver's mapper is out of reach),
+    many grey levels, grey = A."""
     covered = np.isfinite(A)
     check(grey.shape == A.shape, f"{name}: PNG {grey.shape} has the AO image's size {A.shape}")
     if grey.shape != A.shape:
         return
     levels = len(np.unique(grey[covered]))
     rmse = float(np.sqrt(np.mean((grey[covered] / 255.0 - A[covered]) ** 2)))
-    print(f"{name}: {rays} rays accumulated after saving, {levels} grey levels over "
-          f"{covered.sum()} covered pixels, RMSE(PNG / 255, A) = {rmse * 255:.2f}/255")
-    check(rays == total, f"{name}: the estimate kept its {total} rays ({rays})")
+    print(f"{name}: {'?' if rays is None else rays} rays accumulated after saving, {levels} grey "
+          f"levels over {covered.sum()} covered pixels, RMSE(PNG / 255, A) = {rmse * 255:.2f}/255")
+    if rays is not None:
+        check(rays == total, f"{name}: the estimate kept its {total} rays ({rays})")
     check(levels > LEVELS, f"{name}: {levels} grey levels > {LEVELS} (converged, not one frame)")
     check(rmse <= RMSE_8BIT, f"{name}: the PNG is the converged A (RMSE {rmse * 255:.2f}/255 "
                              f"<= {RMSE_8BIT * 255:.1f}/255)")
@@ -165,7 +168,7 @@ def case_cli():
     grey = read_png(out)
     check(grey.shape == A.shape and np.all(grey[~np.isfinite(A)] == 255),
           "the CLI's PNG has the particles where this scene has them (white elsewhere)")
-    compare("CLI --ao ray", grey, A, TOTAL)
+    compare("CLI --ao ray", grey, A, None)
 
 
 def case_screenshot():
