@@ -1,5 +1,7 @@
 # Python tests: Debian's /usr/bin/python3 (import vtk, particleao), and ParaView's pvbatch and
 # pvpython loading the plugin. The build tree's package comes first on PYTHONPATH.
+# Label "x": the test opens an X connection (a VTK render window); only such a test is run again,
+# and only when its X connection failed (Utilities/ctest-retry-x.sh). Label every new one that does.
 set(python_env
   "PYTHONPATH=${PARTICLEAO_PYTHONPATH}"
   "PARTICLEAO_DATA=${CMAKE_SOURCE_DIR}/Data"
@@ -75,7 +77,7 @@ foreach (exe IN ITEMS pvbatch pvpython)
     COMMAND "${${exe_var}}" --force-offscreen-rendering
             "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginAORepresentation.py")
   set_tests_properties(ParaView.AORepresentation.${exe} PROPERTIES ENVIRONMENT "${python_env}"
-    FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+    LABELS "x" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 endforeach ()
 
 add_test(NAME ParaView.Readers.pvbatch
@@ -85,7 +87,7 @@ set_tests_properties(ParaView.Readers.pvbatch PROPERTIES ENVIRONMENT "${python_e
 
 add_test(NAME Python.CommandLine
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestCommandLine.py")
-set_tests_properties(Python.CommandLine PROPERTIES ENVIRONMENT "${python_env}"
+set_tests_properties(Python.CommandLine PROPERTIES ENVIRONMENT "${python_env}" LABELS "x"
   FAIL_REGULAR_EXPRESSION "Traceback")
 
 # vtkParticleAOMapper (ctest -L ao): A of both modes on scenes with known values (open, closed
@@ -95,7 +97,7 @@ foreach (case IN ITEMS open closed analytic cpu_reference convergence rebuilds c
                        compose)
   add_test(NAME AO.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestAOMapper.py" ${case})
-  set_tests_properties(AO.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "ao"
+  set_tests_properties(AO.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "ao;x"
     FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 endforeach ()
 
@@ -105,7 +107,21 @@ foreach (case IN ITEMS stress_repeated stress_invalid stress_offset)
   add_test(NAME Stress.ao_${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestAOMapper.py" ${case})
   set_tests_properties(Stress.ao_${case} PROPERTIES ENVIRONMENT "${python_env}"
-    LABELS "stress;ao" FAIL_REGULAR_EXPRESSION "Traceback")
+    LABELS "stress;ao;x" FAIL_REGULAR_EXPRESSION "Traceback")
+endforeach ()
+
+# The AO accuracy suite (ctest -L ao): the mapper's A, pixel by pixel, against the independent
+# Embree reference (Testing/Reference) from 14 views (random rotations with roll, perspective and
+# parallel, a rotated/moved/scaled actor) per data set and AO radius. TestAOAccuracy.py states the
+# bars; every view's row is printed.
+foreach (data IN ITEMS il2 adk drum)
+  foreach (radius IN ITEMS 0 1)
+    add_test(NAME AOAccuracy.${data}.${radius}
+      COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestAOAccuracy.py"
+              $<TARGET_FILE:ParticleAOReferenceAO> ${data} ${radius})
+    set_tests_properties(AOAccuracy.${data}.${radius} PROPERTIES ENVIRONMENT "${python_env}"
+      LABELS "ao" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+  endforeach ()
 endforeach ()
 
 # ParaView over MPI (ctest -L mpi): TestParallel.py under `mpiexec -n 2` and `-n 3`
@@ -120,7 +136,7 @@ set(parallel_env ${python_env} "PARTICLEAO_TEST_TMP=${parallel_tmp}")
 add_test(NAME Parallel.render.1
   COMMAND "${PVBATCH}" --force-offscreen-rendering
           "${CMAKE_CURRENT_SOURCE_DIR}/TestParallel.py" render "${parallel_tmp}")
-set_tests_properties(Parallel.render.1 PROPERTIES ENVIRONMENT "${parallel_env}" LABELS "mpi"
+set_tests_properties(Parallel.render.1 PROPERTIES ENVIRONMENT "${parallel_env}" LABELS "mpi;x"
   FIXTURES_SETUP parallel_render_reference FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 foreach (ranks IN ITEMS 2 3)
   foreach (case IN ITEMS voxels vdb pvti errors render)
@@ -131,8 +147,28 @@ foreach (ranks IN ITEMS 2 3)
     set_tests_properties(Parallel.${case}.${ranks} PROPERTIES ENVIRONMENT "${parallel_env}"
       LABELS "mpi" PROCESSORS ${ranks} FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
   endforeach ()
-  set_tests_properties(Parallel.render.${ranks} PROPERTIES FIXTURES_REQUIRED parallel_render_reference)
+  set_tests_properties(Parallel.render.${ranks} PROPERTIES FIXTURES_REQUIRED parallel_render_reference
+    LABELS "mpi;x")
 endforeach ()
+
+# The voxelizer as a user's script runs it (issue 14): OpenDataFile, the proxy's defaults plus
+# Resolution, SaveData to .vdb and .pvti; plain pvbatch writes the one-process files (a fixture),
+# `mpiexec -n 2`/`-n 3 pvbatch --symmetric` compare theirs with them (PDB, GRO, LAMMPS dump).
+set(parallel_script_tmp "${CMAKE_CURRENT_BINARY_DIR}/parallel-script")
+add_test(NAME ParallelScript.1
+  COMMAND "${PVBATCH}" --force-offscreen-rendering
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelScript.py" "${parallel_script_tmp}")
+set_tests_properties(ParallelScript.1 PROPERTIES FIXTURES_SETUP parallel_script_reference)
+foreach (ranks IN ITEMS 2 3)
+  add_test(NAME ParallelScript.${ranks}
+    COMMAND "${MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
+            "${PVBATCH}" --symmetric --force-offscreen-rendering
+            "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelScript.py" "${parallel_script_tmp}")
+  set_tests_properties(ParallelScript.${ranks} PROPERTIES PROCESSORS ${ranks}
+    FIXTURES_REQUIRED parallel_script_reference)
+endforeach ()
+set_tests_properties(ParallelScript.1 ParallelScript.2 ParallelScript.3 PROPERTIES
+  ENVIRONMENT "${python_env}" LABELS "mpi" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 
 # Saved images keep what converged (ctest -L ao; x: needs an X display): a converged Ray Cast
 # estimate saved through vtkWindowToImageFilter, the CLI's PNG and ParaView's SaveScreenshot; and

@@ -1,0 +1,213 @@
+"""The AO accuracy suite (ctest -L ao, entries AOAccuracy.<data>.<radius>): vtkParticleAOMapper's
+A, pixel by pixel, against the independent Embree reference (Testing/Reference, no shared code),
+from views a user would take: random camera rotations with roll, perspective and parallel
+projections, an actor rotated, moved and scaled, and VTK's default view.
+
+Per view, over the pixels both images cover:
+  RayCast, converged with 1024 rays:   RMSE <= 0.02 and |mean A - reference mean A| <= 0.01
+  ConeTraced with the mapper defaults: RMSE and |mean error| within the bars of CONE below
+and the two images cover the same pixels (at most 0.5 % of them differ, silhouettes only).
+The ConeTraced bars are the present estimator's error with a margin (measured on every view,
+Testing/Benchmarks/RESULTS.md), a guard against regressions such as a wrong frame; they are not
+the accuracy the estimator should have (0.06, then 0.03: issues 13 and 18): the mean-density
+pyramid dilutes thin layers of grains (drum: A too bright by 0.09-0.12 on every view).
+The reference uses 32 x 32 stratified cosine-weighted rays per pixel (its own error is far below
+RayCast's 1024 random rays: 0.014 RMS at these radii). A failure names the view; every view's
+row is printed.
+
+Usage: TestAOAccuracy.py <reference executable> <data set> <radius index> [--table FILE]
+"""
+import math
+import os
+import sys
+
+import numpy as np
+import vtk
+from vtkmodules.util.numpy_support import vtk_to_numpy
+
+import particleao
+from particleao_testing import observe
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Reference"))
+from reference_ao import camera_of, reference_image  # noqa: E402
+
+DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
+SIZE = (128, 128)
+RAY_RMSE, RAY_MEAN, COVER = 0.02, 0.01, 0.005
+# Data set -> ConeTraced (RMSE, |mean error|) bars; measured at most (0.072, 0.019) on the
+# proteins and (0.152, 0.119) on the drum.
+CONE = {"il2": (0.085, 0.03), "adk": (0.085, 0.03), "drum": (0.17, 0.14)}
+RAYS, RAYS_PER_FRAME, REFERENCE_RAYS_SQRT = 1024, 16, 32
+
+
+def read_il2():
+    r = particleao.vtkParticlePDBReader()
+    r.SetFileName(os.path.join(DATA, "il2.pdb"))
+    r.Update()
+    return r.GetOutput()
+
+
+def read_adk():
+    r = particleao.vtkParticlePQRReader()  # the file's own radii
+    r.SetFileName(os.path.join(DATA, "adk_open.pqr"))
+    r.Update()
+    return r.GetOutput()
+
+
+def read_drum():
+    r = particleao.vtkParticleLAMMPSDumpReader()  # a granular pour: the last frame is full
+    r.SetFileName(os.path.join(DATA, "drum.lammpstrj"))
+    r.UpdateInformation()
+    steps = r.GetOutputInformation(0).Get(vtk.vtkStreamingDemandDrivenPipeline.TIME_STEPS())
+    r.UpdateTimeStep(steps[-1])
+    return r.GetOutput()
+
+
+# Data set -> (reader, two AO radii in the data's units: a few particle radii, and more).
+DATASETS = {"il2": (read_il2, (4.0, 10.0)), "adk": (read_adk, (4.0, 10.0)),
+            "drum": (read_drum, (None, None))}
+
+
+def random_rotation(rng):
+    """A uniformly random rotation matrix (from a unit quaternion)."""
+    q = rng.normal(size=4)
+    w, x, y, z = q / np.linalg.norm(q)
+    return np.array([[1 - 2 * (y * y + z * z), 2 * (x * y - z * w), 2 * (x * z + y * w)],
+                     [2 * (x * y + z * w), 1 - 2 * (x * x + z * z), 2 * (y * z - x * w)],
+                     [2 * (x * z - y * w), 2 * (y * z + x * w), 1 - 2 * (x * x + y * y)]])
+
+
+def views():
+    """(name, parallel, camera rotation or None for VTK's default, actor settings or None)."""
+    out = [("default", False, None, None)]
+    rng = np.random.default_rng(2026)
+    for i in range(11):
+        out.append((f"random{i}", i % 2 == 1, random_rotation(rng), None))
+    out.append(("actor-rotated", False, random_rotation(rng),
+                dict(orientation=(30, -50, 70), position=(5, -3, 2), scale=1.0)))
+    out.append(("actor-scaled", True, random_rotation(rng),
+                dict(orientation=(-20, 10, 120), position=(0, 0, 0), scale=1.5)))
+    return out
+
+
+class Scene:
+    """One window of SIZE with a vtkParticleAOMapper in AO-only mode."""
+
+    def __init__(self, poly, radius):
+        self.poly = poly
+        self.mapper = particleao.vtkParticleAOMapper()
+        self.mapper.SetInputData(poly)
+        self.mapper.SetAOOnly(True)
+        self.mapper.SetAORadius(radius)
+        self.log = observe(self.mapper)
+        self.actor = vtk.vtkActor()
+        self.actor.SetMapper(self.mapper)
+        self.renderer = vtk.vtkRenderer()
+        self.renderer.AddActor(self.actor)
+        self.window = vtk.vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.AddRenderer(self.renderer)
+        self.window.SetSize(*SIZE)
+
+    def set_view(self, parallel, rotation, actor):
+        a = self.actor
+        a.SetOrientation(*(actor["orientation"] if actor else (0, 0, 0)))
+        a.SetPosition(*(actor["position"] if actor else (0, 0, 0)))
+        a.SetScale(actor["scale"] if actor else 1.0)
+        cam = vtk.vtkCamera()  # a fresh camera: VTK's default view, then turned
+        self.renderer.SetActiveCamera(cam)
+        cam.SetParallelProjection(parallel)
+        if rotation is not None:
+            cam.SetFocalPoint(0, 0, 0)
+            cam.SetPosition(*rotation[:, 2])  # looks along -(third column)
+            cam.SetViewUp(*rotation[:, 1])  # any roll
+        self.renderer.ResetCamera()
+        self.renderer.ResetCameraClippingRange()
+
+    def render(self, mode):
+        m = self.mapper
+        getattr(m, "SetAOModeTo" + mode)()
+        m.SetTotalRays(RAYS)
+        m.SetRaysPerFrame(RAYS_PER_FRAME)
+        self.window.Render()
+        while mode == "RayCast" and not m.IsConverged():
+            self.window.Render()
+        a = vtk.vtkFloatArray()
+        size = [0, 0]
+        assert m.GetAOImage(a, size), "no AO image"
+        return vtk_to_numpy(a).reshape(size[1], size[0]).astype(np.float64)
+
+    def world_spheres(self):
+        """The spheres as the actor places them, (N, 4): centres through its matrix, radii times
+        its (uniform) scale; and that scale."""
+        centres = vtk_to_numpy(self.poly.GetPoints().GetData()).astype(np.float64)
+        radii = vtk_to_numpy(self.poly.GetPointData().GetArray("radius")).astype(np.float64)
+        m = np.array([[self.actor.GetMatrix().GetElement(r, c) for c in range(4)] for r in range(4)])
+        world = centres @ m[:3, :3].T + m[:3, 3]
+        scale = abs(np.linalg.det(m[:3, :3])) ** (1.0 / 3.0)
+        return np.column_stack([world, radii * scale]), scale
+
+
+def compare(A, ref):
+    both = np.isfinite(A) & np.isfinite(ref)
+    covered = np.isfinite(A) | np.isfinite(ref)
+    d = A[both] - ref[both]
+    return dict(pixels=int(both.sum()), cover=1.0 - both.sum() / max(1, covered.sum()),
+                rmse=float(np.sqrt(np.mean(d * d))), mean=float(np.mean(d)),
+                max=float(np.max(np.abs(d))))
+
+
+def main():
+    exe, name, which = sys.argv[1], sys.argv[2], int(sys.argv[3])
+    table = sys.argv[sys.argv.index("--table") + 1] if "--table" in sys.argv else None
+    reader, radii = DATASETS[name]
+    poly = reader()
+    r = vtk_to_numpy(poly.GetPointData().GetArray("radius"))
+    if radii[which] is None:  # granular: in particle radii
+        radii = (2.5 * float(np.mean(r)), 6.0 * float(np.mean(r)))
+    R = radii[which]
+    print(f"{name}: {poly.GetNumberOfPoints()} particles, radius {r.min():.3g}..{r.max():.3g}, "
+          f"AO radius {R:.3g}, {SIZE[0]}x{SIZE[1]}")
+    scene = Scene(poly, R)
+    failures = []
+    rows = []
+    header = ("| data | R | view | projection | pixels | cover diff | reference mean A | "
+              "RayCast RMSE | RayCast mean err | ConeTraced RMSE | ConeTraced mean err | "
+              "ConeTraced max err |")
+    print(header)
+    for view, parallel, rotation, actor in views():
+        scene.set_view(parallel, rotation, actor)
+        ray = scene.render("RayCast")
+        cone = scene.render("ConeTraced")
+        spheres, scale = scene.world_spheres()
+        # AORadius is in the data's units: an actor's scale scales it with the particles.
+        ref, _, _ = reference_image(exe, spheres, camera_of(scene.renderer.GetActiveCamera()),
+                                    SIZE, R * scale, REFERENCE_RAYS_SQRT)
+        ref = ref.astype(np.float64)
+        cr, cc = compare(ray, ref), compare(cone, ref)
+        row = (f"| {name} | {R:.3g} | {view} | {'parallel' if parallel else 'perspective'} | "
+               f"{cr['pixels']} | {cr['cover']:.4f} | {np.nanmean(ref):.4f} | {cr['rmse']:.4f} | "
+               f"{cr['mean']:+.4f} | {cc['rmse']:.4f} | {cc['mean']:+.4f} | {cc['max']:.3f} |")
+        print(row, flush=True)
+        rows.append(row)
+        for ok, what in ((cr["pixels"] > 500, f"covers {cr['pixels']} pixels (> 500)"),
+                         (cr["cover"] <= COVER, f"covered pixels differ by {cr['cover']:.4f} (<= {COVER})"),
+                         (cr["rmse"] <= RAY_RMSE, f"RayCast RMSE {cr['rmse']:.4f} (<= {RAY_RMSE})"),
+                         (abs(cr["mean"]) <= RAY_MEAN, f"RayCast mean error {cr['mean']:+.4f} (<= {RAY_MEAN})"),
+                         (cc["rmse"] <= CONE[name][0], f"ConeTraced RMSE {cc['rmse']:.4f} (<= {CONE[name][0]})"),
+                         (abs(cc["mean"]) <= CONE[name][1], f"ConeTraced mean error {cc['mean']:+.4f} (<= {CONE[name][1]})")):
+            if not ok:
+                failures.append(f"{name} R={R:.3g} view {view}: {what}")
+    if scene.log["errors"] or scene.log["warnings"]:
+        failures.append(f"mapper messages: {scene.log}")
+    if table:
+        with open(table, "a") as f:
+            f.write("\n".join(rows) + "\n")
+    for f in failures:
+        print("FAIL " + f)
+    print(f"{len(failures)} failures")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
