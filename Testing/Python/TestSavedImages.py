@@ -227,10 +227,11 @@ def case_screenshot():
     view.OrientationAxesVisibility = 1
     Render(view)
     renders = converge()
+    check(mapper.IsConverged(), f"FXAA, orientation axes: converged after {renders} renders")
     save("defaults", [SIZE, SIZE], transparent=1)
     rays = mapper.GetNumberOfAccumulatedRays()
-    print(f"SaveScreenshot with FXAA, orientation axes, transparent background: {rays} rays kept")
-    check(rays == TOTAL, f"FXAA, orientation axes, transparent background: the estimate kept its rays ({rays})")
+    check(rays == TOTAL, "SaveScreenshot with FXAA, orientation axes, transparent background: "
+                         f"the estimate kept its rays ({rays})")
     view.UseFXAA = 0
     view.OrientationAxesVisibility = 0
 
