@@ -11,6 +11,7 @@ debian_packages=(
   libegl-dev libegl-mesa0 libosmesa6-dev libgl1-mesa-dri  # headless GL (EGL, OSMesa, llvmpipe)
   libglm-dev                                # GLSL types for the CPU reference
   libembree-dev                             # the independent AO reference ray caster (tests)
+  gemmi-dev tao-pegtl-dev python3-gemmi python3-mdanalysis  # mmCIF (gemmi; its parser needs PEGTL), trajectories
   libopenvdb-dev libboost-iostreams-dev libtbb-dev python3-openvdb  # .vdb export; pyopenvdb for its tests
   xvfb xauth                                # an X server for rendering tests
   openmpi-bin                               # mpiexec for the MPI tests (ParaView uses Open MPI)
