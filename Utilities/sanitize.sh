@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # The sanitizer stage: builds the C++ tests with AddressSanitizer and UndefinedBehaviorSanitizer
 # (in build-asan/, only the test programs and the libraries they link: no Python wrapping) and
-# runs them under EGL and OSMesa (ctest label "gl"). Any report fails the test. Run by
-# Utilities/test.sh after the main suite (PARTICLEAO_SANITIZE=0 skips it), or alone after
+# runs them under EGL and OSMesa (ctest label "gl"). Any report fails the test, the first time:
+# only an X connection failure of a test labelled "x" is retried (Utilities/ctest-retry-x.sh).
+# Run by Utilities/test.sh after the main suite (PARTICLEAO_SANITIZE=0 skips it), or alone after
 # Utilities/setup.sh.
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -21,5 +22,5 @@ cmake --build . -j "$(nproc)" --target particleao_cxx_tests
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
 export LSAN_OPTIONS="suppressions=$top/Utilities/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
-exec "$top/Utilities/with-xvfb.sh" ctest --output-on-failure -j 2 -L gl --timeout 900 \
-  --repeat until-pass:3 "$@"
+exec "$top/Utilities/with-xvfb.sh" "$top/Utilities/ctest-retry-x.sh" --output-on-failure -j 2 \
+  -L gl --timeout 900 "$@"

@@ -46,9 +46,11 @@ particleao_add_gl_test(GLContext.InsideVTKRenderWindow TestGLContextInsideVTK)
 # Under the sanitizer stage: Mesa's GLX driver is unloaded at exit with allocations that
 # LeakSanitizer then cannot attribute (an "<unknown module>"), so leak checking is off for this
 # one test; address and undefined-behaviour checks stay on.
+# Label x: it opens an X connection (Utilities/ctest-retry-x.sh may retry an X connection failure).
 foreach (api IN ITEMS egl osmesa)
   set_property(TEST GLContext.InsideVTKRenderWindow.${api} APPEND PROPERTY ENVIRONMENT
     "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  set_property(TEST GLContext.InsideVTKRenderWindow.${api} APPEND PROPERTY LABELS x)
 endforeach ()
 
 foreach (data IN ITEMS drum.lammpstrj rho.pdb data.powerlaw)
@@ -86,7 +88,7 @@ foreach (mode IN ITEMS none cone ray)
   # VTK's GLX window: Mesa's driver leaves allocations LeakSanitizer cannot attribute).
   set_tests_properties(AO.Image.${mode} PROPERTIES
     ENVIRONMENT "${test_env};ASAN_OPTIONS=detect_leaks=0:abort_on_error=1"
-    SKIP_RETURN_CODE 125 LABELS "ao;gl"
+    SKIP_RETURN_CODE 125 LABELS "ao;gl;x"
     FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 endforeach ()
 

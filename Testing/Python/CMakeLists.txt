@@ -12,6 +12,12 @@ add_test(NAME Python.HashGrid
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestHashGrid.py")
 add_test(NAME Python.VoxelizerDensity
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelizerDensity.py")
+# The compare-and-swap scatter (no GL_NV_shader_atomic_float: PARTICLEAO_NO_ATOMIC_FLOAT=1)
+# against the CPU reference and the atomic-float path; 125 = no EGL context (skipped).
+add_test(NAME Python.VoxelizerCAS
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelizerCAS.py" egl)
+set_tests_properties(Python.VoxelizerCAS PROPERTIES ENVIRONMENT "${python_env}"
+  SKIP_RETURN_CODE 125 FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 add_test(NAME Python.VoxelizerErrors
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelizerErrors.py")
 # `overlap` is PyPI-only: the venv made by Utilities/setup.sh (it sees Debian's vtk).
