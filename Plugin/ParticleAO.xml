@@ -120,8 +120,15 @@
             <Property name="Input" function="Input"/>
           </RequiredProperties>
         </ArrayListDomain>
-        <Documentation>Point array with each particle's radius. Without one, every particle has
-          the constant Radius.</Documentation>
+        <Documentation>Point array with each particle's radius; default "radius" (what the
+          ParticleAO readers write). When the input has no array of that name, or with
+          "(constant radius)", every particle has the constant Radius.</Documentation>
+        <Hints>
+          <!-- Keep "radius" whether or not the input has been updated when the filter is made:
+               a script's OpenDataFile does not update the reader, so the domain would hold only
+               "(constant radius)" and be the default in one process, not under MPI (issue 14). -->
+          <NoDefault/>
+        </Hints>
       </StringVectorProperty>
       <DoubleVectorProperty name="Radius" command="SetRadius" number_of_elements="1"
         default_values="1.0">
