@@ -1,9 +1,16 @@
 """Ambient occlusion: frame time against AO error, vtkParticleAOMapper (ConeTraced) against VTK's
-vtkOpenGLSphereMapper + vtkSSAOPass, both against converged RayCast, on one view of real data.
+vtkOpenGLSphereMapper + vtkSSAOPass, both against converged RayCast and against the independent
+Embree reference (Testing/Reference), on one turned view of real data.
 
     PYTHONPATH=build/lib/python3/dist-packages Utilities/with-xvfb.sh /usr/bin/python3 \\
         Testing/Benchmarks/BenchmarkAO.py [--size 1024] [--ref-rays 1024] [--runs 5] \\
-        [--data Data/1tii.pdb] [--plots Testing/Benchmarks]
+        [--data Data/1tii.pdb] [--view 35,25,20] [--reference build/bin/ParticleAOReferenceAO] \\
+        [--plots Testing/Benchmarks]
+
+The view is VTK's default camera turned by --view = azimuth, elevation, roll (degrees): not the
+default view, which hides errors that depend on the camera's frame. The Embree reference traces
+32 x 32 stratified rays per pixel for the same camera ("ref" columns: its own error is well
+below RayCast's).
 
 Every configuration renders the same view at size x size. A is read as float per pixel
 (vtkParticleAOMapper.GetAOImage) for our modes; SSAO's A is its output on white spheres lit by
@@ -27,6 +34,8 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 import particleao
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.join(HERE, "..", "Reference"))
+from reference_ao import camera_of, reference_image  # noqa: E402
 
 
 def read(path):
@@ -37,7 +46,7 @@ def read(path):
 
 
 class Scene:
-    def __init__(self, poly, size, mapper):
+    def __init__(self, poly, size, mapper, view=(0.0, 0.0, 0.0)):
         self.mapper = mapper
         mapper.SetInputData(poly)
         self.actor = vtk.vtkActor()
@@ -51,7 +60,14 @@ class Scene:
         self.window.AddRenderer(self.renderer)
         self.window.SetSize(size, size)
         self.renderer.ResetCamera()
-        self.renderer.GetActiveCamera().Zoom(1.4)
+        camera = self.renderer.GetActiveCamera()
+        camera.Azimuth(view[0])
+        camera.Elevation(view[1])
+        camera.Roll(view[2])
+        camera.OrthogonalizeViewUp()
+        self.renderer.ResetCamera()
+        camera.Zoom(1.4)
+        self.renderer.ResetCameraClippingRange()
         self.size = size
 
     def sync(self):
@@ -91,11 +107,16 @@ def ao_image(mapper, size):
     return vtk_to_numpy(a).reshape(s[1], s[0]).copy()
 
 
-def errors(A, ref, mask, rays):
+def errors(A, ref, mask, rays, exact):
+    """RMSE, RMSE less the RayCast reference's variance, max error (against RayCast); RMSE and
+    mean error against the Embree reference `exact`."""
     d = A[mask] - ref[mask]
     rmse = math.sqrt(float(np.mean(d * d)))
     var = float(np.mean(ref[mask] * (1 - ref[mask]))) / rays
-    return rmse, math.sqrt(max(rmse * rmse - var, 0.0)), float(np.max(np.abs(d)))
+    both = mask & np.isfinite(exact)
+    e = A[both] - exact[both]
+    return (rmse, math.sqrt(max(rmse * rmse - var, 0.0)), float(np.max(np.abs(d))),
+            math.sqrt(float(np.mean(e * e))), float(np.mean(e)))
 
 
 def main():
@@ -107,11 +128,15 @@ def main():
     p.add_argument("--cones", default="3,6,9,16")
     p.add_argument("--apertures", default="0,45,90", help="degrees, 0 = automatic")
     p.add_argument("--plots", default=None, help="folder for the plot and the pictures")
+    p.add_argument("--view", default="35,25,20", help="azimuth,elevation,roll from VTK's default view")
+    p.add_argument("--reference", default=os.path.join(HERE, "..", "..", "build", "bin", "ParticleAOReferenceAO"),
+                   help="the Embree reference executable")
     args = p.parse_args()
     poly = read(args.data)
     size = args.size
+    view = tuple(float(v) for v in args.view.split(","))
 
-    ours = Scene(poly, size, particleao.vtkParticleAOMapper())
+    ours = Scene(poly, size, particleao.vtkParticleAOMapper(), view)
     m = ours.mapper
     m.SetAOOnly(True)
     m.SetMeasureTimes(True)
@@ -136,6 +161,14 @@ def main():
     R = m.GetAORadiusUsed()
     print(f"# reference: RayCast {args.ref_rays} rays/pixel in {frames} frames, {ref_s:.1f} s; "
           f"R = {R:.2f}; {int(mask.sum())} covered pixels")
+    spheres = np.column_stack([vtk_to_numpy(poly.GetPoints().GetData()),
+                               vtk_to_numpy(poly.GetPointData().GetArray("radius"))])
+    t = time.perf_counter()
+    exact = reference_image(args.reference, spheres, camera_of(ours.renderer.GetActiveCamera()),
+                            (size, size), R, 32)[0].astype(np.float64)
+    print(f"# Embree reference: 32x32 stratified rays/pixel, {time.perf_counter() - t:.1f} s; mean A "
+          f"{np.nanmean(exact):.4f} (RayCast {args.ref_rays}: {np.nanmean(ref):.4f}); view "
+          f"azimuth/elevation/roll {args.view}")
     ray_frame = statistics.median(ours.timed_render(m.Modified) for _ in range(max(1, args.runs // 2)))
     if args.plots:
         ours.window.Render()
@@ -149,6 +182,9 @@ def main():
     none_ms = statistics.median(ours.timed_render() for _ in range(args.runs))
     rows.append(("vtkParticleAOMapper None", none_ms, None, None, None, None, "-"))
     rows.append((f"RayCast, {m.GetRaysPerFrame()} rays/frame", ray_frame, None, None, None, None, "-"))
+    e = errors(ref, ref, mask, args.ref_rays, exact)
+    rows.append((f"RayCast {args.ref_rays} rays (converged)", ref_s * 1000.0, None, None, None, None, "-",
+                 e[3], e[4]))
 
     # ConeTraced configurations; the picture is of the default cone count (else the last row).
     default_cones = particleao.vtkParticleAOMapper().GetNumberOfCones()
@@ -166,10 +202,11 @@ def main():
                 times.append(ours.timed_render(m.Modified))
                 passes.append((m.GetGBufferTime(), m.GetAOTime(), m.GetShadeTime()))
             A = ao_image(m, size)
-            rmse, rmse_c, worst = errors(A, ref, mask, args.ref_rays)
+            rmse, rmse_c, worst, ex_rmse, ex_mean = errors(A, ref, mask, args.ref_rays, exact)
             split = [statistics.median(p[i] for p in passes) for i in range(3)]
             label = f"ConeTraced {cones} cones, aperture {'auto' if aperture == 0 else f'{aperture:g} deg'}"
-            rows.append((label, statistics.median(times), split, rmse, rmse_c, worst, f"{cones}/{aperture:g}"))
+            rows.append((label, statistics.median(times), split, rmse, rmse_c, worst, f"{cones}/{aperture:g}",
+                         ex_rmse, ex_mean))
             if args.plots and cones == default_cones and aperture == 0:
                 ours.window.Render()
                 ours.png(os.path.join(args.plots, "ao-conetraced.png"))
@@ -192,7 +229,7 @@ def main():
     radius.SetName("radius_f")
     poly.GetPointData().AddArray(radius)
     sphere.ScalarVisibilityOff()
-    vtk_scene = Scene(poly, size, sphere)
+    vtk_scene = Scene(poly, size, sphere, view)
     prop = vtk_scene.actor.GetProperty()
     prop.SetColor(1, 1, 1)
     prop.SetAmbient(1.0)
@@ -212,18 +249,20 @@ def main():
         vtk_scene.window.Render()
         times = [vtk_scene.timed_render(ssao.Modified) for _ in range(args.runs)]
         A = vtk_scene.grey()
-        rmse, rmse_c, worst = errors(A, ref, mask, args.ref_rays)
-        rows.append((f"vtkSSAOPass kernel {kernel}", statistics.median(times), None, rmse, rmse_c, worst, f"ssao{kernel}"))
+        rmse, rmse_c, worst, ex_rmse, ex_mean = errors(A, ref, mask, args.ref_rays, exact)
+        rows.append((f"vtkSSAOPass kernel {kernel}", statistics.median(times), None, rmse, rmse_c, worst, f"ssao{kernel}",
+                     ex_rmse, ex_mean))
         if args.plots and kernel == 128:
             vtk_scene.png(os.path.join(args.plots, "ao-ssao.png"))
 
     print()
-    print("| configuration | frame ms | G-buffer / AO / shade ms | RMSE | RMSE* | max error |")
-    print("|---|---:|---:|---:|---:|---:|")
-    for label, ms, split, rmse, rmse_c, worst, _ in rows:
+    print("| configuration | frame ms | G-buffer / AO / shade ms | RMSE | RMSE* | max error | RMSE ref | mean err ref |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    for label, ms, split, rmse, rmse_c, worst, *ex in rows:
         s = " / ".join(f"{x:.0f}" for x in split) if split else "-"
         e = (f"{rmse:.4f} | {rmse_c:.4f} | {worst:.3f}") if rmse is not None else "- | - | -"
-        print(f"| {label} | {ms:.0f} | {s} | {e} |")
+        x = f"{ex[1]:.4f} | {ex[2]:+.4f}" if len(ex) == 3 else "- | -"
+        print(f"| {label} | {ms:.0f} | {s} | {e} | {x} |")
     print(f"\nConeTraced scene build (hash grid + pyramid, once per data change): {build_ms:.0f} ms")
     ssao128 = [r for r in rows if r[0] == "vtkSSAOPass kernel 128"][0]
     ssao32 = [r for r in rows if r[0] == "vtkSSAOPass kernel 32"][0]
@@ -248,7 +287,7 @@ def main():
         import matplotlib.pyplot as plt
 
         fig, ax = plt.subplots(figsize=(7, 4.5))
-        for label, ms, _, rmse, _, _, key in rows:
+        for label, ms, _, rmse, _, _, key, *_ in rows:
             if rmse is None:
                 continue
             colour = "tab:red" if key.startswith("ssao") else "tab:blue"

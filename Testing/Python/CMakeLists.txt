@@ -126,7 +126,7 @@ foreach (data IN ITEMS il2 adk drum)
       COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestAOAccuracy.py"
               $<TARGET_FILE:ParticleAOReferenceAO> ${data} ${radius})
     set_tests_properties(AOAccuracy.${data}.${radius} PROPERTIES ENVIRONMENT "${python_env}"
-      LABELS "ao" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+      LABELS "ao;x" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
   endforeach ()
 endforeach ()
 
