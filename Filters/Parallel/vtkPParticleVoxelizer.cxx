@@ -96,8 +96,10 @@ int vtkPParticleVoxelizer::RequestInformation(
     std::string error;
     const bool ok = input && LocalParticles(input, this->GetInputArrayToProcess(0, input), this->Radius, local, error);
     particleao::GlobalParticles all;
+    // No particles on any rank (an empty frame): the empty box, so the grid is the one voxel
+    // that RequestData makes (a unit box here would split 72³ voxels that the data lacks).
     if (particleao::ReduceParticles(this->Controller, ok, local.Bounds, local.MaxRadius,
-          ok ? vtkIdType(local.Count) : 0, all) && all.Count > 0)
+          ok ? vtkIdType(local.Count) : 0, all))
     {
       std::copy(all.SphereBounds, all.SphereBounds + 6, b);
     }

@@ -171,6 +171,27 @@ def compare(case, variant, stem, exact):
               what, ge, we, go, wo, gs, ws, d))
 
 
+def empty_first_frame():
+    """drum.lammpstrj as opened: its first frame has no grains. Every rank's piece lies in the
+    one-voxel grid that one process makes (spacing 1, the voxel's centre at 0.5), none with a
+    negative size (a VTK warning, which fails the test). One process: see the README's MPI part."""
+    reader = OpenDataFile(os.path.join(DATA, "drum.lammpstrj"))
+    vox = ParticleVoxelizer(Input=reader)  # noqa: F821
+    vox.Resolution = 72
+    SaveData(os.path.join(DIR, "empty-%d.pvti" % RANKS), proxy=OutputPort(vox, 0), DataMode="Binary")
+    local = vox.GetClientSideObject()
+    image = local.GetOutputDataObject(0)
+    whole = list(local.GetOutputInformation(0).Get(vtk.vtkStreamingDemandDrivenPipeline.WHOLE_EXTENT()))
+    e = image.GetExtent()
+    inside = e[1] < e[0] or (e[0] >= 0 and e[1] <= 0 and e[2] >= 0 and e[3] <= 0 and e[4] >= 0 and e[5] <= 0)
+    check(whole == [0, 0, 0, 0, 0, 0] and inside and image.GetSpacing() == (1.0, 1.0, 1.0)
+          and image.GetOrigin() == (0.5, 0.5, 0.5),
+          "empty first frame: whole extent %s, this rank's %s, spacing %s, origin %s" % (
+              whole, e, image.GetSpacing(), image.GetOrigin()))
+    Delete(vox)
+    Delete(reader)
+
+
 os.makedirs(INPUTS, exist_ok=True)
 cases = (("pdb", os.path.join(DATA, "1tii.pdb")), ("gro", small_gro()),
          ("lammps", last_frame()))
@@ -180,6 +201,8 @@ for case, path in cases:
         CONTROLLER.Barrier()
         if RANKS > 1 and RANK == 0:
             compare(case, variant, stem, method == "Gather")
+if RANKS > 1:
+    empty_first_frame()
 ok = all_ranks(not FAILURES)
 print("[rank %d] %s" % (RANK, "ok" if ok else "FAILED: %s" % FAILURES), flush=True)
 if not ok:
