@@ -6,5 +6,6 @@ top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$top/Utilities/setup.sh"
 build="${PARTICLEAO_BUILD_DIR:-$top/build}"
 export PYTHONPATH="$build/lib/python3/dist-packages${PYTHONPATH:+:$PYTHONPATH}"
+export PARTICLEAO_REFERENCE_AO="$build/bin/ParticleAOReferenceAO" # the AO ground truth (Embree)
 # Rendering needs an X display: Xvfb when there is none.
 exec "$top/Utilities/with-xvfb.sh" /usr/bin/python3 "$top/Utilities/demo.py" --data "$top/Data" --out "$top/out" "$@"

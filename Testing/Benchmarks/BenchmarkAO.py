@@ -129,9 +129,13 @@ def main():
     p.add_argument("--apertures", default="0,45,90", help="degrees, 0 = automatic")
     p.add_argument("--plots", default=None, help="folder for the plot and the pictures")
     p.add_argument("--view", default="35,25,20", help="azimuth,elevation,roll from VTK's default view")
-    p.add_argument("--reference", default=os.path.join(HERE, "..", "..", "build", "bin", "ParticleAOReferenceAO"),
-                   help="the Embree reference executable")
+    p.add_argument("--reference", default=os.environ.get(
+                       "PARTICLEAO_REFERENCE_AO", os.path.join(HERE, "..", "..", "build", "bin", "ParticleAOReferenceAO")),
+                   help="the Embree reference executable (default: $PARTICLEAO_REFERENCE_AO, else build/bin/)")
     args = p.parse_args()
+    if not os.access(args.reference, os.X_OK):
+        sys.exit(f"BenchmarkAO: no Embree reference at {args.reference}: build the project "
+                 "(Utilities/setup.sh) or give --reference")
     poly = read(args.data)
     size = args.size
     view = tuple(float(v) for v in args.view.split(","))
