@@ -5,6 +5,7 @@ set(classes
   vtkParticleHashGrid
   vtkParticleLAMMPSDataReader
   vtkParticleLAMMPSDumpReader
+  vtkParticleMMCIFReader
   vtkParticlePDBReader
   vtkParticlePQRReader
   vtkParticleVoxelizer
@@ -81,6 +82,16 @@ else ()
   set(particleao_openvdb)
 endif ()
 
+# PDBx/mmCIF through gemmi (vtkParticleMMCIFReader): Debian's gemmi-dev is header-only; its CIF
+# parser needs PEGTL's headers (tao-pegtl-dev, not a dependency of gemmi-dev) and zlib for .gz.
+find_path(PARTICLEAO_GEMMI_INCLUDE_DIR gemmi/mmread.hpp)
+find_path(PARTICLEAO_PEGTL_INCLUDE_DIR tao/pegtl.hpp)
+find_package(ZLIB REQUIRED)
+if (NOT PARTICLEAO_GEMMI_INCLUDE_DIR OR NOT PARTICLEAO_PEGTL_INCLUDE_DIR)
+  message(FATAL_ERROR "ParticleAO: gemmi's headers (gemmi-dev) and PEGTL's (tao-pegtl-dev) are "
+    "needed for vtkParticleMMCIFReader; Utilities/setup.sh installs them")
+endif ()
+
 vtk_module_add_module(ParticleAO::Filters
   CLASSES ${classes}
   SOURCES ${private_sources} ${shader_files} "${PARTICLEAO_GLAD_SOURCE}"
@@ -89,6 +100,7 @@ vtk_module_add_module(ParticleAO::Filters
 vtk_module_include(ParticleAO::Filters
   INTERFACE "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>")
 find_package(glm REQUIRED) # GLSL's types for the CPU side of the shared coverage formula
-vtk_module_link(ParticleAO::Filters PRIVATE ${CMAKE_DL_LIBS} glm::glm ${particleao_openvdb})
+vtk_module_link(ParticleAO::Filters PRIVATE ${CMAKE_DL_LIBS} glm::glm ${particleao_openvdb} ZLIB::ZLIB)
 vtk_module_include(ParticleAO::Filters
-  PRIVATE "${CMAKE_CURRENT_BINARY_DIR}" "${PARTICLEAO_GLAD_INCLUDE_DIR}")
+  PRIVATE "${CMAKE_CURRENT_BINARY_DIR}" "${PARTICLEAO_GLAD_INCLUDE_DIR}"
+    "${PARTICLEAO_GEMMI_INCLUDE_DIR}" "${PARTICLEAO_PEGTL_INCLUDE_DIR}")

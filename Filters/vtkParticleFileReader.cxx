@@ -56,6 +56,25 @@ bool vtkParticleFileReader::ScanFrames(particleao::LineReader&)
   return false;
 }
 
+bool vtkParticleFileReader::ScanFile(const std::string& fileName)
+{
+  particleao::LineReader reader(fileName);
+  const bool timeSeries = this->ScanFrames(reader);
+  if (this->Impl->Frames.empty())
+  {
+    reader.Fail("no frame found; expected at least one");
+  }
+  return timeSeries;
+}
+
+void vtkParticleFileReader::ReadFileFrame(
+  const std::string& fileName, const Frame& frame, vtkPolyData* output)
+{
+  particleao::LineReader reader(fileName);
+  reader.Seek({ frame.Offset, frame.Line });
+  this->ReadFrame(reader, frame, output);
+}
+
 int vtkParticleFileReader::GetNumberOfFrames()
 {
   return static_cast<int>(this->Impl->Frames.size());
@@ -112,11 +131,10 @@ int vtkParticleFileReader::RequestInformation(
     impl.CannotOpen = false;
     try
     {
-      particleao::LineReader reader(name);
-      impl.TimeSeries = this->ScanFrames(reader);
+      impl.TimeSeries = this->ScanFile(name);
       if (impl.Frames.empty())
       {
-        reader.Fail("no frame found; expected at least one");
+        throw particleao::ParseError(name + ": no frame found; expected at least one");
       }
     }
     catch (const particleao::ParseError& e)
@@ -189,9 +207,7 @@ int vtkParticleFileReader::RequestData(
 
   try
   {
-    particleao::LineReader reader(this->FileName);
-    reader.Seek({ frame.Offset, frame.Line });
-    this->ReadFrame(reader, frame, output);
+    this->ReadFileFrame(this->FileName, frame, output);
   }
   catch (const particleao::ParseError& e)
   {

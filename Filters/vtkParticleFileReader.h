@@ -111,6 +111,18 @@ protected:
   virtual void ReadFrame(
     particleao::LineReader& reader, const Frame& frame, vtkPolyData* output) = 0;
 
+  ///@{
+  /**
+   * What RequestInformation and RequestData call. The defaults open the file with a
+   * particleao::LineReader (which refuses compressed files) and call ScanFrames, or Seek to the
+   * frame and ReadFrame. A reader that parses through a library (vtkParticleMMCIFReader: gemmi,
+   * gzip included) overrides these two instead; the same contract (throw particleao::ParseError,
+   * AddFrame for each frame, the base adds the vertex cells and the pieces).
+   */
+  virtual bool ScanFile(const std::string& fileName);
+  virtual void ReadFileFrame(const std::string& fileName, const Frame& frame, vtkPolyData* output);
+  ///@}
+
   char* FileName = nullptr;
 
 private:

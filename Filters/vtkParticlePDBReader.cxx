@@ -54,7 +54,70 @@ double LenientDouble(std::string_view token)
 }
 }
 
-void vtkParticlePDBReader::ReadFrame(LineReader& reader, const Frame&, vtkPolyData* output)
+namespace
+{
+const std::size_t CellColumns[6][2] = { { 7, 15 }, { 16, 24 }, { 25, 33 }, { 34, 40 }, { 41, 47 },
+  { 48, 54 } };
+
+std::vector<double> CellOf(const LineReader& reader)
+{
+  std::vector<double> cell;
+  for (const auto& c : CellColumns)
+  {
+    cell.push_back(LenientDouble(reader.Columns(c[0], c[1])));
+  }
+  return cell;
+}
+}
+
+bool vtkParticlePDBReader::ScanFrames(LineReader& reader)
+{
+  // One frame per MODEL record; none (or one) is a single frame from the start of the file.
+  this->HeaderCell.clear();
+  std::vector<Frame> models;
+  std::vector<std::string_view> tokens;
+  while (reader.Next())
+  {
+    std::string record;
+    if (this->PQR)
+    {
+      LineReader::Split(reader.Line(), tokens);
+      record = tokens.empty() ? std::string() : Upper(tokens[0]);
+    }
+    else
+    {
+      record = Upper(reader.Columns(1, 6));
+    }
+    if (record == "END")
+    {
+      break;
+    }
+    if (record == "CRYST1" && !this->PQR && models.empty())
+    {
+      this->HeaderCell = CellOf(reader);
+    }
+    if (record == "MODEL")
+    {
+      Frame frame;
+      frame.Offset = reader.Where().Offset;
+      frame.Line = reader.LineNumber();
+      frame.Time = static_cast<double>(models.size());
+      models.push_back(frame);
+    }
+  }
+  if (models.size() < 2)
+  {
+    this->AddFrame(Frame());
+    return false;
+  }
+  for (const Frame& frame : models)
+  {
+    this->AddFrame(frame);
+  }
+  return true;
+}
+
+void vtkParticlePDBReader::ReadFrame(LineReader& reader, const Frame& frame, vtkPolyData* output)
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
@@ -81,6 +144,7 @@ void vtkParticlePDBReader::ReadFrame(LineReader& reader, const Frame&, vtkPolyDa
 
   std::vector<std::string_view> tokens;
   bool inModel = false;
+  std::vector<double> cellValues = this->HeaderCell; // a later CRYST1 replaces it
   while (reader.Next())
   {
     const std::string& line = reader.Line();
@@ -113,15 +177,7 @@ void vtkParticlePDBReader::ReadFrame(LineReader& reader, const Frame&, vtkPolyDa
     }
     if (record == "CRYST1" && !this->PQR)
     {
-      vtkNew<vtkDoubleArray> cell;
-      cell->SetName("cell");
-      const std::size_t columns[6][2] = { { 7, 15 }, { 16, 24 }, { 25, 33 }, { 34, 40 },
-        { 41, 47 }, { 48, 54 } };
-      for (const auto& c : columns)
-      {
-        cell->InsertNextValue(LenientDouble(reader.Columns(c[0], c[1])));
-      }
-      output->GetFieldData()->AddArray(cell);
+      cellValues = CellOf(reader);
       continue;
     }
     if (record != "ATOM" && record != "HETATM")
@@ -217,8 +273,22 @@ void vtkParticlePDBReader::ReadFrame(LineReader& reader, const Frame&, vtkPolyDa
 
   if (points->GetNumberOfPoints() == 0)
   {
-    reader.Fail(std::string("no ATOM or HETATM record") + (inModel ? " in the first MODEL" : "") +
+    const std::string model = frame.Offset == 0 && frame.Line == 1
+      ? std::string(" in the first MODEL")
+      : " in MODEL " + std::to_string(static_cast<long long>(frame.Time) + 1) + " (line " +
+        std::to_string(frame.Line) + ")";
+    reader.Fail(std::string("no ATOM or HETATM record") + (inModel ? model : "") +
       "; expected a " + (this->PQR ? "PQR" : "PDB") + " file with at least one atom");
+  }
+  if (!cellValues.empty())
+  {
+    vtkNew<vtkDoubleArray> cell;
+    cell->SetName("cell");
+    for (double v : cellValues)
+    {
+      cell->InsertNextValue(v);
+    }
+    output->GetFieldData()->AddArray(cell);
   }
   output->SetPoints(points);
   auto* pd = output->GetPointData();

@@ -13,7 +13,11 @@
  *   "occupancy" and "bfactor" (double, columns 55-60 and 61-66; 0 where absent).
  * Field data "cell" (a, b, c in Å, alpha, beta, gamma in degrees) where a CRYST1 record exists.
  *
- * Records are read until END or the first ENDMDL: only the first MODEL is read. Coordinates
+ * Models: a file with several MODEL records is a time series, one model per time step, with the
+ * time values 0, 1, ..., n - 1 (the model's index in the file; vtkParticleMMCIFReader does the
+ * same with mmCIF's models). A time step reads from its MODEL record to its ENDMDL (or the next
+ * MODEL, or END); the CRYST1 cell before the first MODEL is given to every model. A file without
+ * MODEL records (or with one) has no time steps and is read to END. Coordinates
  * (columns 31-38, 39-46, 47-54) must be numbers: a record shorter than 54 characters or a
  * coordinate that is not a number is an error naming the line and the columns.
  *
@@ -53,6 +57,8 @@
 #include "particleaoFiltersModule.h" // For export macro
 #include "vtkParticleFileReader.h"
 
+#include <vector> // For the header's cell
+
 class PARTICLEAOFILTERS_EXPORT vtkParticlePDBReader : public vtkParticleFileReader
 {
 public:
@@ -64,7 +70,11 @@ protected:
   vtkParticlePDBReader();
   ~vtkParticlePDBReader() override;
 
+  bool ScanFrames(particleao::LineReader& reader) override;
   void ReadFrame(particleao::LineReader& reader, const Frame& frame, vtkPolyData* output) override;
+
+  /// The CRYST1 values found before the first MODEL by the last scan (empty when none).
+  std::vector<double> HeaderCell;
 
   /// PQR: whitespace-separated fields, charge and radius instead of occupancy and B-factor.
   bool PQR = false;

@@ -11,8 +11,25 @@
         <FileListDomain name="files"/>
         <Documentation>The file to read.</Documentation>
       </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
       <Hints>
         <ReaderFactory extensions="pdb ent" file_description="PDB (ParticleAO: all atoms, van der Waals radii)"/>
+      </Hints>
+    </SourceProxy>
+    <SourceProxy name="ParticleMMCIFReader" class="vtkParticleMMCIFReader" label="ParticleAO PDBx/mmCIF Reader">
+      <Documentation short_help="Reads PDBx/mmCIF files (through gemmi) as particles.">Points with one vertex each, point array "radius" (Bondi van der Waals radii by element) and the atom sites' columns, as the PDB reader. Several models are time steps 0, 1, ... Gzipped files (.gz) are read too.</Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0" panel_visibility="never">
+        <FileListDomain name="files"/>
+        <Documentation>The file to read.</Documentation>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="cif pdbx mmcif cif.gz pdbx.gz mmcif.gz" file_description="PDBx/mmCIF (ParticleAO, gemmi)"/>
       </Hints>
     </SourceProxy>
     <SourceProxy name="ParticlePQRReader" class="vtkParticlePQRReader" label="ParticleAO PQR Reader">

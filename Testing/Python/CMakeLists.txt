@@ -192,3 +192,12 @@ set_tests_properties(SavedImages.window_to_image SavedImages.cli SavedImages.scr
   ParaView.AOCamera.pvbatch PROPERTIES
   ENVIRONMENT "${python_env};PARTICLEAO_REFERENCE_AO=$<TARGET_FILE:ParticleAOReferenceAO>"
   LABELS "ao;x" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+
+# Formats through libraries (issue 17): PDBx/mmCIF through gemmi (vtkParticleMMCIFReader) and
+# models as time steps (mmCIF and PDB), checked against the file's text and python3-gemmi.
+foreach (case IN ITEMS 4x8u gzip_and_extensions models pdb_models errors)
+  add_test(NAME MMCIF.${case}
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestMMCIF.py" ${case})
+  set_tests_properties(MMCIF.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "reader"
+    FAIL_REGULAR_EXPRESSION "Traceback")
+endforeach ()
