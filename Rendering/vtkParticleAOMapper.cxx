@@ -385,38 +385,47 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 
   if (estimate)
   {
-    // 4. The AO estimate of each covered pixel.
+    // 4. The AO estimate of each covered pixel: one pass, or with ConvergeInOneRender (RayCast)
+    // passes of RaysPerFrame rays, added up, until TotalRays.
     particleao::EstimateSettings settings;
     settings.RayCast = raycast;
     settings.AORadius = this->AORadiusUsed;
     settings.Cones = &cones;
     settings.TanHalfAperture = tanHalf;
     settings.LevelBias = this->ConeLevelBias;
-    settings.Rays = rays;
-    settings.Frame = impl.Frame++;
-    bool overBudget = false;
-    std::string error;
-    if (!impl.Estimate.Draw(window, ren, act, impl.Scene, impl.Buffers, settings, reset,
-          overBudget, error))
+    bool clear = reset;
+    for (int passRays = rays; clear || passRays > 0; clear = false)
     {
-      vtkErrorMacro(<< error);
-      impl.WantAO = false;
-      this->Superclass::RenderPiece(ren, act);
-      return;
-    }
-    if (raycast)
-    {
+      settings.Rays = passRays;
+      settings.Frame = impl.Frame++;
+      bool overBudget = false;
+      std::string error;
+      if (!impl.Estimate.Draw(window, ren, act, impl.Scene, impl.Buffers, settings, clear,
+            overBudget, error))
+      {
+        vtkErrorMacro(<< error);
+        impl.WantAO = false;
+        this->Superclass::RenderPiece(ren, act);
+        return;
+      }
+      if (!raycast)
+      {
+        break;
+      }
       if (overBudget && !impl.OverBudgetReported)
       {
         impl.OverBudgetReported = true;
         vtkWarningMacro(<< "RayCast: some pixels needed more than this GPU's per-pixel loop "
                         << "budget (" << impl.Scene.LoopBudget() << " iterations, "
-                        << impl.Scene.Renderer() << ") for " << rays
+                        << impl.Scene.Renderer() << ") for " << passRays
                         << " rays; they keep the rays they finished (a pixel that finished none "
                         << "shows A = 1). Use fewer RaysPerFrame (now " << this->RaysPerFrame
                         << ") or a smaller AORadius.");
       }
-      this->AccumulatedRays += rays;
+      this->AccumulatedRays += passRays;
+      passRays = this->ConvergeInOneRender
+        ? std::min(this->RaysPerFrame, this->TotalRays - this->AccumulatedRays)
+        : 0;
     }
     impl.HaveImage = true;
     this->Times[2] = lap(since);
@@ -681,6 +690,7 @@ void vtkParticleAOMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "VoxelResolution: " << this->VoxelResolution << "\n";
   os << indent << "RaysPerFrame: " << this->RaysPerFrame << "\n";
   os << indent << "TotalRays: " << this->TotalRays << "\n";
+  os << indent << "ConvergeInOneRender: " << this->ConvergeInOneRender << "\n";
   os << indent << "AccumulatedRays: " << this->AccumulatedRays << "\n";
   os << indent << "AOOnly: " << this->AOOnly << "\n";
   os << indent << "SceneBuilds: " << this->SceneBuilds << "\n";

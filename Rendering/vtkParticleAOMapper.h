@@ -149,6 +149,21 @@ public:
 
   ///@{
   /**
+   * RayCast: when on, one render adds every ray still missing up to TotalRays (in passes of
+   * RaysPerFrame, which keeps each pass within the GPU's per-pixel loop budget), so that a single
+   * render gives the converged image: for still images (a screenshot at another size than the
+   * window, batch rendering). Default off: each render adds RaysPerFrame and stays interactive.
+   * ParaView's "Particle AO" representation turns it on while the view captures a screenshot.
+   * Setting it does not mark the mapper modified: it changes how fast the estimate converges,
+   * not what it converges to, so the rays accumulated so far are kept.
+   */
+  void SetConvergeInOneRender(bool on) { this->ConvergeInOneRender = on; }
+  vtkGetMacro(ConvergeInOneRender, bool);
+  vtkBooleanMacro(ConvergeInOneRender, bool);
+  ///@}
+
+  ///@{
+  /**
    * Draw the accessibility A itself as grey (1 = white) instead of the shaded colour times A.
    */
   vtkSetMacro(AOOnly, bool);
@@ -254,6 +269,7 @@ protected:
   int VoxelResolution = 64;
   int RaysPerFrame = 4;
   int TotalRays = 256;
+  bool ConvergeInOneRender = false;
   bool AOOnly = false;
   bool MeasureTimes = false;
   int AccumulatedRays = 0;

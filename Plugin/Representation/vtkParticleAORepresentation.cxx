@@ -207,6 +207,18 @@ vtkParticleAOMapper* vtkParticleAORepresentation::GetAOMapper()
 
 namespace
 {
+// Whether the view is between PrepareForScreenshot and CleanupAfterScreenshot. ParaView 5.11
+// declares the getter protected; a member pointer taken through a subclass reads it without
+// touching the view's state.
+struct ScreenshotFlag : vtkPVView
+{
+  static bool Of(vtkPVView* view) { return (view->*(&ScreenshotFlag::GetInCaptureScreenshot))(); }
+};
+bool InCaptureScreenshot(vtkPVView* view)
+{
+  return ScreenshotFlag::Of(view);
+}
+
 std::array<vtkParticleAOMapper*, 2> Both(vtkMapper* mapper, vtkMapper* lod)
 {
   return { { static_cast<vtkParticleAOMapper*>(mapper), static_cast<vtkParticleAOMapper*>(lod) } };
@@ -425,6 +437,17 @@ int vtkParticleAORepresentation::ProcessViewRequest(
       vtkNew<vtkMatrix4x4> matrix;
       this->Actor->GetMatrix(matrix);
       vtkPVRenderView::SetGeometryBounds(inInfo, this, bounds, matrix);
+    }
+  }
+  else if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    // A screenshot is one render (at another size than the view's, a new estimate): RayCast
+    // then adds every ray up to TotalRays in it, so the saved image is the converged one.
+    vtkPVView* view = vtkPVView::SafeDownCast(this->GetView());
+    const bool capture = view && InCaptureScreenshot(view);
+    for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+    {
+      m->SetConvergeInOneRender(capture);
     }
   }
   return 1;

@@ -19,9 +19,10 @@ PNG is compared with the same scene rendered here as the CLI renders it.
 
 At another resolution than the view's, ParaView's SaveScreenshot resizes the view and renders it
 once (vtkSMRenderViewProxy::RenderForImageCapture: one StillRender, no progressive loop); the
-viewport changed, so the estimate restarts and that PNG holds RaysPerFrame rays. The case shows
-it (printed, not a failure) and checks the way to a converged image at any resolution: set
-ViewSize to the resolution, render until converged, save at that resolution.
+viewport changed, so the estimate restarts. The representation turns the mapper's
+ConvergeInOneRender on while the view captures, so that one render adds every ray up to
+TotalRays: the PNG at the other size is converged too (checked, as the others). The case also
+checks ViewSize set to the resolution, rendered until converged, saved at that resolution.
 """
 import os
 import subprocess
@@ -235,19 +236,33 @@ def case_screenshot():
     view.UseFXAA = 0
     view.OrientationAxesVisibility = 0
 
-    # Another resolution: one render at the new size (a restart; what ParaView does, printed).
+    # Another resolution: one render at the new size, a restart, converged in that one render.
     big = [2 * SIZE, 2 * SIZE]
-    grey = save("bigger", big)
-    print(f"note: SaveScreenshot at {big} (view {SIZE}x{SIZE}) renders once at that size: "
-          f"{mapper.GetNumberOfAccumulatedRays()} rays, "
-          f"{len(np.unique(grey[grey > 0]))} grey levels (a restart: one frame)")
+    bigger = save("bigger", big)  # compared below with the image converged at that size
+    Render(view)
+    check(mapper.GetNumberOfAccumulatedRays() < TOTAL, "interactive again after the capture: a "
+          f"render at the view's size adds RaysPerFrame rays ({mapper.GetNumberOfAccumulatedRays()})")
     # ... a converged image at that resolution: the view at that size, rendered to convergence.
     view.ViewSize = big
     Render(view)
     renders = converge()
     A = ao_image(mapper)
-    compare(f"ViewSize {big}, converged, SaveScreenshot", save("bigger_converged", big), A,
+    converged = save("bigger_converged", big)
+    compare(f"ViewSize {big}, converged, SaveScreenshot", converged, A,
             mapper.GetNumberOfAccumulatedRays())
+    # The one-render capture at that size holds a converged estimate too: other rays (other
+    # frames seed them), so it differs from this one by two estimates' Monte Carlo noise,
+    # sqrt(2 mean A(1 - A) / TOTAL) RMS (one frame of RaysPerFrame rays: about 4x more).
+    covered = np.isfinite(A)
+    levels = len(np.unique(bigger[covered]))
+    rmse = float(np.sqrt(np.mean((bigger[covered] / 255.0 - converged[covered] / 255.0) ** 2)))
+    noise = float(np.sqrt(2.0 * np.mean(A[covered] * (1.0 - A[covered])) / TOTAL))
+    bar = 1.25 * noise + RMSE_8BIT
+    print(f"SaveScreenshot at {big} (view {SIZE}x{SIZE}): {levels} grey levels, RMSE against the "
+          f"image converged at that size {rmse:.4f} (two estimates' noise {noise:.4f})")
+    check(levels > LEVELS, f"SaveScreenshot at {big}: {levels} grey levels > {LEVELS} (converged "
+                           "in the capture's one render, not one frame)")
+    check(rmse <= bar, f"SaveScreenshot at {big}: a converged image (RMSE {rmse:.4f} <= {bar:.4f})")
 
     # pvbatch (ParaView 5.11) segfaults in sys.exit() while a render view is alive.
     Delete(view)
