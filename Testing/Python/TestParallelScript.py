@@ -183,7 +183,8 @@ def empty_first_frame():
     image = local.GetOutputDataObject(0)
     whole = list(local.GetOutputInformation(0).Get(vtk.vtkStreamingDemandDrivenPipeline.WHOLE_EXTENT()))
     e = image.GetExtent()
-    inside = e[1] < e[0] or (e[0] >= 0 and e[1] <= 0 and e[2] >= 0 and e[3] <= 0 and e[4] >= 0 and e[5] <= 0)
+    empty = any(e[2 * a + 1] < e[2 * a] for a in range(3))
+    inside = empty or all(e[2 * a] == 0 and e[2 * a + 1] == 0 for a in range(3))
     check(whole == [0, 0, 0, 0, 0, 0] and inside and image.GetSpacing() == (1.0, 1.0, 1.0)
           and image.GetOrigin() == (0.5, 0.5, 0.5),
           "empty first frame: whole extent %s, this rank's %s, spacing %s, origin %s" % (
