@@ -32,6 +32,32 @@
         <ReaderFactory extensions="cif pdbx mmcif cif.gz pdbx.gz mmcif.gz" file_description="PDBx/mmCIF (ParticleAO, gemmi)"/>
       </Hints>
     </SourceProxy>
+    <!-- particleao.TrajectoryReader, a Python algorithm (MDAnalysis), written out here because
+         Debian 12's paraview.util.vtkAlgorithm decorators fail on Python 3.11 (inspect.getargspec
+         is gone). ParaView's Python must import particleao (PYTHONPATH, or the installed package). -->
+    <SourceProxy name="ParticleTrajectoryReader" class="particleao.trajectory.TrajectoryReader"
+      si_class="vtkSIPythonSourceProxy" label="ParticleAO Trajectory Reader (MDAnalysis)">
+      <Documentation short_help="Reads a topology + trajectory pair (GRO/TPR/PSF/PDB + XTC/TRR/DCD/NetCDF) through MDAnalysis.">Points in Å with one vertex each, point arrays "radius" (Bondi van der Waals radii by element), "element", "id", "residue", "atom_name", "residue_name", "segment_name"; one time step per frame (MDAnalysis's times, ps), each update reads its frame only. Opening a trajectory takes the topology beside it with the same name (adk.xtc: adk.tpr, adk.gro, adk.psf, adk.pdb, ...); or set File Name to the topology and Trajectory File Name to the trajectory.</Documentation>
+      <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
+        animateable="0">
+        <FileListDomain name="files"/>
+        <Documentation>The topology (or a trajectory with its topology beside it).</Documentation>
+      </StringVectorProperty>
+      <StringVectorProperty name="TrajectoryFileName" command="SetTrajectoryFileName"
+        number_of_elements="1" animateable="0" default_values="">
+        <FileListDomain name="files"/>
+        <Documentation>The trajectory of the topology (empty: the topology's own frames).</Documentation>
+        <Hints>
+          <FileChooser extensions="xtc trr dcd nc ncdf" file_description="Trajectories"/>
+        </Hints>
+      </StringVectorProperty>
+      <DoubleVectorProperty name="TimestepValues" information_only="1" repeatable="1">
+        <TimeStepsInformationHelper/>
+      </DoubleVectorProperty>
+      <Hints>
+        <ReaderFactory extensions="xtc trr dcd nc ncdf" file_description="MD trajectory with its topology beside it (ParticleAO, MDAnalysis)"/>
+      </Hints>
+    </SourceProxy>
     <SourceProxy name="ParticlePQRReader" class="vtkParticlePQRReader" label="ParticleAO PQR Reader">
       <Documentation short_help="Reads PQR (ParticleAO: radii and charges from the file) files as particles.">Points with one vertex each, point array "radius" (from the file, else Bondi van der Waals radii by element) and the file's other columns. A bad file gives an error with its line number.</Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"

@@ -201,3 +201,15 @@ foreach (case IN ITEMS 4x8u gzip_and_extensions models pdb_models errors)
   set_tests_properties(MMCIF.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "reader"
     FAIL_REGULAR_EXPRESSION "Traceback")
 endforeach ()
+# Trajectories through MDAnalysis (particleao.TrajectoryReader) on Data/adk_oplsaa.gro + .xtc,
+# against MDAnalysis's own Universe; ParaView: File > Open of .pdbx and .xtc, two animation steps.
+foreach (case IN ITEMS frames radii arrays_units errors sibling)
+  add_test(NAME Trajectory.${case}
+    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestTrajectory.py" ${case})
+  set_tests_properties(Trajectory.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "reader"
+    FAIL_REGULAR_EXPRESSION "Traceback")
+endforeach ()
+add_test(NAME ParaView.Trajectory.pvbatch
+  COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginTrajectory.py")
+set_tests_properties(ParaView.Trajectory.pvbatch PROPERTIES ENVIRONMENT "${python_env}"
+  LABELS "reader;x" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")

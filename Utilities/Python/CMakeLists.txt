@@ -1,7 +1,8 @@
 # The pure-Python part of the `particleao` package, next to the wrapped extension modules.
 set(python_files
   particleao/__init__.py
-  particleao/__main__.py)
+  particleao/__main__.py
+  particleao/trajectory.py)
 set(python_build_dir "${CMAKE_BINARY_DIR}/${particleao_python_destination}")
 foreach (file IN LISTS python_files)
   configure_file("${file}" "${python_build_dir}/${file}" COPYONLY)

@@ -7,5 +7,6 @@ VTK (Debian's ``python3-paraview``), so they connect to any VTK pipeline in the 
 from .particleaoFilters import *  # noqa: F401,F403
 from .particleaoFiltersParallel import *  # noqa: F401,F403
 from .particleaoRendering import *  # noqa: F401,F403
+from .trajectory import TrajectoryReader  # noqa: F401  (MDAnalysis: topology + trajectory files)
 
 __version__ = "0.1.0"
