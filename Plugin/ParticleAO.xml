@@ -18,7 +18,7 @@
         <ReaderFactory extensions="pdb ent" file_description="PDB (ParticleAO: all atoms, van der Waals radii)"/>
       </Hints>
     </SourceProxy>
-    <SourceProxy name="ParticleMMCIFReader" class="vtkParticleMMCIFReader" label="ParticleAO PDBx/mmCIF Reader">
+    <SourceProxy name="ParticleMMCIFReader" class="vtkParticleMMCIFReader" label="ParticleAO mmCIF Reader">
       <Documentation short_help="Reads PDBx/mmCIF files (through gemmi) as particles.">Points with one vertex each, point array "radius" (Bondi van der Waals radii by element) and the atom sites' columns, as the PDB reader. Several models are time steps 0, 1, ... Gzipped files (.gz) are read too.</Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
         animateable="0" panel_visibility="never">
@@ -36,7 +36,7 @@
          Debian 12's paraview.util.vtkAlgorithm decorators fail on Python 3.11 (inspect.getargspec
          is gone). ParaView's Python must import particleao (PYTHONPATH, or the installed package). -->
     <SourceProxy name="ParticleTrajectoryReader" class="particleao.trajectory.TrajectoryReader"
-      si_class="vtkSIPythonSourceProxy" label="ParticleAO Trajectory Reader (MDAnalysis)">
+      si_class="vtkSIPythonSourceProxy" label="ParticleAO Trajectory Reader">
       <Documentation short_help="Reads a topology + trajectory pair (GRO/TPR/PSF/PDB + XTC/TRR/DCD/NetCDF) through MDAnalysis.">Points in Å with one vertex each, point arrays "radius" (Bondi van der Waals radii by element), "element", "id", "residue", "atom_name", "residue_name", "segment_name"; one time step per frame (MDAnalysis's times, ps), each update reads its frame only. Opening a trajectory takes the topology beside it with the same name (adk.xtc: adk.tpr, adk.gro, adk.psf, adk.pdb, ...); or set File Name to the topology and Trajectory File Name to the trajectory.</Documentation>
       <StringVectorProperty name="FileName" command="SetFileName" number_of_elements="1"
         animateable="0">
