@@ -174,7 +174,8 @@ foreach (ranks IN ITEMS 2 3)
     FIXTURES_REQUIRED parallel_script_reference)
 endforeach ()
 set_tests_properties(ParallelScript.1 ParallelScript.2 ParallelScript.3 PROPERTIES
-  ENVIRONMENT "${python_env}" LABELS "mpi" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+  ENVIRONMENT "${python_env}" LABELS "mpi" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}"
+  TIMEOUT 300)
 
 # Saved images keep what converged (ctest -L ao; x: needs an X display): a converged Ray Cast
 # estimate saved through vtkWindowToImageFilter, the CLI's PNG and ParaView's SaveScreenshot; and

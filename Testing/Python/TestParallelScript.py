@@ -201,7 +201,11 @@ for case, path in cases:
         stem, method = run(case, path, variant)
         CONTROLLER.Barrier()
         if RANKS > 1 and RANK == 0:
-            compare(case, variant, stem, method == "Gather")
+            try:  # a failure, not an exception: the other ranks wait in the next collective call
+                compare(case, variant, stem, method == "Gather")
+            except Exception as exc:
+                check(False, "%s %s: reading the files back: %s: %s" % (
+                    case, variant, type(exc).__name__, exc))
 if RANKS > 1:
     empty_first_frame()
 ok = all_ranks(not FAILURES)
