@@ -26,7 +26,7 @@ import vtk
 from vtkmodules.util.numpy_support import vtk_to_numpy
 
 import particleao
-from particleao_testing import observe
+from particleao_testing import AOWindow, ao_image
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Reference"))
 from reference_ao import camera_of, reference_image  # noqa: E402
@@ -90,24 +90,13 @@ def views():
     return out
 
 
-class Scene:
+class Scene(AOWindow):
     """One window of SIZE with a vtkParticleAOMapper in AO-only mode."""
 
     def __init__(self, poly, radius):
+        super().__init__(poly, SIZE)
         self.poly = poly
-        self.mapper = particleao.vtkParticleAOMapper()
-        self.mapper.SetInputData(poly)
-        self.mapper.SetAOOnly(True)
         self.mapper.SetAORadius(radius)
-        self.log = observe(self.mapper)
-        self.actor = vtk.vtkActor()
-        self.actor.SetMapper(self.mapper)
-        self.renderer = vtk.vtkRenderer()
-        self.renderer.AddActor(self.actor)
-        self.window = vtk.vtkRenderWindow()
-        self.window.SetOffScreenRendering(1)
-        self.window.AddRenderer(self.renderer)
-        self.window.SetSize(*SIZE)
 
     def set_view(self, parallel, rotation, actor):
         a = self.actor
@@ -132,10 +121,7 @@ class Scene:
         self.window.Render()
         while mode == "RayCast" and not m.IsConverged():
             self.window.Render()
-        a = vtk.vtkFloatArray()
-        size = [0, 0]
-        assert m.GetAOImage(a, size), "no AO image"
-        return vtk_to_numpy(a).reshape(size[1], size[0]).astype(np.float64)
+        return ao_image(m)
 
     def world_spheres(self):
         """The spheres as the actor places them, (N, 4): centres through its matrix, radii times

@@ -14,34 +14,14 @@ import vtk
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 import particleao
-from particleao_testing import observe, spheres
+from particleao_testing import FAILURES, AOWindow, ao_image, check, observe, spheres
 
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
-FAILURES = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        FAILURES.append(what)
-
-
-class View:
+class View(AOWindow):
     """One renderer with a vtkParticleAOMapper in AO-only mode."""
 
     def __init__(self, poly, size=(240, 240)):
-        self.mapper = particleao.vtkParticleAOMapper()
-        self.mapper.SetInputData(poly)
-        self.mapper.SetAOOnly(True)
-        self.log = observe(self.mapper)
-        self.actor = vtk.vtkActor()
-        self.actor.SetMapper(self.mapper)
-        self.renderer = vtk.vtkRenderer()
-        self.renderer.AddActor(self.actor)
-        self.window = vtk.vtkRenderWindow()
-        self.window.SetOffScreenRendering(1)
-        self.window.AddRenderer(self.renderer)
-        self.window.SetSize(*size)
+        super().__init__(poly, size)
         self.camera = self.renderer.GetActiveCamera()
 
     def top_down(self, scale):
@@ -53,10 +33,7 @@ class View:
         self.renderer.ResetCameraClippingRange()
 
     def image(self):
-        a = vtk.vtkFloatArray()
-        size = [0, 0]
-        assert self.mapper.GetAOImage(a, size), "no AO image"
-        return vtk_to_numpy(a).reshape(size[1], size[0])
+        return ao_image(self.mapper)
 
     def render_ao(self, mode, rays=1024, per_frame=16):
         """Render until the estimate is complete; returns A per pixel."""

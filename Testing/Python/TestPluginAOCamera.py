@@ -29,6 +29,7 @@ from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Reference"))
 import reference_ao  # noqa: E402
+from particleao_testing import FAILURES, ao_image, check  # noqa: E402
 
 PDB = os.path.join(os.environ["PARTICLEAO_DATA"], "il2.pdb")
 REFERENCE = os.environ["PARTICLEAO_REFERENCE_AO"]
@@ -42,20 +43,6 @@ CONE_MEAN = 0.02     # Cone Traced (defaults) |mean A - reference's|: measured 0
 CONE_RMSE = 0.08     # Cone Traced (defaults) vs reference: measured 0.061-0.067
 RAY_MEAN = 0.01      # Ray Cast 1024 rays |mean A - reference's|: measured 0.0003
 RAY_RMSE = 0.02      # Ray Cast 1024 rays vs reference (1024 rays): measured 0.0136
-FAILURES = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what, flush=True)
-    if not ok:
-        FAILURES.append(what)
-
-
-def ao_image(mapper):
-    a = vtk.vtkFloatArray()
-    size = [0, 0]
-    assert mapper.GetAOImage(a, size), "no AO image"
-    return vtk_to_numpy(a).reshape(size[1], size[0]).copy()
 
 
 def compared(A, B):

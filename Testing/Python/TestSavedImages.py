@@ -31,6 +31,8 @@ import tempfile
 
 import numpy as np
 
+from particleao_testing import FAILURES, ao_image, check
+
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 PDB = os.path.join(DATA, "il2.pdb")
 SIZE = 200
@@ -40,23 +42,6 @@ AZIMUTH, ELEVATION = 30.0, 20.0
 LEVELS = TOTAL // 2  # measured 65 (all of k/64); a restarted frame has at most PER_FRAME + 1
 RMSE_8BIT = 1.5 / 255  # measured 0.26-0.27/255; restarted: 50.8/255 (4 rays), 36.6/255 (8, cli)
 TMP = tempfile.mkdtemp()
-FAILURES = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what, flush=True)
-    if not ok:
-        FAILURES.append(what)
-
-
-def ao_image(mapper):
-    """The mapper's A per pixel (rows from the bottom, as a PNG read by vtkPNGReader)."""
-    import vtk
-    from vtkmodules.util.numpy_support import vtk_to_numpy
-    a = vtk.vtkFloatArray()
-    size = [0, 0]
-    assert mapper.GetAOImage(a, size), "no AO image"
-    return vtk_to_numpy(a).reshape(size[1], size[0]).copy()
 
 
 def read_png(path):

@@ -1,7 +1,44 @@
 """Helpers shared by ParticleAO's Python tests (imported from the tests' own folder)."""
 import numpy as np
 import vtk
-from vtkmodules.util.numpy_support import numpy_to_vtk
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+
+FAILURES = []  # what check() found wrong, in order
+
+
+def check(ok, what):
+    """Print one check's outcome; a failed one is kept in FAILURES (the test's exit status)."""
+    print(("ok   " if ok else "FAIL ") + what, flush=True)
+    if not ok:
+        FAILURES.append(what)
+
+
+def ao_image(mapper):
+    """A vtkParticleAOMapper's A per pixel as float64 (rows from the bottom; NaN: no particle)."""
+    a = vtk.vtkFloatArray()
+    size = [0, 0]
+    assert mapper.GetAOImage(a, size), "no AO image"
+    return vtk_to_numpy(a).reshape(size[1], size[0]).astype(np.float64)
+
+
+class AOWindow:
+    """One off-screen window of `size` whose renderer draws `poly` with a vtkParticleAOMapper
+    in AO-only mode (its messages collected in `log`)."""
+
+    def __init__(self, poly, size):
+        import particleao
+        self.mapper = particleao.vtkParticleAOMapper()
+        self.mapper.SetInputData(poly)
+        self.mapper.SetAOOnly(True)
+        self.log = observe(self.mapper)
+        self.actor = vtk.vtkActor()
+        self.actor.SetMapper(self.mapper)
+        self.renderer = vtk.vtkRenderer()
+        self.renderer.AddActor(self.actor)
+        self.window = vtk.vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.AddRenderer(self.renderer)
+        self.window.SetSize(*size)
 
 
 def observe(obj):
