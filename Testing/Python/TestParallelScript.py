@@ -8,8 +8,8 @@ by extension), ParticleVoxelizer(Input=reader) with the proxy's defaults plus Re
 of the pyramid to .vdb and of the density to .pvti. Nothing else is set (no radius array, no
 bounds, no class used directly). Readers: PDB (1tii.pdb), GRO (the first 6,000 atoms of
 bigbox.gro.bz2), LAMMPS dump (the last frame of drum.lammpstrj; its first frame is empty), both
-written to DIR/inputs-N. Variants: the defaults (Method and Backend Auto) and Method Gather with
-Backend "CPU (reference)".
+written to DIR/inputs-N. Variants: the defaults (Method and Backend Auto), Method Gather (Backend Auto), and
+Method Gather with Backend "CPU (reference)".
 
 With more than one rank, rank 0 reads back both the files of this run and of the one-process run:
 .vdb with pyopenvdb (every grid, its voxel_size and transform), .pvti with vtkXMLPImageDataReader
@@ -88,8 +88,9 @@ def run(case, path, variant):
     reader = OpenDataFile(path)
     vox = ParticleVoxelizer(Input=reader)  # noqa: F821 (defined by LoadPlugin)
     vox.Resolution = 72
-    if variant == "gather-cpu":
+    if variant.startswith("gather"):
         vox.Method = "Gather"
+    if variant == "gather-cpu":
         vox.Backend = "CPU (reference)"
     vox.UpdatePipeline()
     stem = os.path.join(DIR, "%s-%s-%d" % (case, variant, RANKS))
@@ -197,7 +198,7 @@ os.makedirs(INPUTS, exist_ok=True)
 cases = (("pdb", os.path.join(DATA, "1tii.pdb")), ("gro", small_gro()),
          ("lammps", last_frame()))
 for case, path in cases:
-    for variant in ("defaults", "gather-cpu"):
+    for variant in ("defaults", "gather", "gather-cpu"):
         stem, method = run(case, path, variant)
         CONTROLLER.Barrier()
         if RANKS > 1 and RANK == 0:
