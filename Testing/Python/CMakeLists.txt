@@ -214,3 +214,9 @@ add_test(NAME ParaView.Trajectory.pvbatch
   COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginTrajectory.py")
 set_tests_properties(ParaView.Trajectory.pvbatch PROPERTIES ENVIRONMENT "${python_env}"
   LABELS "reader;x" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+# The command line over frames: render|voxelize FILE [TRAJECTORY] --frames a:b[:step] / --time,
+# -o out_%04d.png, a LAMMPS pour's first non-empty step, errors that list the times.
+add_test(NAME Python.CommandLineFrames
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestCommandLineFrames.py")
+set_tests_properties(Python.CommandLineFrames PROPERTIES ENVIRONMENT "${python_env}" LABELS "x"
+  FAIL_REGULAR_EXPRESSION "Traceback")
