@@ -134,7 +134,8 @@ endforeach ()
 # `pvbatch --symmetric`, against one process: the voxelizer's pieces bit for bit (Gather), the
 # .vdb and .pvti written from the distributed image, collective errors, and IceT-composited
 # screenshots of the "Particle AO" representation and of a Volume against the serial run's
-# (Parallel.render.1, a fixture). Every rank's output is checked; any VTK error fails the entry.
+# (Parallel.render.1, a fixture; it checks its AO screenshots against the serial
+# vtkParticleAOMapper's A). Every rank's output is checked; any VTK error fails the entry.
 find_program(MPIEXEC mpiexec REQUIRED)
 set(parallel_tmp "${CMAKE_CURRENT_BINARY_DIR}/parallel")
 file(MAKE_DIRECTORY "${parallel_tmp}")

@@ -17,7 +17,9 @@ Cases (every rank runs the script; ParaView's pipeline hands each rank its piece
 - render DIR: screenshots of the "Particle AO" representation (Cone Traced, Ray Cast; AO only)
   and of the voxelizer's density as a Volume, composited by IceT; with one rank they are written
   to DIR as the reference, with more they are compared with DIR's (ctest runs the serial case
-  first, as a fixture).
+  first, as a fixture). With one rank the two AO screenshots are first checked against the plain
+  serial vtkParticleAOMapper (a VTK render window of its own, the same file, camera and settings):
+  the screenshot's grey is the mapper's A (GetAOImage) within 8-bit rounding (serial_ao_check).
 A failed check or any VTK error/warning (ctest's FAIL_REGULAR_EXPRESSION) fails the test.
 """
 import math
@@ -278,6 +280,80 @@ def png(path):
     return vtk_to_numpy(r.GetOutput().GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].astype(float)
 
 
+class SerialAO:
+    """The plain serial vtkParticleAOMapper on 1tii.pdb in a VTK render window of its own, with
+    the mapper's defaults, AO only, the camera of the view. It renders what the view renders, in
+    the same order (Cone Traced once, then Ray Cast 4 x 16 rays), so that the ray caster's frames,
+    which seed its random numbers, and so its rays are the same as the view's."""
+
+    def __init__(self, view):
+        reader = particleao.vtkParticlePDBReader()
+        reader.SetFileName(os.path.join(DATA, "1tii.pdb"))
+        self.mapper = particleao.vtkParticleAOMapper()
+        self.mapper.SetInputConnection(reader.GetOutputPort())
+        self.mapper.SetAOOnly(True)
+        actor = vtk.vtkActor()
+        actor.SetMapper(self.mapper)
+        renderer = vtk.vtkRenderer()
+        renderer.AddActor(actor)
+        renderer.SetBackground(0, 0, 0)
+        cam = renderer.GetActiveCamera()
+        cam.SetPosition(view.CameraPosition)
+        cam.SetFocalPoint(view.CameraFocalPoint)
+        cam.SetViewUp(view.CameraViewUp)
+        cam.SetViewAngle(view.CameraViewAngle)
+        cam.SetParallelProjection(view.CameraParallelProjection)
+        cam.SetParallelScale(view.CameraParallelScale)
+        renderer.ResetCameraClippingRange()
+        self.window = vtk.vtkRenderWindow()
+        self.window.SetOffScreenRendering(1)
+        self.window.SetMultiSamples(0)
+        self.window.SetSize(300, 300)
+        self.window.AddRenderer(renderer)
+
+    def render(self, mode):
+        """A per pixel (rows from the bottom) after rendering `mode` as the view did."""
+        if mode == "ao-ray":
+            self.mapper.SetAOModeToRayCast()
+            self.mapper.SetRaysPerFrame(16)
+            self.mapper.SetTotalRays(64)
+        else:
+            self.mapper.SetAOModeToConeTraced()
+        for _ in range(4 if mode == "ao-ray" else 1):
+            self.window.Render()
+        check(mode != "ao-ray" or self.mapper.IsConverged(), "the serial Ray Cast has its 64 rays")
+        a = vtk.vtkFloatArray()
+        size = [0, 0]
+        if not self.mapper.GetAOImage(a, size):
+            return None
+        return vtk_to_numpy(a).reshape(size[1], size[0]).copy()
+
+
+def serial_ao_check(serial, path, mode, what):
+    """The one-rank view's AO-only screenshot against the serial mapper's A. Measured (Release,
+    llvmpipe): the same covered pixels, grey/255 - A within 8-bit rounding (RMSE 0.0011, 99th
+    percentile 0.0019) for both modes. Limits: RMSE 0.004, 99th percentile 1.5/255, 0.2 % of the
+    pixels covered in one image only; a 5 % error in A (RMSE about 0.035) fails them by far, and
+    so does Ray Cast with other rays (other frames: RMSE 0.034, two independent 64-ray estimates)."""
+    a = serial.render(mode)
+    grey = png(path)
+    check(a is not None and a.shape == grey.shape[:2], "%s: the serial mapper's A image, %s" % (
+        what, None if a is None else a.shape))
+    if a is None or a.shape != grey.shape[:2]:
+        return
+    covered = np.isfinite(a)
+    # Shown in the screenshot: not black, or an A below 1/510 (black in 8 bits).
+    shown = (grey.sum(axis=2) > 0) | (covered & (a < 1 / 510.0))
+    mismatch = float(np.mean(covered != shown))
+    err = grey[covered][:, 0] / 255.0 - a[covered]
+    rmse = float(np.sqrt(np.mean(err ** 2)))
+    p99 = float(np.percentile(np.abs(err), 99))
+    check(covered.sum() > 10000 and mismatch <= 0.002 and rmse <= 0.004 and p99 <= 1.5 / 255,
+          "%s, 1 rank vs the serial vtkParticleAOMapper: %d covered pixels, coverage mismatch "
+          "%.4f, grey/255 - A: RMSE %.5f, mean %+.5f, 99th percentile |d| %.5f" % (
+              what, covered.sum(), mismatch, rmse, float(err.mean()), p99))
+
+
 def case_render(folder):
     view = CreateView("RenderView")
     view.ViewSize = [300, 300]
@@ -297,6 +373,9 @@ def case_render(folder):
     Render(view)
     shots.append(("ao-cone", "AO only, Cone Traced (6 cones)"))
     screenshot(view, os.path.join(folder, "parallel-%d-ao-cone.png" % RANKS))
+    if RANKS == 1:
+        serial = SerialAO(view)
+        serial_ao_check(serial, os.path.join(folder, "parallel-1-ao-cone.png"), "ao-cone", shots[-1][1])
     # 16 rays per render, 4 renders: a rank also shades its particles that others hide (IceT
     # drops them later), deep pixels whose 64 rays at once would exceed llvmpipe's loop budget.
     display.AOMode = "Ray Cast"
@@ -306,6 +385,8 @@ def case_render(folder):
         Render(view)
     shots.append(("ao-ray", "AO only, Ray Cast (64 rays)"))
     screenshot(view, os.path.join(folder, "parallel-%d-ao-ray.png" % RANKS))
+    if RANKS == 1:
+        serial_ao_check(serial, os.path.join(folder, "parallel-1-ao-ray.png"), "ao-ray", shots[-1][1])
     display.Visibility = 0
     vox = ParticleVoxelizer(Input=reader)  # noqa: F821
     vox.Resolution = 64
