@@ -205,7 +205,7 @@ foreach (case IN ITEMS 4x8u gzip_and_extensions models pdb_models errors)
 endforeach ()
 # Trajectories through MDAnalysis (particleao.TrajectoryReader) on Data/adk_oplsaa.gro + .xtc,
 # against MDAnalysis's own Universe; ParaView: File > Open of .pdbx and .xtc, two animation steps.
-foreach (case IN ITEMS frames radii arrays_units errors sibling)
+foreach (case IN ITEMS frames radii arrays_units errors sibling pieces)
   add_test(NAME Trajectory.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestTrajectory.py" ${case})
   set_tests_properties(Trajectory.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "reader"

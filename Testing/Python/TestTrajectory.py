@@ -241,6 +241,28 @@ def case_sibling():
     check_quiet("sibling", reader)
 
 
+def case_pieces():
+    """Piece p of n (MPI ranks under pvbatch): the atoms [p N / n, (p + 1) N / n) of the frame,
+    with their arrays."""
+    top, traj = gro_xtc()
+    u = universe(top, traj)
+    n = u.atoms.n_atoms
+    reader = new_reader(top, traj)
+    reader.UpdateInformation()
+    got = []
+    for piece in range(3):
+        reader.UpdatePiece(piece, 3, 0)
+        reader.UpdateTimeStep(reader.GetFrameTime(4))
+        poly = reader.GetOutput()
+        begin, end = n * piece // 3, n * (piece + 1) // 3
+        check(np.array_equal(points(poly), u.trajectory[4].positions[begin:end].astype(np.float64)) and
+              np.array_equal(arr(poly, "id"), u.atoms.ids[begin:end]) and poly.GetNumberOfVerts() == end - begin,
+              "frame 4, piece %d of 3: atoms [%d, %d) with their ids" % (piece, begin, end))
+        got.append(poly.GetNumberOfPoints())
+    check(sum(got) == n, "the 3 pieces hold the %d atoms once (%s)" % (n, got))
+    check_quiet("pieces", reader)
+
+
 CASES = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
 
 
