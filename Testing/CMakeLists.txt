@@ -2,3 +2,7 @@ add_subdirectory(Cxx)
 add_subdirectory(Python)
 add_subdirectory(Benchmarks)
 add_subdirectory(Reference) # the independent AO reference (Embree) for the AO accuracy suite
+
+# Utilities/ctest-retry-x.sh reruns only X connection failures of tests labelled x (checked on a
+# small ctest project of its own).
+add_test(NAME Utilities.RetryX COMMAND bash "${CMAKE_SOURCE_DIR}/Utilities/TestCtestRetryX.sh")
