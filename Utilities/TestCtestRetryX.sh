@@ -20,6 +20,7 @@ endfunction ()
 once(x_conn "ERR| vtkXOpenGLRenderWindow: bad X server connection. DISPLAY=:99. Aborting." "x")
 once(x_other "FAIL: A differs from its baseline" "x")
 once(plain_conn "bad X server connection" "gl")
+once(x_asan "bad X server connection. ==1==ERROR: AddressSanitizer: heap-use-after-free" "x")
 add_test(NAME ok COMMAND sh -c "echo run >> ${CMAKE_BINARY_DIR}/ok.runs")
 add_test(NAME needs_x_conn COMMAND sh -c "echo run >> ${CMAKE_BINARY_DIR}/needs_x_conn.runs")
 set_tests_properties(x_conn PROPERTIES FIXTURES_SETUP f)
@@ -53,4 +54,5 @@ expect 0 '^(x_conn|ok|skipped)$' x_conn=2 ok=1          # X connection failure: 
 expect 0 '^(x_conn|needs_x_conn)$' x_conn=2 needs_x_conn=1  # its fixture's user runs after
 expect 1 '^(x_conn|x_other)$' x_conn=1 x_other=1        # another failure: no rerun at all
 expect 1 '^plain_conn$' plain_conn=1                    # not labelled x: no rerun
+expect 1 '^x_asan$' x_asan=1                            # a sanitizer report: no rerun
 [ "$failures" -eq 0 ]

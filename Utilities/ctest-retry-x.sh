@@ -23,7 +23,8 @@ ctest --show-only=json-v1 > "$work/tests.json" || exit 1
 # The failed tests of a JUnit report: "x <name>" for an X connection failure of a test labelled
 # x, "x <name>" too for a test not run because a fixture it needs failed (it runs again with
 # it: if that fixture failed for another reason, that is an "other"), "other <name>" for any
-# other failure (or a test not run for another reason than a skip).
+# other failure (a sanitizer report in the output included, or a test not run for another
+# reason than a skip).
 classify() {
   /usr/bin/python3 - "$1" "$work/tests.json" "$x_failure" <<'EOF'
 import json, re, sys
@@ -39,8 +40,10 @@ for case in ET.parse(report).getroot().iter("testcase"):
     if case.find("failure") is None and case.get("status") != "notrun":
         continue
     out = "".join(e.text or "" for e in case.iter("system-out"))
+    sanitizer = re.search(r"ERROR: (Address|Leak)Sanitizer|runtime error:", out)
     x = reason == "Fixture dependency failed" or (
-        case.get("name") in x_tests and case.find("failure") is not None and re.search(pattern, out))
+        case.get("name") in x_tests and case.find("failure") is not None
+        and re.search(pattern, out) and not sanitizer)
     if not re.fullmatch(r"[A-Za-z0-9._-]+", case.get("name")):
         sys.exit("ctest-retry-x: a test name with other characters: " + case.get("name"))
     print("x" if x else "other", case.get("name"))
@@ -56,6 +59,9 @@ for attempt in $(seq 1 "$retries"); do
     exit "$status"
   fi
   classify "$work/run$((attempt - 1)).xml" > "$work/failed" || exit 1
+  if ! grep -q '^x ' "$work/failed"; then
+    echo "ctest-retry-x: ctest failed (exit $status) without an X connection failure" >&2
+  fi
   if grep -q '^other ' "$work/failed" || ! grep -q '^x ' "$work/failed"; then
     echo "ctest-retry-x: failures other than an X connection failure of an x-labelled test:" >&2
     sed -n 's/^other /  /p' "$work/failed" >&2
