@@ -21,6 +21,7 @@ set(private_sources
   ParticleAOHashGridLayout.cxx
   ParticleAOHeadlessGL.cxx
   ParticleAOLineReader.cxx
+  ParticleAOOctantVolume.cxx
   ParticleAOParticles.cxx
   ParticleAOPrefixSum.cxx
   ParticleAOPyramid.cxx
@@ -37,6 +38,7 @@ set(private_headers
   ParticleAOHashGridLayout.h
   ParticleAOHeadlessGL.h
   ParticleAOLineReader.h
+  ParticleAOOctantVolume.h
   ParticleAOParticles.h
   ParticleAOGLSLShim.h
   ParticleAORadiusSplit.h

@@ -1,12 +1,476 @@
-// CPU reference of the voxelizer: gather through the CPU hash grid, with the same coverage text
-// as the shaders (glsl/Coverage*.glsl compiled as C++ through ParticleAOGLSLShim.h).
+// The CPU voxelizer.
+//  * Exact coverage (GatherOctantCPU): tiles of voxels, one thread per tile (all cores), each tile
+//    visiting the spheres of the hash-grid cells its box reaches (grown by the largest radius). A
+//    sphere's coverage of the tile's voxels is the inclusion–exclusion of the octant volume at the
+//    voxel corners (ParticleAOOctantVolume.h), in double; the transcendental pair terms are
+//    tabulated per sphere and tile on first use, voxels wholly inside (1) or outside (0) skip
+//    the formula, rows outside the sphere are skipped whole. Coverages add in the saturating
+//    fixed point of glsl/FixedPoint.glsl: a voxel whose sum reached 1 takes no more spheres, and
+//    identical spheres (same four floats) are merged into one with a multiplicity (n copies of a
+//    count v add to min(2^32 - 1, n v) in any order). Each (sphere, voxel) value depends only on
+//    the sphere and the voxel's index, so the bits do not depend on tiles, threads or boxes.
+//  * Sampled(k) (GatherCPU): the shaders' coverage text (ParticleAOGLSLShim.h), per voxel, z-slabs
+//    over all cores; ScatterCPU: one thread, input order.
 #include "ParticleAOGLSLShim.h"
+#include "ParticleAOOctantVolume.h"
 #include "ParticleAOVoxelizerKernels.h"
 
-#include "vtkSMPTools.h"
+#include <algorithm>
+#include <array>
+#include <atomic>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+#include <exception>
+#include <limits>
+#include <mutex>
+#include <thread>
 
 namespace particleao
 {
+
+int CPUThreads()
+{
+  // VTK's default SMP backend in ParaView 5.11's Debian build is Sequential (one thread), so the
+  // CPU kernels run their own threads: PARTICLEAO_NUM_THREADS, else VTK_SMP_MAX_THREADS, else
+  // every hardware thread.
+  for (const char* name : { "PARTICLEAO_NUM_THREADS", "VTK_SMP_MAX_THREADS" })
+  {
+    if (const char* value = std::getenv(name))
+    {
+      const int n = std::atoi(value);
+      if (n > 0)
+      {
+        return n;
+      }
+    }
+  }
+  return std::max(1, int(std::thread::hardware_concurrency()));
+}
+
+namespace
+{
+// Runs work(item) for item in [0, count) on `threads` threads, items handed out in order; the
+// first exception thrown by any item is rethrown here after all threads stopped.
+template <typename Work>
+void ParallelItems(std::size_t count, int threads, Work&& work)
+{
+  std::atomic<std::size_t> next(0);
+  std::atomic<bool> failed(false);
+  std::exception_ptr error;
+  std::mutex errorMutex;
+  auto run = [&] {
+    for (std::size_t item = next++; item < count && !failed; item = next++)
+    {
+      try
+      {
+        work(item);
+      }
+      catch (...)
+      {
+        std::lock_guard<std::mutex> lock(errorMutex);
+        if (!error)
+        {
+          error = std::current_exception();
+        }
+        failed = true;
+      }
+    }
+  };
+  const int n = int(std::min<std::size_t>(std::size_t(std::max(threads, 1)), std::max<std::size_t>(count, 1)));
+  std::vector<std::thread> pool;
+  for (int t = 1; t < n; ++t)
+  {
+    pool.emplace_back(run);
+  }
+  run();
+  for (std::thread& t : pool)
+  {
+    t.join();
+  }
+  if (error)
+  {
+    std::rethrow_exception(error);
+  }
+}
+
+constexpr std::uint32_t FixedOne = 1u << 30; // density 1 in FixedPoint.glsl's counts
+
+std::uint32_t AddSaturated(std::uint32_t sum, std::uint64_t value)
+{
+  const std::uint64_t total = std::uint64_t(sum) + value;
+  return total > 0xFFFFFFFFull ? 0xFFFFFFFFu : std::uint32_t(total);
+}
+
+// Identical spheres merged per cell (they share a cell): each unique sphere's index in the
+// hash grid's order, its multiplicity, and the cells' starts in this list.
+struct UniqueSpheres
+{
+  std::vector<std::uint32_t> Index;
+  std::vector<std::uint32_t> Count;
+  std::vector<std::uint32_t> CellStarts;
+};
+
+// `exact` (4 doubles per sorted particle) or else the grid's floats decide what is identical.
+UniqueSpheres MergeDuplicates(const HashGridCPU& grid, const double* exact, int threads)
+{
+  const std::size_t cells = grid.CellStarts.size() - 1;
+  UniqueSpheres u;
+  u.CellStarts.assign(cells + 1, 0);
+  std::vector<std::uint32_t> keep(grid.SortedIds.size(), 0); // multiplicity at a run's first, 0 else
+  auto key = [&](std::uint32_t p) {
+    std::array<std::uint64_t, 4> k{};
+    if (exact)
+    {
+      std::memcpy(k.data(), exact + 4 * std::size_t(p), sizeof(k));
+    }
+    else
+    {
+      for (int a = 0; a < 4; ++a)
+      {
+        std::uint32_t bits;
+        std::memcpy(&bits, &grid.SortedParticles[4 * std::size_t(p) + a], sizeof(bits));
+        k[a] = bits;
+      }
+    }
+    return k;
+  };
+  const std::size_t chunk = 4096;
+  ParallelItems((cells + chunk - 1) / chunk, threads, [&](std::size_t item) {
+    std::vector<std::uint32_t> order;
+    for (std::size_t c = item * chunk; c < std::min(cells, (item + 1) * chunk); ++c)
+    {
+      const std::uint32_t first = grid.CellStarts[c], last = grid.CellStarts[c + 1];
+      if (last - first == 1)
+      {
+        keep[first] = 1;
+      }
+      if (last - first <= 1)
+      {
+        u.CellStarts[c + 1] = last - first;
+        continue;
+      }
+      order.resize(last - first);
+      for (std::uint32_t p = first; p < last; ++p)
+      {
+        order[p - first] = p;
+      }
+      // Ties broken by position, so that the kept representative does not depend on the sort.
+      std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        const auto ka = key(a), kb = key(b);
+        return ka != kb ? ka < kb : a < b;
+      });
+      std::uint32_t uniques = 0;
+      for (std::size_t i = 0; i < order.size();)
+      {
+        std::size_t j = i + 1;
+        while (j < order.size() && key(order[j]) == key(order[i]))
+        {
+          ++j;
+        }
+        keep[order[i]] = std::uint32_t(j - i);
+        ++uniques;
+        i = j;
+      }
+      u.CellStarts[c + 1] = uniques;
+    }
+  });
+  for (std::size_t c = 0; c < cells; ++c)
+  {
+    u.CellStarts[c + 1] += u.CellStarts[c];
+  }
+  u.Index.resize(u.CellStarts[cells]);
+  u.Count.resize(u.CellStarts[cells]);
+  ParallelItems((cells + chunk - 1) / chunk, threads, [&](std::size_t item) {
+    for (std::size_t c = item * chunk; c < std::min(cells, (item + 1) * chunk); ++c)
+    {
+      std::uint32_t out = u.CellStarts[c];
+      for (std::uint32_t p = grid.CellStarts[c]; p < grid.CellStarts[c + 1]; ++p)
+      {
+        if (keep[p])
+        {
+          u.Index[out] = p;
+          u.Count[out++] = keep[p];
+        }
+      }
+    }
+  });
+  return u;
+}
+
+// One axis of a sphere's box within a tile: the corner lines' distances |t| from the centre (in
+// voxel units; the last entry is 0, the centre plane) and, per voxel, its indicator as a sum of
+// half-space terms w * 1{±X > u[idx]} (see BallBoxVolume).
+struct AxisTerms
+{
+  int First = 0, Voxels = 0; // voxel indices First .. First + Voxels - 1 (tile-global)
+  std::vector<double> U;
+  struct Voxel
+  {
+    int N;
+    int Idx[3];
+    double W[3];
+    double Near, Far; // nearest and farthest |coordinate| of the voxel
+  };
+  std::vector<Voxel> V;
+
+  void Set(double offset, int indexOffset, double h, double centre, int first, int last)
+  {
+    this->First = first;
+    this->Voxels = last - first + 1;
+    const int n = this->Voxels;
+    this->U.resize(n + 2);
+    this->V.resize(n);
+    double t0 = (offset + double(indexOffset + first) * h - centre) / h;
+    for (int k = 0; k < n; ++k)
+    {
+      // Every line from the same expression, whatever the box: the bits of a (sphere, voxel)
+      // value do not depend on the tile.
+      const double t1 = (offset + double(indexOffset + first + k + 1) * h - centre) / h;
+      Voxel& v = this->V[k];
+      if (t0 >= 0.0)
+      {
+        v = { 2, { k, k + 1, 0 }, { 1.0, -1.0, 0.0 }, t0, t1 };
+      }
+      else if (t1 <= 0.0)
+      {
+        v = { 2, { k + 1, k, 0 }, { 1.0, -1.0, 0.0 }, -t1, -t0 };
+      }
+      else
+      {
+        v = { 3, { n + 1, k, k + 1 }, { 2.0, -1.0, -1.0 }, 0.0, std::max(-t0, t1) };
+      }
+      this->U[k] = std::abs(t0);
+      t0 = t1;
+    }
+    this->U[n] = std::abs(t0);
+    this->U[n + 1] = 0.0;
+  }
+};
+
+// The pair tables of one sphere in one tile, filled on first use.
+struct SphereTables
+{
+  double R = 0.0, R2 = 0.0;
+  const AxisTerms* Axis[3];
+  std::vector<double> Hxy, Gxz, Gyz, Kz;
+  int Nx = 0, Ny = 0, Nz = 0;
+
+  void Reset(double radius, const AxisTerms* axes)
+  {
+    this->R = radius;
+    this->R2 = radius * radius;
+    for (int a = 0; a < 3; ++a)
+    {
+      this->Axis[a] = &axes[a];
+    }
+    this->Nx = int(axes[0].U.size());
+    this->Ny = int(axes[1].U.size());
+    this->Nz = int(axes[2].U.size());
+    const double unset = std::numeric_limits<double>::quiet_NaN();
+    this->Hxy.assign(std::size_t(this->Nx) * this->Ny, unset);
+    this->Gxz.assign(std::size_t(this->Nx) * this->Nz, unset);
+    this->Gyz.assign(std::size_t(this->Ny) * this->Nz, unset);
+    this->Kz.assign(this->Nz, unset);
+  }
+
+  static double Lazy(double& slot, double value(double, double, double), double a, double b, double r)
+  {
+    if (std::isnan(slot))
+    {
+      slot = value(a, b, r);
+    }
+    return slot;
+  }
+
+  // V(u_x[i], u_y[j], u_z[k]) of the ball of radius R.
+  double Corner(int i, int j, int k)
+  {
+    const double a = this->Axis[0]->U[i], b = this->Axis[1]->U[j], c = this->Axis[2]->U[k];
+    if (a * a + b * b + c * c >= this->R2)
+    {
+      return 0.0;
+    }
+    double& kz = this->Kz[k];
+    if (std::isnan(kz))
+    {
+      kz = OctantK(c, this->R);
+    }
+    return Lazy(this->Hxy[i + std::size_t(this->Nx) * j], OctantPairH, a, b, this->R) +
+      Lazy(this->Gxz[i + std::size_t(this->Nx) * k], OctantPairG, a, c, this->R) +
+      Lazy(this->Gyz[j + std::size_t(this->Ny) * k], OctantPairG, b, c, this->R) + kz - a * b * c;
+  }
+};
+}
+
+std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame& frame,
+  const double* exact, double spacing, OctantGatherStats* stats)
+{
+  const VoxelGridLayout& vox = frame.Voxels;
+  const HashGridLayout& cells = frame.Cells;
+  const int threads = CPUThreads();
+  std::vector<float> density(vox.NumberOfVoxels(), 0.0f);
+  const UniqueSpheres spheres = MergeDuplicates(grid, exact, threads);
+
+  const int tileEdge = 48;
+  int tiles[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    tiles[a] = (vox.Dims[a] + tileEdge - 1) / tileEdge;
+  }
+  const std::size_t tileCount = std::size_t(tiles[0]) * tiles[1] * tiles[2];
+  // Voxel corners: line i of axis a at lineOrigin[a] + (IndexOffset[a] + i) h, the centres
+  // relative to the same origin: the voxel grid's (double input) or the hash grid's (floats).
+  const double h = exact ? spacing : double(frame.VoxelSize);
+  double lineOrigin[3];
+  for (int a = 0; a < 3; ++a)
+  {
+    lineOrigin[a] = exact ? 0.0 : double(frame.VoxelOffset[a]);
+  }
+  std::atomic<long long> visits(0), saturatedSkips(0);
+
+  ParallelItems(tileCount, threads, [&](std::size_t tile) {
+    int lo[3], hi[3]; // voxel indices of the tile, inclusive
+    std::size_t rest = tile;
+    for (int a = 0; a < 3; ++a)
+    {
+      const int t = int(rest % tiles[a]);
+      rest /= tiles[a];
+      lo[a] = t * tileEdge;
+      hi[a] = std::min(vox.Dims[a], lo[a] + tileEdge) - 1;
+    }
+    const int tx = hi[0] - lo[0] + 1, ty = hi[1] - lo[1] + 1, tz = hi[2] - lo[2] + 1;
+    std::vector<std::uint32_t> sum(std::size_t(tx) * ty * tz, 0u);
+    AxisTerms axes[3];
+    SphereTables tables;
+    long long tileVisits = 0, tileSkips = 0;
+    // The cells whose particles may touch the tile (same float products as GatherCPU).
+    int c0[3], c1[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      const float first = frame.VoxelOffset[a] + float(lo[a] + frame.IndexOffset[a]) * frame.VoxelSize;
+      const float last = frame.VoxelOffset[a] + float(hi[a] + 1 + frame.IndexOffset[a]) * frame.VoxelSize;
+      c0[a] = cells.CellAxis(first - frame.MaxRadius, a);
+      c1[a] = cells.CellAxis(last + frame.MaxRadius, a);
+    }
+    for (int cz = c0[2]; cz <= c1[2]; ++cz)
+    {
+      for (int cy = c0[1]; cy <= c1[1]; ++cy)
+      {
+        const std::size_t row = c0[0] + std::size_t(cells.Dims[0]) * (cy + std::size_t(cells.Dims[1]) * cz);
+        const std::uint32_t first = spheres.CellStarts[row];
+        const std::uint32_t last = spheres.CellStarts[row + (c1[0] - c0[0]) + 1];
+        for (std::uint32_t p = first; p < last; ++p)
+        {
+          const std::size_t index = spheres.Index[p];
+          double q[4];
+          for (int a = 0; a < 4; ++a)
+          {
+            q[a] = exact ? exact[4 * index + a] : double(grid.SortedParticles[4 * index + a]);
+          }
+          const double R = q[3] / h;
+          if (!(R > 0.0))
+          {
+            continue;
+          }
+          // The sphere's voxel box within the tile.
+          int v0[3], v1[3];
+          bool empty = false;
+          for (int a = 0; a < 3; ++a)
+          {
+            const double rel = (q[a] - lineOrigin[a]) / h - frame.IndexOffset[a];
+            v0[a] = int(std::max(std::floor(rel - R), double(lo[a])));
+            v1[a] = int(std::min(std::floor(rel + R), double(hi[a])));
+            empty = empty || v0[a] > v1[a];
+          }
+          if (empty)
+          {
+            continue;
+          }
+          ++tileVisits;
+          for (int a = 0; a < 3; ++a)
+          {
+            axes[a].Set(lineOrigin[a], frame.IndexOffset[a], h, q[a], v0[a], v1[a]);
+          }
+          tables.Reset(R, axes);
+          const double R2 = R * R;
+          const std::uint64_t copies = spheres.Count[p];
+          for (int k = 0; k < axes[2].Voxels; ++k)
+          {
+            const AxisTerms::Voxel& vz = axes[2].V[k];
+            for (int j = 0; j < axes[1].Voxels; ++j)
+            {
+              const AxisTerms::Voxel& vy = axes[1].V[j];
+              const double nearYZ = vy.Near * vy.Near + vz.Near * vz.Near;
+              if (nearYZ >= R2)
+              {
+                continue; // the whole row lies outside the sphere
+              }
+              const double farYZ = vy.Far * vy.Far + vz.Far * vz.Far;
+              std::uint32_t* out = &sum[(v0[0] - lo[0]) +
+                std::size_t(tx) * ((v0[1] + j - lo[1]) + std::size_t(ty) * (v0[2] + k - lo[2]))];
+              for (int i = 0; i < axes[0].Voxels; ++i)
+              {
+                if (out[i] >= FixedOne)
+                {
+                  ++tileSkips; // saturated: min(1, sum) cannot change
+                  continue;
+                }
+                const AxisTerms::Voxel& vx = axes[0].V[i];
+                if (nearYZ + vx.Near * vx.Near >= R2)
+                {
+                  continue;
+                }
+                std::uint64_t value = FixedOne;
+                if (farYZ + vx.Far * vx.Far > R2)
+                {
+                  double volume = 0.0;
+                  for (int c = 0; c < vz.N; ++c)
+                  {
+                    for (int b = 0; b < vy.N; ++b)
+                    {
+                      for (int a = 0; a < vx.N; ++a)
+                      {
+                        volume += vx.W[a] * vy.W[b] * vz.W[c] *
+                          tables.Corner(vx.Idx[a], vy.Idx[b], vz.Idx[c]);
+                      }
+                    }
+                  }
+                  value = std::uint64_t(std::nearbyint(std::min(std::max(volume, 0.0), 1.0) * FixedOne));
+                }
+                out[i] = AddSaturated(out[i], value * copies);
+              }
+            }
+          }
+        }
+      }
+    }
+    for (int k = 0; k < tz; ++k)
+    {
+      for (int j = 0; j < ty; ++j)
+      {
+        for (int i = 0; i < tx; ++i)
+        {
+          density[(lo[0] + i) + std::size_t(vox.Dims[0]) * ((lo[1] + j) + std::size_t(vox.Dims[1]) * (lo[2] + k))] =
+            pao_glsl::paoFixedToDensity(sum[i + std::size_t(tx) * (j + std::size_t(ty) * k)]);
+        }
+      }
+    }
+    visits += tileVisits;
+    saturatedSkips += tileSkips;
+  });
+  if (stats)
+  {
+    stats->Threads = threads;
+    stats->Tiles = (long long)(tileCount);
+    stats->UniqueSpheres = (long long)(spheres.Count.size());
+    stats->DoubleInput = exact != nullptr;
+    stats->MergedDuplicates = (long long)(grid.SortedIds.size()) - stats->UniqueSpheres;
+    stats->SphereTileVisits = visits;
+    stats->SaturatedSkips = saturatedSkips;
+  }
+  return density;
+}
 
 std::vector<float> GatherCPU(
   const HashGridCPU& grid, const VoxelizeFrame& frame, const VoxelizeSettings& settings)
@@ -17,10 +481,9 @@ std::vector<float> GatherCPU(
   const float h = frame.VoxelSize;
   const float invH = 1.0f / h;
   const std::size_t nx = vox.Dims[0], ny = vox.Dims[1];
-  // One z-slab of voxels per task; each voxel visits the cells its grown cube reaches. Cell
+  // One z-slab of voxels per item, on every core; each voxel visits the cells its grown cube reaches. Cell
   // ranges use the same float products as the shader (ParticleAOCellOf).
-  vtkSMPTools::For(0, vox.Dims[2], [&](vtkIdType zBegin, vtkIdType zEnd) {
-    for (vtkIdType k = zBegin; k < zEnd; ++k)
+  ParallelItems(std::size_t(vox.Dims[2]), CPUThreads(), [&](std::size_t k) {
     {
       for (std::size_t j = 0; j < ny; ++j)
       {

@@ -97,7 +97,34 @@ VoxelizeFrame RestrictFrame(const VoxelizeFrame& frame, const int extent[6]);
 /// The sub-box extent[6] (inclusive indices into a grid of `dims`) of `values`, x fastest.
 PARTICLEAOFILTERS_EXPORT std::vector<float> CropBox(const std::vector<float>& values, const int dims[3], const int extent[6]);
 
-/// CPU reference: gather through the CPU hash grid (vtkSMPTools over z-slabs), summing in the
+/// Threads the CPU kernels run: PARTICLEAO_NUM_THREADS, else VTK_SMP_MAX_THREADS, else every
+/// hardware thread (VTK's default SMP backend here is Sequential).
+PARTICLEAOFILTERS_EXPORT int CPUThreads();
+
+/// What GatherOctantCPU did.
+struct OctantGatherStats
+{
+  int Threads = 0;
+  long long Tiles = 0;
+  bool DoubleInput = false;       ///< corners from the double input
+  long long UniqueSpheres = 0;    ///< spheres after merging identical ones
+  long long MergedDuplicates = 0; ///< spheres merged into an identical one
+  long long SphereTileVisits = 0; ///< (sphere, tile) pairs evaluated
+  long long SaturatedSkips = 0;   ///< (sphere, voxel) pairs skipped because the voxel was full
+};
+
+/// Exact coverage on every core: tiles of voxels over the hash grid's spheres, the coverage as the
+/// 8-corner difference of the octant volume (ParticleAOOctantVolume.h) in double, summed in the
+/// fixed point of glsl/FixedPoint.glsl (bits independent of order, tiles and threads), saturated
+/// voxels and duplicate spheres skipped. `exact` (may be null): the spheres in double, 4 per
+/// sorted particle (centre relative to the voxel grid's origin, radius), with the voxel edge
+/// `spacing`: then the corners are exact to double rounding, where the grid's float positions
+/// (relative to the hash-grid origin) are off by up to half an ulp of the coordinate: 3e-5
+/// voxels at r/h = 1000. Returns d(v). Throws std::bad_alloc when memory runs out.
+std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame& frame,
+  const double* exact, double spacing, OctantGatherStats* stats = nullptr);
+
+/// CPU reference: gather through the CPU hash grid (z-slabs on CPUThreads() threads), summing in the
 /// shader's fixed point (glsl/FixedPoint.glsl), so the bits do not depend on particle order.
 /// Returns d(v).
 std::vector<float> GatherCPU(

@@ -1,5 +1,6 @@
 #include "vtkParticleVoxelizer.h"
 
+#include "ParticleAOOctantVolume.h"
 #include "ParticleAORadiusSplit.h"
 #include "ParticleAOTimer.h"
 #include "ParticleAOVoxelizerKernels.h"
@@ -26,6 +27,10 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
+#include <fstream>
+#include <new>
+#include <sstream>
 #include <stdexcept>
 
 vtkStandardNewMacro(vtkParticleVoxelizer);
@@ -255,6 +260,52 @@ void SetImageInformation(vtkInformation* info, const particleao::VoxelGridLayout
   vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_FLOAT, 1);
 }
 
+// Host bytes per voxel of a CPU run at its peak: level 0 and its levels (8/7 of it) as floats,
+// and the output images' copies of them, with some room for the tiles' sums.
+constexpr double CPUBytesPerVoxel = 2.0 * 4.0 * 8.0 / 7.0 + 0.5;
+
+// What the system can give this process now: MemAvailable of /proc/meminfo (Linux), or, where
+// there is none, the address space.
+double AvailableMemoryBytes()
+{
+  std::ifstream meminfo("/proc/meminfo");
+  std::string key;
+  double kb = 0;
+  while (meminfo >> key >> kb)
+  {
+    if (key == "MemAvailable:")
+    {
+      return kb * 1024.0;
+    }
+    meminfo.ignore(256, '\n');
+  }
+  return double(std::numeric_limits<std::ptrdiff_t>::max());
+}
+
+// The largest resolution <= `resolution` whose box (the same share `box` of the grid, scaled)
+// needs at most `bytes` on the CPU; 0 when none.
+int LargestFittingResolution(const double bounds[6], int resolution, double bytes, const int box[6],
+  const particleao::VoxelGridLayout& full)
+{
+  auto need = [&](int res) {
+    const particleao::VoxelGridLayout g = particleao::ComputeVoxelGrid(bounds, res);
+    double voxels = CPUBytesPerVoxel;
+    for (int a = 0; a < 3; ++a)
+    {
+      const double share = double(box[2 * a + 1] - box[2 * a] + 1) / double(full.Dims[a]);
+      voxels *= std::max(1.0, std::ceil(share * g.Dims[a]));
+    }
+    return voxels;
+  };
+  int lo = 0, hi = resolution; // need(lo) fits (or lo = 0), need(hi) does not
+  while (hi - lo > 1)
+  {
+    const int mid = lo + (hi - lo) / 2;
+    (need(mid) <= bytes ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 void AddValue(vtkFieldData* fd, const char* name, double value)
 {
   vtkNew<vtkDoubleArray> a;
@@ -329,9 +380,18 @@ int vtkParticleVoxelizer::RequestData(
   const double t0 = particleao::NowMs();
   this->UpdateProgress(0.0);
   Result result;
-  if (!this->VoxelizeBox(input, this->UseBounds ? this->Bounds : nullptr, nullptr,
-        this->NumberOfLevels, nullptr, result))
+  try
   {
+    if (!this->VoxelizeBox(input, this->UseBounds ? this->Bounds : nullptr, nullptr,
+          this->NumberOfLevels, nullptr, result))
+    {
+      return 0;
+    }
+  }
+  catch (const std::bad_alloc&)
+  {
+    vtkErrorMacro(<< "Cannot voxelize: out of memory (Resolution " << this->Resolution
+                  << "); try a smaller Resolution.");
     return 0;
   }
   particleao::VoxelGridLayout voxels;
@@ -425,7 +485,18 @@ bool vtkParticleVoxelizer::VoxelizeBox(vtkPointSet* input, const double gridBoun
   int method = this->Method;
   particleao::RadiusSplit split;
   bool useSplit = false;
-  if (method == AUTO || (gpu && method == GATHER))
+  const bool cpuExact = !gpu && settings.SamplesPerAxis == 0;
+  const int cpuThreads = particleao::CPUThreads();
+  if (cpuExact && (method == AUTO || method == GATHER))
+  {
+    // The octant-volume tiles: exact, all cores, cost per sphere O(its surface voxels); the
+    // scatter is one thread of the per-voxel formula, which costs ~2 us per (sphere, voxel).
+    result.MethodReason = std::string(method == AUTO ? "Auto" : "requested") +
+      ": CPU Exact = octant-volume tiles on " + std::to_string(cpuThreads) +
+      " threads (every core; full voxels and duplicate spheres skipped)";
+    method = GATHER;
+  }
+  else if (method == AUTO || (gpu && method == GATHER))
   {
     const std::vector<double> sortedRadii =
       whole ? std::vector<double>() : SortedRadiiIfPolydisperse(input, radii, this->Radius);
@@ -448,8 +519,15 @@ bool vtkParticleVoxelizer::VoxelizeBox(vtkPointSet* input, const double gridBoun
         gatherWork = double(voxels.NumberOfVoxels()) * std::pow(cellsPerAxis, 3) * perCell;
       }
       const double scatterWork = scatterCost * n * std::pow(2 * rmax / h + 1.0, 3);
-      method = gatherWork <= scatterWork ? GATHER : SCATTER_SORTED;
+      // The CPU gather runs on every core, the CPU scatter on one.
+      const double gatherShare = gpu ? gatherWork : gatherWork / cpuThreads;
+      method = gatherShare <= scatterWork ? GATHER : SCATTER_SORTED;
       useSplit = useSplit && method == GATHER;
+      std::ostringstream why;
+      why << "Auto: " << (gpu ? "GPU" : "CPU") << " estimated work, gather "
+          << gatherWork << (gpu ? "" : " / " + std::to_string(cpuThreads) + " threads")
+          << " vs scatter " << scatterWork << " x AutoGatherFactor^-1";
+      result.MethodReason = why.str();
     }
   }
   if (useSplit)
@@ -540,18 +618,91 @@ bool vtkParticleVoxelizer::VoxelizeBox(vtkPointSet* input, const double gridBoun
   else
   {
     impl.ReleaseGPU();
-    double v0 = particleao::NowMs();
-    // The CPU reference gathers, or scatters when asked to (either scatter; order is irrelevant
-    // on one thread) or when Auto estimates scattering to be cheaper.
-    const particleao::HashGridCPU& cpuGrid = *grid->GetCPUGrid();
-    std::vector<float> level0 = method == GATHER
-      ? particleao::GatherCPU(cpuGrid, frame, settings)
-      : particleao::ScatterCPU(cpuGrid.SortedParticles.data(), cpuGrid.SortedIds.size(), frame, settings);
-    result.VoxelizeMs = particleao::NowMs() - v0;
-    v0 = particleao::NowMs();
-    result.Values = particleao::BuildPyramidCPU(std::move(level0), frame.Voxels.Dims, numberOfLevels);
-    result.Dims = particleao::PyramidDims(frame.Voxels.Dims, numberOfLevels);
-    result.PyramidMs = particleao::NowMs() - v0;
+    // Memory: refuse a grid that cannot fit, before allocating it (the kernel would throw
+    // std::bad_alloc, or the system kill the process when it overcommits).
+    const double need = CPUBytesPerVoxel * double(frame.Voxels.NumberOfVoxels());
+    const double available = AvailableMemoryBytes();
+    if (need > available)
+    {
+      const int fits = LargestFittingResolution(b, this->Resolution, available, box ? box : all, voxels);
+      vtkErrorMacro(<< "Cannot voxelize on the CPU: a grid of " << frame.Voxels.Dims[0] << " x "
+                    << frame.Voxels.Dims[1] << " x " << frame.Voxels.Dims[2] << " voxels needs "
+                    << need / 1e9 << " GB (the density, its levels and the output's copy) and "
+                    << available / 1e9 << " GB are available; the largest Resolution that fits is "
+                    << fits << ".");
+      return false;
+    }
+    try
+    {
+      double v0 = particleao::NowMs();
+      // Exact: the octant-volume tiles; Sampled: the shader text per voxel (gather on all
+      // cores); a scatter when asked to (either scatter; order is irrelevant on one thread) or
+      // when Auto estimates scattering to be cheaper.
+      const particleao::HashGridCPU& cpuGrid = *grid->GetCPUGrid();
+      std::vector<float> level0;
+      if (method == GATHER && cpuExact)
+      {
+        // Positions: the hash grid's floats (relative to its origin: what the GPU sees, so that
+        // GPU and CPU differ by the formula's rounding only) while their rounding, half an ulp
+        // of the largest relative coordinate, stays below 1e-5 voxel; beyond (large grids,
+        // r/h in the hundreds, where the floats alone would cost more than the 1e-5 the
+        // coverage is held to), the input's doubles relative to the voxel grid's origin.
+        double pb[6], ho[3];
+        grid->GetParticleBounds(pb);
+        grid->GetOrigin(ho);
+        double farthest = 0.0;
+        for (int a = 0; a < 3; ++a)
+        {
+          farthest = std::max({ farthest, std::abs(pb[2 * a] - ho[a]), std::abs(pb[2 * a + 1] - ho[a]) });
+        }
+        const bool useDouble = farthest / voxels.Spacing * std::ldexp(1.0, -24) > 1e-5;
+        std::vector<double> exact(useDouble ? 4 * cpuGrid.SortedIds.size() : 0);
+        for (std::size_t p = 0; p < exact.size() / 4; ++p)
+        {
+          const vtkIdType id = cpuGrid.SortedIds[p];
+          double x[3];
+          input->GetPoint(id, x);
+          for (int a = 0; a < 3; ++a)
+          {
+            exact[4 * p + a] = x[a] - voxels.Origin[a];
+          }
+          exact[4 * p + 3] = radii ? radii->GetComponent(id, 0) : this->Radius;
+        }
+        particleao::OctantGatherStats stats;
+        level0 = particleao::GatherOctantCPU(
+          cpuGrid, frame, useDouble ? exact.data() : nullptr, voxels.Spacing, &stats);
+        result.CPUPositions = useDouble ? "double" : "float";
+        result.CPUThreads = stats.Threads;
+        result.MergedDuplicates = double(stats.MergedDuplicates);
+        result.SaturatedSkips = double(stats.SaturatedSkips);
+      }
+      else if (method == GATHER)
+      {
+        level0 = particleao::GatherCPU(cpuGrid, frame, settings);
+        result.CPUThreads = cpuThreads;
+      }
+      else
+      {
+        level0 = particleao::ScatterCPU(
+          cpuGrid.SortedParticles.data(), cpuGrid.SortedIds.size(), frame, settings);
+        result.CPUThreads = 1;
+      }
+      result.VoxelizeMs = particleao::NowMs() - v0;
+      v0 = particleao::NowMs();
+      result.Values = particleao::BuildPyramidCPU(std::move(level0), frame.Voxels.Dims, numberOfLevels);
+      result.Dims = particleao::PyramidDims(frame.Voxels.Dims, numberOfLevels);
+      result.PyramidMs = particleao::NowMs() - v0;
+    }
+    catch (const std::bad_alloc&)
+    {
+      result.Values.clear();
+      const int fits = LargestFittingResolution(b, this->Resolution, 0.5 * need, box ? box : all, voxels);
+      vtkErrorMacro(<< "Cannot voxelize on the CPU: out of memory for a grid of "
+                    << frame.Voxels.Dims[0] << " x " << frame.Voxels.Dims[1] << " x "
+                    << frame.Voxels.Dims[2] << " voxels (" << need / 1e9
+                    << " GB); a Resolution of at most " << fits << " needs half of that.");
+      return false;
+    }
   }
   if (useSplit)
   {
@@ -576,6 +727,18 @@ void vtkParticleVoxelizer::AddFieldData(vtkDataObject* output, const Result& res
   AddString(fd, "method_used", result.Method.c_str());
   AddString(fd, "backend_used", result.GPU ? "GPU" : "CPU");
   AddString(fd, "coverage_used", this->Coverage == SAMPLED ? "Sampled" : "Exact");
+  AddString(fd, "method_reason", result.MethodReason.empty() ? "requested" : result.MethodReason.c_str());
+  if (!result.GPU)
+  {
+    AddValue(fd, "cpu_threads", result.CPUThreads);
+    if (this->Coverage == EXACT && result.Method == "Gather")
+    {
+      AddString(fd, "cpu_kernel", "OctantTiles");
+      AddString(fd, "cpu_positions", result.CPUPositions.c_str());
+      AddValue(fd, "merged_duplicates", result.MergedDuplicates);
+      AddValue(fd, "saturated_skips", result.SaturatedSkips);
+    }
+  }
   if (!result.Atomics.empty())
   {
     AddString(fd, "atomics_used", result.Atomics.c_str());
@@ -624,6 +787,11 @@ void vtkParticleVoxelizer::SetLevel(
 void vtkParticleVoxelizer::AddFieldValue(vtkFieldData* fd, const char* name, double value)
 {
   AddValue(fd, name, value);
+}
+
+double vtkParticleVoxelizer::OctantVolume(double x, double y, double z, double r)
+{
+  return particleao::OctantVolume(x, y, z, r);
 }
 
 void vtkParticleVoxelizer::PrintSelf(ostream& os, vtkIndent indent)

@@ -132,7 +132,11 @@ public:
    * How voxels are filled on the GPU (see the class description). Auto estimates the work of
    * each: gather visits voxels × (cells per voxel) × (particles per cell), scatter visits
    * Σ_p (voxels the sphere's box touches) with an atomic each; it picks Gather when
-   * gather work ≤ AutoGatherFactor × scatter work. Default is AUTO.
+   * gather work ≤ AutoGatherFactor × scatter work. On the CPU backend with Exact coverage,
+   * Gather (and Auto, always) runs the octant-volume tiles on every core (GatherOctantCPU in
+   * ParticleAOVoxelizerKernels.h: exact, deterministic, the fastest CPU path); with Sampled
+   * coverage Auto compares the gather's work on all cores with the one-thread scatter's. Field
+   * data method_reason says why the method was chosen. Default is AUTO.
    */
   vtkSetClampMacro(Method, int, AUTO, SCATTER_SORTED);
   vtkGetMacro(Method, int);
@@ -226,6 +230,12 @@ public:
   ///@}
 
   /**
+   * W(x, y, z) = |ball(0, r) ∩ {X < x, Y < y, Z < z}|, the octant volume behind the CPU backend's
+   * Exact coverage (ParticleAOOctantVolume.h); exposed for tests.
+   */
+  static double OctantVolume(double x, double y, double z, double r);
+
+  /**
    * Release the GPU buffers of the last run.
    */
   void ReleaseResources();
@@ -248,6 +258,9 @@ protected:
     std::vector<std::vector<float>> Values;   ///< each level of the box, x fastest
     std::vector<std::array<int, 3>> Dims;     ///< their dimensions
     std::string Method, Atomics;
+    std::string MethodReason; ///< why this method (and kernel), for field data method_reason
+    std::string CPUPositions; ///< the CPU Exact kernel's positions: "float" or "double"
+    double CPUThreads = 0, MergedDuplicates = 0, SaturatedSkips = 0; ///< the CPU Exact kernel's
     bool GPU = false;
     bool Split = false;
     double SplitRadius = 0, LargeParticles = 0, GatherPasses = 0, GPUBytes = 0;

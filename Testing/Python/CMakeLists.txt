@@ -23,6 +23,18 @@ add_test(NAME Python.VoxelizerErrors
 # `overlap` is PyPI-only: the venv made by Utilities/setup.sh (it sees Debian's vtk).
 add_test(NAME Python.CoverageExactVsOverlap
   COMMAND "${PARTICLEAO_VENV_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCoverageExact.py")
+# The CPU backend's Exact path (issue 16): the octant volume W against `overlap`, the tiles'
+# determinism, saturation and duplicates, and memory limits as errors.
+add_test(NAME Python.CoverageOctantVolume
+  COMMAND "${PARTICLEAO_VENV_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestOctantVolume.py")
+add_test(NAME Python.VoxelizerCPUExact
+  COMMAND "${PARTICLEAO_VENV_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelizerCPUExact.py")
+add_test(NAME Python.VoxelizerMemory
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelizerMemory.py")
+set_tests_properties(Python.CoverageOctantVolume Python.VoxelizerCPUExact PROPERTIES
+  ENVIRONMENT "${python_env}" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+set_tests_properties(Python.VoxelizerMemory PROPERTIES ENVIRONMENT "${python_env}"
+  FAIL_REGULAR_EXPRESSION "Traceback")
 # OpenVDB export, read back with pyopenvdb (python3-openvdb); 125 = skipped where particleao was
 # built without OpenVDB or pyopenvdb is missing.
 add_test(NAME Python.VDBWriter
