@@ -209,7 +209,7 @@ set_tests_properties(SavedImages.window_to_image SavedImages.cli SavedImages.scr
 
 # Formats through libraries (issue 17): PDBx/mmCIF through gemmi (vtkParticleMMCIFReader) and
 # models as time steps (mmCIF and PDB), checked against the file's text and python3-gemmi.
-foreach (case IN ITEMS 4x8u gzip_and_extensions models pdb_models errors)
+foreach (case IN ITEMS 4x8u gzip_and_extensions models altloc_hetatm pdb_models errors)
   add_test(NAME MMCIF.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestMMCIF.py" ${case})
   set_tests_properties(MMCIF.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "reader"

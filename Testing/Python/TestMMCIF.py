@@ -181,6 +181,38 @@ def case_models():
     check(reader.GetOutput().GetNumberOfPoints() == 60, "back to model 1: 60 points")
 
 
+def case_altloc_hetatm():
+    """Alternate locations are separate atoms with their "altloc" (as the PDB reader keeps every
+    record); HETATM rows are flagged; a type_symbol of two letters (ZN) is that element."""
+    head, names, rows, tail = atom_site(os.path.join(DATA, "4x8u.pdbx"))
+    col = {n: k for k, n in enumerate(names)}
+    rows = [list(r) for r in rows]
+    a, b = list(rows[1]), list(rows[1])  # CA of PHE 59 in two conformers
+    a[col["label_alt_id"]], b[col["label_alt_id"]] = "A", "B"
+    a[col["occupancy"]], b[col["occupancy"]] = "0.60", "0.40"
+    b[col["id"]], b[col["Cartn_x"]] = "999", "7.141"
+    zn = list(rows[-1])
+    for key, value in (("group_PDB", "HETATM"), ("id", "1000"), ("type_symbol", "ZN"), ("label_atom_id", "ZN"),
+                       ("label_comp_id", "ZN"), ("auth_comp_id", "ZN"), ("auth_atom_id", "ZN"),
+                       ("label_asym_id", "B"), ("label_seq_id", "."), ("auth_seq_id", "301")):
+        zn[col[key]] = value
+    rows = rows[:1] + [a, b] + rows[2:] + [zn]
+    path = write("altloc.cif", "\n".join(head + [" ".join(r) for r in rows] + tail) + "\n")
+    reader, poly, log = read("vtkParticleMMCIFReader", path)
+    check_good("altloc + HETATM", reader, poly, log, 62)
+    ids = list(arr(poly, "id"))
+    alt = {i: chr(c) for i, c in zip(ids, arr(poly, "altloc"))}
+    check(alt.get(316) == "A" and alt.get(999) == "B" and alt.get(315) == " ",
+          "altloc: atom 316 'A', atom 999 'B', others ' '")
+    x = dict(zip(ids, points(poly)[:, 0]))
+    check(x.get(316) == 6.141 and x.get(999) == 7.141, "both conformers keep their coordinates")
+    k = ids.index(1000) if 1000 in ids else -1
+    check(k >= 0 and arr(poly, "ishetatm")[k] == 1 and int(arr(poly, "ishetatm").sum()) == 1,
+          "HETATM: only the zinc is flagged")
+    check(k >= 0 and arr(poly, "element")[k] == 30 and arr(poly, "radius")[k] == 1.39,
+          "ZN: zinc (30), Bondi 1.39 Å")
+
+
 def case_pdb_models():
     """PDB: MODEL records are time steps too (0, 1, ...), the header's CRYST1 for each."""
     recs = [l for l in open(os.path.join(DATA, "il2.pdb")).read().splitlines()

@@ -1,7 +1,8 @@
 """ParaView (pvbatch): the plugin's formats through libraries (issue 17), as a user opens them.
 
-- File > Open of 4x8u.pdbx picks "ParticleAO PDBx/mmCIF Reader" (gemmi): 60 atoms;
-- File > Open of adk_oplsaa.xtc picks "ParticleAO Trajectory Reader (MDAnalysis)", which takes
+- File > Open of 4x8u.pdbx and of a gzipped copy (.cif.gz) picks "ParticleAO mmCIF Reader"
+  (gemmi): 60 atoms;
+- File > Open of adk_oplsaa.xtc picks "ParticleAO Trajectory Reader" (MDAnalysis), which takes
   adk_oplsaa.gro beside it: its TimestepValues are MDAnalysis's frame times; shown as "Particle
   AO" (Cone Traced), the animation scene goes through two time steps (Play's steps: the first
   time, then GoToNext), and at each the data ParaView fetched are MDAnalysis's positions of that
@@ -48,6 +49,13 @@ try:
     cif.UpdatePipeline()
     check(cif.GetXMLName() == "ParticleMMCIFReader" and cif.GetDataInformation().GetNumberOfPoints() == 60,
           "4x8u.pdbx: %s, %d points" % (cif.GetXMLName(), cif.GetDataInformation().GetNumberOfPoints()))
+    import gzip
+    with open(os.path.join(DATA, "4x8u.pdbx"), "rb") as src, gzip.open(os.path.join(TMP, "4x8u.cif.gz"), "wb") as dst:
+        shutil.copyfileobj(src, dst)
+    gz = OpenDataFile(os.path.join(TMP, "4x8u.cif.gz"))
+    gz.UpdatePipeline()
+    check(gz.GetXMLName() == "ParticleMMCIFReader" and gz.GetDataInformation().GetNumberOfPoints() == 60,
+          "4x8u.cif.gz: %s, %d points" % (gz.GetXMLName(), gz.GetDataInformation().GetNumberOfPoints()))
 
     # A copy: MDAnalysis writes its XTC index beside the trajectory.
     for name in ("adk_oplsaa.gro", "adk_oplsaa.xtc"):
