@@ -42,11 +42,11 @@ double P(double z, double r)
   return r * r * z - z * z * z / 3.0;
 }
 
-// J(a, Z, w) of the derivation.
-double J(double a, double z, double w, double r)
+// J(a, Z, w) of the derivation; atanZW = atan2(Z, w).
+double J(double a, double z, double w, double r, double atanZW)
 {
   const double sa2 = (r - a) * (r + a);
-  return (a * (0.5 * sa2 - 2.0 * r * r) * std::atan2(z, w) - 0.5 * a * z * w +
+  return (a * (0.5 * sa2 - 2.0 * r * r) * atanZW - 0.5 * a * z * w +
            2.0 * r * r * r * std::atan2(a * z, r * w)) / 3.0;
 }
 }
@@ -58,9 +58,10 @@ double OctantPairH(double a, double b, double r)
   const double zm = std::sqrt(std::max((r - a) * (r + a) - b * b, 0.0));
   const double sa2 = (r - a) * (r + a), sb2 = (r - b) * (r + b);
   const double pz = P(zm, r);
-  double h = 0.5 * a * b * zm - 0.25 * (a * sa2 * std::atan2(zm, b) + b * sb2 * std::atan2(zm, a));
+  const double tb = std::atan2(zm, b), ta = std::atan2(zm, a); // shared with J(a, zm, b), J(b, zm, a)
+  double h = 0.5 * a * b * zm - 0.25 * (a * sa2 * tb + b * sb2 * ta);
   h += (a == 0.0 && b == 0.0) ? 0.25 * Pi * pz : 0.0; // (π/4) P - (P/2)(π/2) otherwise
-  return h + 0.5 * (J(a, zm, b, r) + J(b, zm, a, r));
+  return h + 0.5 * (J(a, zm, b, r, tb) + J(b, zm, a, r, ta));
 }
 
 double OctantPairG(double a, double c, double r)
@@ -69,8 +70,8 @@ double OctantPairG(double a, double c, double r)
   c += 0.0;
   const double sa2 = (r - a) * (r + a);
   const double w = std::sqrt(std::max(sa2 - c * c, 0.0));
-  return 0.25 * a * (c * w + sa2 * std::atan2(c, w)) + 0.5 * P(c, r) * std::atan2(a, w) -
-    0.5 * J(a, c, w, r);
+  const double tc = std::atan2(c, w);
+  return 0.25 * a * (c * w + sa2 * tc) + 0.5 * P(c, r) * std::atan2(a, w) - 0.5 * J(a, c, w, r, tc);
 }
 
 double OctantK(double c, double r)

@@ -303,6 +303,27 @@ struct SphereTables
 };
 }
 
+namespace
+{
+// A voxel's coverage from V at its corners (up to 3 terms per axis), tables filled on demand.
+double BoxFromCorners(SphereTables& tables, const AxisTerms::Voxel& vx, const AxisTerms::Voxel& vy,
+  const AxisTerms::Voxel& vz)
+{
+  double volume = 0.0;
+  for (int c = 0; c < vz.N; ++c)
+  {
+    for (int b = 0; b < vy.N; ++b)
+    {
+      for (int a = 0; a < vx.N; ++a)
+      {
+        volume += vx.W[a] * vy.W[b] * vz.W[c] * tables.Corner(vx.Idx[a], vy.Idx[b], vz.Idx[c]);
+      }
+    }
+  }
+  return volume;
+}
+}
+
 std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame& frame,
   const double* exact, double spacing, OctantGatherStats* stats)
 {
@@ -312,7 +333,7 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
   std::vector<float> density(vox.NumberOfVoxels(), 0.0f);
   const UniqueSpheres spheres = MergeDuplicates(grid, exact, threads);
 
-  const int tileEdge = 48;
+  const int tileEdge = 64;
   int tiles[3];
   for (int a = 0; a < 3; ++a)
   {
@@ -343,6 +364,7 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
     std::vector<std::uint32_t> sum(std::size_t(tx) * ty * tz, 0u);
     AxisTerms axes[3];
     SphereTables tables;
+    std::vector<double> corners;
     long long tileVisits = 0, tileSkips = 0;
     // The cells whose particles may touch the tile (same float products as GatherCPU).
     int c0[3], c1[3];
@@ -394,6 +416,25 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
           }
           tables.Reset(R, axes);
           const double R2 = R * R;
+          // Small boxes: every corner's V once (a corner serves up to 8 voxels); large ones: per
+          // voxel, on demand (most corners of a large sphere's box are inside or outside).
+          const int lx = int(axes[0].U.size()), ly = int(axes[1].U.size()), lz = int(axes[2].U.size());
+          const bool cornerGrid = std::size_t(lx) * ly * lz <= 4096;
+          if (cornerGrid)
+          {
+            corners.resize(std::size_t(lx) * ly * lz);
+            for (int k = 0; k < lz; ++k)
+            {
+              for (int j = 0; j < ly; ++j)
+              {
+                double* row = &corners[std::size_t(lx) * (j + std::size_t(ly) * k)];
+                for (int i = 0; i < lx; ++i)
+                {
+                  row[i] = tables.Corner(i, j, k);
+                }
+              }
+            }
+          }
           const std::uint64_t copies = spheres.Count[p];
           for (int k = 0; k < axes[2].Voxels; ++k)
           {
@@ -425,16 +466,26 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
                 if (farYZ + vx.Far * vx.Far > R2)
                 {
                   double volume = 0.0;
-                  for (int c = 0; c < vz.N; ++c)
+                  if (cornerGrid)
                   {
-                    for (int b = 0; b < vy.N; ++b)
+                    for (int c = 0; c < vz.N; ++c)
                     {
-                      for (int a = 0; a < vx.N; ++a)
+                      for (int b = 0; b < vy.N; ++b)
                       {
-                        volume += vx.W[a] * vy.W[b] * vz.W[c] *
-                          tables.Corner(vx.Idx[a], vy.Idx[b], vz.Idx[c]);
+                        const double wyz = vy.W[b] * vz.W[c];
+                        const double* line = &corners[std::size_t(lx) * (vy.Idx[b] + std::size_t(ly) * vz.Idx[c])];
+                        double partial = vx.W[0] * line[vx.Idx[0]] + vx.W[1] * line[vx.Idx[1]];
+                        if (vx.N == 3)
+                        {
+                          partial += vx.W[2] * line[vx.Idx[2]];
+                        }
+                        volume += wyz * partial;
                       }
                     }
+                  }
+                  else
+                  {
+                    volume = BoxFromCorners(tables, vx, vy, vz);
                   }
                   value = std::uint64_t(std::nearbyint(std::min(std::max(volume, 0.0), 1.0) * FixedOne));
                 }
