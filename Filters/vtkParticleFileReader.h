@@ -24,13 +24,14 @@
  * GetErrorCode() = vtkErrorCode::FileFormatError (CannotOpenFileError when the file cannot be
  * opened). The request itself succeeds, so no second message comes from the executive and the
  * pipeline downstream sees empty data. Compressed files (bzip2, gzip, xz, zip) are recognised
- * and refused with the command that decompresses them.
+ * and refused with the command that decompresses them (vtkParticleMMCIFReader, which reads
+ * through gemmi, reads gzip).
  *
  * (Not named vtkParticleReader: VTK's IOGeometry has a class of that name, and two classes of one
  * name in a process confuse the Python wrapping.)
  *
  * @sa vtkParticlePDBReader vtkParticlePQRReader vtkParticleGROReader vtkParticleXYZReader
- * vtkParticleLAMMPSDumpReader vtkParticleLAMMPSDataReader
+ * vtkParticleLAMMPSDumpReader vtkParticleLAMMPSDataReader vtkParticleMMCIFReader
  */
 #ifndef vtkParticleFileReader_h
 #define vtkParticleFileReader_h
