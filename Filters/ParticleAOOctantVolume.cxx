@@ -61,7 +61,14 @@ double OctantPairH(double a, double b, double r)
   const double tb = std::atan2(zm, b), ta = std::atan2(zm, a); // shared with J(a, zm, b), J(b, zm, a)
   double h = 0.5 * a * b * zm - 0.25 * (a * sa2 * tb + b * sb2 * ta);
   h += (a == 0.0 && b == 0.0) ? 0.25 * Pi * pz : 0.0; // (π/4) P - (P/2)(π/2) otherwise
-  return h + 0.5 * (J(a, zm, b, r, tb) + J(b, zm, a, r, ta));
+  // J(a, zm, b) + J(b, zm, a); their atan terms share the factor 2r³/3 and add up by
+  // tan(α + β) = (x + y)/(1 - xy), x = a zm/(r b), y = b zm/(r a), 1 - xy = (a² + b²)/r²:
+  // atan2(a zm, r b) + atan2(b zm, r a) = atan2(r zm, a b) (both 0 when a = b = 0).
+  const double pairAtan = (a == 0.0 && b == 0.0) ? 0.0 : std::atan2(r * zm, a * b);
+  const double js = (a * (0.5 * sa2 - 2.0 * r * r) * tb - 0.5 * a * zm * b +
+                      b * (0.5 * sb2 - 2.0 * r * r) * ta - 0.5 * b * zm * a +
+                      2.0 * r * r * r * pairAtan) / 3.0;
+  return h + 0.5 * js;
 }
 
 double OctantPairG(double a, double c, double r)

@@ -333,8 +333,22 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
   std::vector<float> density(vox.NumberOfVoxels(), 0.0f);
   const UniqueSpheres spheres = MergeDuplicates(grid, exact, threads);
 
-  const int tileEdge = 64;
-  int tiles[3];
+  // Tiles: the largest edge that still gives every thread two tiles (a sphere across tiles
+  // builds its tables once per tile: large tiles waste less), 32 at least.
+  int tileEdge = 32, tiles[3];
+  for (int edge : { 96, 64, 48 })
+  {
+    std::size_t count = 1;
+    for (int a = 0; a < 3; ++a)
+    {
+      count *= std::size_t((vox.Dims[a] + edge - 1) / edge);
+    }
+    if (count >= 2 * std::size_t(threads))
+    {
+      tileEdge = edge;
+      break;
+    }
+  }
   for (int a = 0; a < 3; ++a)
   {
     tiles[a] = (vox.Dims[a] + tileEdge - 1) / tileEdge;
