@@ -175,12 +175,21 @@ int vtkPParticleVoxelizer::RequestData(
   const particleao::VoxelGridLayout grid = particleao::ComputeVoxelGrid(b, this->Resolution);
   const double reduceMs = particleao::NowMs() - t0;
 
-  // 2. This rank's share of each level. Level 0: the executive's update extent. Levels 1..K: the
-  // extent translator's split of the level, while the level is large and the shares are at least
-  // 2^K voxels wide (so that widening them to multiples of 2^K costs little).
+  // 2. This rank's share of each level. Level 0: for a piece request (ParaView's, UpdatePiece)
+  // the extent translator's piece of this grid, else the requested extent within it. Levels
+  // 1..K: the extent translator's split of the level, while the level is large and the shares are
+  // at least 2^K voxels wide (so that widening them to multiples of 2^K costs little).
+  // Not the executive's UPDATE_EXTENT for a piece: it is a piece of the grid RequestInformation
+  // advertised, that of the data it saw (the input updated without a time: a series' first
+  // frame), and stays so after another frame's grid differs. The pipeline information is
+  // corrected to this grid (as the serial filter does).
   const Extent whole = { 0, grid.Dims[0] - 1, 0, grid.Dims[1] - 1, 0, grid.Dims[2] - 1 };
-  Extent e0 = whole;
-  if (outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
+  Extent e0 = PieceOf(whole, rank, ranks);
+  const bool pieceRequest =
+    outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) &&
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) == ranks &&
+    outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_PIECE_NUMBER()) == rank;
+  if (!pieceRequest && outInfo->Has(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT()))
   {
     outInfo->Get(vtkStreamingDemandDrivenPipeline::UPDATE_EXTENT(), e0.data());
     for (int a = 0; a < 3; ++a)
@@ -188,6 +197,18 @@ int vtkPParticleVoxelizer::RequestData(
       e0[2 * a] = std::max(e0[2 * a], whole[2 * a]);
       e0[2 * a + 1] = std::min(e0[2 * a + 1], whole[2 * a + 1]);
     }
+  }
+  {
+    const double h = grid.Spacing;
+    const double origin[3] = { grid.Origin[0] + h / 2, grid.Origin[1] + h / 2, grid.Origin[2] + h / 2 };
+    const double spacing[3] = { h, h, h };
+    outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), whole.data(), 6);
+    outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+    outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  }
+  if (Empty(e0))
+  {
+    e0 = { 0, -1, 0, -1, 0, -1 };
   }
   const std::vector<std::array<int, 3>> dims = particleao::PyramidDims(grid.Dims, this->NumberOfLevels);
   int width = VTK_INT_MAX, minWidth = VTK_INT_MAX;

@@ -6,8 +6,9 @@
  * The ranks agree on the grid first: the box of all spheres (an all-reduce; or the fixed
  * Bounds), the largest radius and the particle count, so the grid, its voxel size and the hash
  * grid's layout are the ones a single process would use. Each rank then computes the voxels of
- * its share of the grid: the UPDATE_EXTENT the executive gives it (VTK's extent translator splits
- * the whole extent; pieces share their boundary points, as VTK's structured pieces do), with the
+ * its share of the grid: its piece of the whole extent as VTK's extent translator splits it
+ * (pieces share their boundary points, as VTK's structured pieces do; an explicit UPDATE_EXTENT
+ * request gets that extent), also when a time step's grid is not the one advertised, with the
  * particles of every rank whose centre lies within the share grown by the largest radius (ghost
  * particles, ParticleAOParticleExchange.h). Output port 0 is a distributed vtkImageData (extent
  * per rank, WHOLE_EXTENT the global grid) that ParaView's volume rendering, filters and parallel

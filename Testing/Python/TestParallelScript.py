@@ -194,6 +194,31 @@ def empty_first_frame():
     Delete(reader)
 
 
+def last_time_step():
+    """drum.lammpstrj updated at its last time (UpdatePipeline(t)): every rank's piece of the
+    density has the voxels of the one-process file of that frame (lammps-gather-cpu-1.pvti). The
+    grid advertised before the update is the first frame's; the pieces must be of the last's."""
+    reader = OpenDataFile(os.path.join(DATA, "drum.lammpstrj"))
+    vox = ParticleVoxelizer(Input=reader)  # noqa: F821
+    vox.Resolution = 72
+    vox.Method = "Gather"
+    vox.Backend = "CPU (reference)"
+    vox.UpdatePipeline(reader.TimestepValues[-1])
+    image = vox.GetClientSideObject().GetOutputDataObject(0)
+    we, wo, ws, wv = read_pvti(os.path.join(DIR, "lammps-gather-cpu-1.pvti"))
+    e = image.GetExtent()
+    shape = (e[5] - e[4] + 1, e[3] - e[2] + 1, e[1] - e[0] + 1)
+    a = image.GetPointData().GetArray("density")
+    got = vtk_to_numpy(a).reshape(shape) if a and min(shape) > 0 else np.zeros((0, 0, 0), np.float32)
+    want = wv[e[4]:e[5] + 1, e[2]:e[3] + 1, e[0]:e[1] + 1] if min(shape) > 0 else got
+    d, ok = differ(got, want, True)
+    check(ok and image.GetSpacing() == ws and image.GetOrigin() == wo and (min(shape) <= 0 or got.size > 1),
+          "last time step: this rank's piece %s of %s, spacing %s (%s), max |diff| %.3g, bit for bit" % (
+              e, we, image.GetSpacing(), ws, d))
+    Delete(vox)
+    Delete(reader)
+
+
 os.makedirs(INPUTS, exist_ok=True)
 cases = (("pdb", os.path.join(DATA, "1tii.pdb")), ("gro", small_gro()),
          ("lammps", last_frame()))
@@ -209,6 +234,7 @@ for case, path in cases:
                     case, variant, type(exc).__name__, exc))
 if RANKS > 1:
     empty_first_frame()
+    last_time_step()
 ok = all_ranks(not FAILURES)
 print("[rank %d] %s" % (RANK, "ok" if ok else "FAILED: %s" % FAILURES), flush=True)
 if not ok:
