@@ -6,9 +6,11 @@
 #include "ParticleAOHashGridKernels.h"
 #include "ParticleAOHeadlessGL.h"
 #include "ParticleAOParticles.h"
+#include "ParticleAOTimer.h"
 #include "ParticleAOVoxelizerKernels.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
@@ -31,6 +33,7 @@ struct SceneGPU::Internals
   double MaxRadius = 0.0;
   double GridMs = 0, VoxelizeMs = 0, PyramidMs = 0;
   std::string Renderer;
+  bool CPUDensity = false; // the last pyramid was voxelized on the CPU
 
   void ReleaseTexture()
   {
@@ -71,6 +74,31 @@ bool HasExtension(const char* name)
 int RoundUp(int value, int multiple)
 {
   return ((value + multiple - 1) / multiple) * multiple;
+}
+
+// Where the density is voxelized: PARTICLEAO_SCENE_VOXELIZER=cpu|gpu, else the CPU under a GL
+// that runs on the CPU itself (Mesa's llvmpipe, softpipe, swrast; SwiftShader), where the CPU
+// kernels (every core, exact coverage by octant volumes) are several times faster than the same
+// work as compute shaders; else the GPU.
+bool VoxelizeOnCPU(const std::string& renderer)
+{
+  if (const char* choice = std::getenv("PARTICLEAO_SCENE_VOXELIZER"))
+  {
+    if (std::strcmp(choice, "cpu") == 0 || std::strcmp(choice, "gpu") == 0)
+    {
+      return std::strcmp(choice, "cpu") == 0;
+    }
+  }
+  std::string r = renderer;
+  std::transform(r.begin(), r.end(), r.begin(), [](unsigned char c) { return std::tolower(c); });
+  for (const char* software : { "llvmpipe", "softpipe", "swrast", "swiftshader" })
+  {
+    if (r.find(software) != std::string::npos)
+    {
+      return true;
+    }
+  }
+  return false;
 }
 }
 
@@ -122,18 +150,40 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
   {
     const VoxelGridLayout voxels = ComputeVoxelGrid(gridBounds ? gridBounds : particles.Bounds, resolution);
     const VoxelizeFrame frame = MakeVoxelizeFrame(voxels, impl.Layout, particles.MaxRadius);
-    VoxelizeSettings vs;
-    vs.LoopBudget = LoopBudgetFor(impl.Renderer);
-    vs.SimdLanes = SimdLanesFor(impl.Renderer);
-    const bool atomicFloat =
-      HasExtension("GL_NV_shader_atomic_float") && !std::getenv("PARTICLEAO_NO_ATOMIC_FLOAT");
-    impl.Voxelizer.Voxelize(impl.Grid, frame, vs, VoxelizerGPU::Method::ScatterSorted,
-      atomicFloat, maxBlock, impl.VoxelizeMs);
-    impl.Voxelizer.BuildPyramid(levels, impl.PyramidMs);
+    impl.CPUDensity = VoxelizeOnCPU(impl.Renderer);
+    std::vector<std::vector<float>> cpuLevels; // the CPU's pyramid, uploaded below
+    std::vector<std::array<int, 3>> cpuDims;
+    if (impl.CPUDensity)
+    {
+      // The same density as the GPU's exact ScatterSorted (the tests hold both to 1e-5 of the
+      // CPU reference), through a CPU hash grid of the same layout.
+      double t = NowMs();
+      HashGridCPU cpuGrid;
+      HashGridTimes cpuTimes;
+      cpuGrid.Build(particles.XYZR.data(), particles.Count, impl.Layout, cpuTimes);
+      std::vector<float> level0 = GatherOctantCPU(cpuGrid, frame, nullptr, voxels.Spacing);
+      impl.VoxelizeMs = NowMs() - t;
+      t = NowMs();
+      cpuLevels = BuildPyramidCPU(std::move(level0), voxels.Dims, levels);
+      cpuDims = PyramidDims(voxels.Dims, levels);
+      impl.PyramidMs = NowMs() - t;
+    }
+    else
+    {
+      VoxelizeSettings vs;
+      vs.LoopBudget = LoopBudgetFor(impl.Renderer);
+      vs.SimdLanes = SimdLanesFor(impl.Renderer);
+      const bool atomicFloat =
+        HasExtension("GL_NV_shader_atomic_float") && !std::getenv("PARTICLEAO_NO_ATOMIC_FLOAT");
+      impl.Voxelizer.Voxelize(impl.Grid, frame, vs, VoxelizerGPU::Method::ScatterSorted,
+        atomicFloat, maxBlock, impl.VoxelizeMs);
+      impl.Voxelizer.BuildPyramid(levels, impl.PyramidMs);
+    }
 
-    // One mipmapped texture holding every level, copied on the GPU.
+    // One mipmapped texture holding every level: copied on the GPU from the voxelizer's
+    // buffers, or uploaded from the CPU's levels.
     const double t0 = FinishAndNowMs();
-    const auto& dims = impl.Voxelizer.LevelDims();
+    const auto& dims = impl.CPUDensity ? cpuDims : impl.Voxelizer.LevelDims();
     impl.Levels = static_cast<int>(dims.size());
     const int multiple = 1 << (impl.Levels - 1);
     for (int a = 0; a < 3; ++a)
@@ -162,9 +212,9 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
         std::max(1, impl.Padded[2] >> l) };
       impl.TextureBytes += std::size_t(4) * p[0] * p[1] * p[2];
       glClearTexImage(impl.Texture, l, GL_RED, GL_FLOAT, &zero);
-      glBindBuffer(GL_PIXEL_UNPACK_BUFFER, impl.Voxelizer.LevelBuffer(l));
+      glBindBuffer(GL_PIXEL_UNPACK_BUFFER, impl.CPUDensity ? 0 : impl.Voxelizer.LevelBuffer(l));
       glTexSubImage3D(GL_TEXTURE_3D, l, 0, 0, 0, dims[l][0], dims[l][1], dims[l][2], GL_RED,
-        GL_FLOAT, nullptr);
+        GL_FLOAT, impl.CPUDensity ? cpuLevels[l].data() : nullptr);
     }
     glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
     glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_BASE_LEVEL, 0);
@@ -262,6 +312,10 @@ std::size_t SceneGPU::GPUBytes() const
 const std::string& SceneGPU::Renderer() const
 {
   return this->Impl->Renderer;
+}
+bool SceneGPU::DensityOnCPU() const
+{
+  return this->Impl->CPUDensity;
 }
 unsigned int SceneGPU::LoopBudget() const
 {

@@ -7,8 +7,10 @@
  * This is the voxelizer's pipeline (ParticleAOHashGridKernels.h, ParticleAOVoxelizerKernels.h)
  * run in the render context, so nothing returns to the CPU:
  *  1. particles (validated, relative to their bounds' minimum, ParticleAOParticles.h) → hash grid;
- *  2. level 0 density by ScatterSorted (the fastest method on every llvmpipe measurement;
- *     RESULTS.md), clamped; the mip pyramid (only `levels` levels: those the cones can reach);
+ *  2. level 0 density by ScatterSorted (the fastest GPU method on every llvmpipe measurement;
+ *     RESULTS.md), clamped; the mip pyramid (only `levels` levels: those the cones can reach).
+ *     Under a GL that runs on the CPU (llvmpipe...), the CPU's exact gather on every core and
+ *     its pyramid instead (faster there), uploaded; PARTICLEAO_SCENE_VOXELIZER=cpu|gpu chooses;
  *  3. each level copied on the GPU (pixel-unpack from its storage buffer) into mip level L of one
  *     GL_R32F 3D texture. The texture's level 0 is the grid padded with zero voxels to a multiple
  *     of 2^(levels-1) per axis, so that GL's mip dimensions (floor(D / 2^L)) hold the pyramid's
@@ -81,6 +83,9 @@ public:
   ///@}
   /// GL_RENDERER of the context of the last Build.
   const std::string& Renderer() const;
+  /// Whether the last pyramid was voxelized on the CPU (a GL that runs on the CPU, or
+  /// PARTICLEAO_SCENE_VOXELIZER=cpu) and uploaded, rather than voxelized by compute shaders.
+  bool DensityOnCPU() const;
   /// The most loop iterations one shader invocation of that renderer should run (0 = no limit):
   /// ParticleAOVoxelizerKernels.h's LoopBudgetFor / SimdLanesFor, for kernels with lanes in
   /// lockstep (llvmpipe stops every loop of an invocation after 65,535 iterations).

@@ -653,6 +653,11 @@ void vtkParticleAOMapper::SetMapperShaderParameters(
   program->SetUniformi("particleAOTexture", this->Impl->Buffers.AOTextureUnit());
 }
 
+bool vtkParticleAOMapper::GetSceneDensityOnCPU() const
+{
+  return this->Impl->SceneBuilt && this->Impl->Scene.DensityOnCPU();
+}
+
 vtkIdType vtkParticleAOMapper::GetGPUBytes() const
 {
   return static_cast<vtkIdType>(this->Impl->Scene.GPUBytes() + this->Impl->Buffers.GPUBytes());

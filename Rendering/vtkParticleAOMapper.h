@@ -207,6 +207,15 @@ public:
   int GetNumberOfSceneBuilds() const { return this->SceneBuilds; }
 
   /**
+   * Whether the last ConeTraced scene's density was voxelized on the CPU (every core, exact
+   * coverage) and uploaded as a texture, rather than by compute shaders in the render context.
+   * The CPU is used where the render window's GL itself runs on the CPU (Mesa's llvmpipe,
+   * softpipe, swrast; SwiftShader): there it is the faster path (rho.pdb's 52k atoms: 0.09 s
+   * against 4.2 s, RESULTS.md). PARTICLEAO_SCENE_VOXELIZER=cpu or gpu overrides the choice.
+   */
+  bool GetSceneDensityOnCPU() const;
+
+  /**
    * Bytes the AO holds on the GPU: the hash grid, the pyramid texture and the off-screen buffers
    * (0 in mode None before any AO render, and after ReleaseGraphicsResources).
    */

@@ -111,7 +111,7 @@ set_tests_properties(Python.CommandLine PROPERTIES ENVIRONMENT "${python_env}" L
 # vtkParticleAOMapper (ctest -L ao): A of both modes on scenes with known values (open, closed
 # shell, sphere above a plane), against a CPU ray caster on real data, 1/sqrt(rays), rebuild
 # counts. Rendering: run under Xvfb (Utilities/test.sh does).
-foreach (case IN ITEMS open closed analytic cpu_reference convergence rebuilds cone_vs_ray
+foreach (case IN ITEMS open closed analytic cpu_reference convergence rebuilds scene_cpu_gpu cone_vs_ray
                        compose)
   add_test(NAME AO.${case}
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestAOMapper.py" ${case})

@@ -265,6 +265,40 @@ def case_convergence():
     check(-0.6 <= slope <= -0.4, f"log RMSE vs log rays slope {slope:.3f} (1/sqrt(rays): -0.5)")
 
 
+def case_scene_cpu_gpu():
+    """The ConeTraced scene's density voxelized by compute shaders and on the CPU (what a GL that
+    runs on the CPU gets by default) gives the same A: the two paths differ by the coverage
+    formula's float rounding only (measured max 2.7e-6 on rho.pdb)."""
+    images = {}
+    for where in ("gpu", "cpu"):
+        os.environ["PARTICLEAO_SCENE_VOXELIZER"] = where  # read at each scene build
+        v, _ = real_view(size=(160, 160))
+        v.camera.Azimuth(35)
+        v.camera.Roll(20)
+        v.renderer.ResetCameraClippingRange()
+        v.mapper.SetAOModeToConeTraced()
+        v.window.Render()
+        check(v.mapper.GetSceneDensityOnCPU() == (where == "cpu"),
+              f"PARTICLEAO_SCENE_VOXELIZER={where}: density on the CPU is {v.mapper.GetSceneDensityOnCPU()}")
+        images[where] = v.image()
+        check(not v.log["errors"] and not v.log["warnings"], f"{where}: no errors or warnings")
+    del os.environ["PARTICLEAO_SCENE_VOXELIZER"]
+    a, b = images["gpu"], images["cpu"]
+    both = np.isfinite(a) & np.isfinite(b)
+    worst = float(np.max(np.abs(a[both] - b[both])))
+    check(both.sum() > 2000 and worst <= 1e-4, f"GPU and CPU scenes: max |A difference| {worst:.2e} <= 1e-4 "
+                                               f"over {both.sum()} pixels")
+    # By default: the CPU under a GL that runs on the CPU (llvmpipe here), else the GPU.
+    v, _ = real_view(size=(64, 64))
+    v.mapper.SetAOModeToConeTraced()
+    v.window.Render()
+    renderer = [l for l in v.window.ReportCapabilities().splitlines() if "renderer string" in l]
+    software = any(name in renderer[0].lower() for name in ("llvmpipe", "softpipe", "swrast"))
+    check(v.mapper.GetSceneDensityOnCPU() == software,
+          f"default ({renderer[0].split(':')[-1].strip()}): density on the CPU is "
+          f"{v.mapper.GetSceneDensityOnCPU()}")
+
+
 def case_rebuilds():
     """A camera move re-renders AO without rebuilding the grid or the pyramid; a data change
     rebuilds; ray accumulation restarts on either."""
