@@ -145,8 +145,11 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
   impl.Grid.Build(particles.XYZR.data(), particles.Count, impl.Layout, maxBlock, times);
   impl.GridMs = times.Total();
   impl.VoxelizeMs = impl.PyramidMs = 0.0;
-  impl.ReleaseTexture();
-  if (pyramid)
+  if (!pyramid)
+  {
+    impl.ReleaseTexture();
+  }
+  else
   {
     const VoxelGridLayout voxels = ComputeVoxelGrid(gridBounds ? gridBounds : particles.Bounds, resolution);
     const VoxelizeFrame frame = MakeVoxelizeFrame(voxels, impl.Layout, particles.MaxRadius);
@@ -184,19 +187,28 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
     // buffers, or uploaded from the CPU's levels.
     const double t0 = FinishAndNowMs();
     const auto& dims = impl.CPUDensity ? cpuDims : impl.Voxelizer.LevelDims();
-    impl.Levels = static_cast<int>(dims.size());
-    const int multiple = 1 << (impl.Levels - 1);
+    const int levelCount = static_cast<int>(dims.size());
+    const int multiple = 1 << (levelCount - 1);
+    int padded[3];
     for (int a = 0; a < 3; ++a)
     {
-      impl.Padded[a] = RoundUp(voxels.Dims[a], multiple);
+      padded[a] = RoundUp(voxels.Dims[a], multiple);
       impl.VoxelOrigin[a] = voxels.Origin[a];
     }
     impl.VoxelSize = voxels.Spacing;
-    glGenTextures(1, &impl.Texture);
+    // A texture of the same size (the next frame of a trajectory, say) is filled again, not
+    // made again.
+    if (!impl.Texture || impl.Levels != levelCount || !std::equal(padded, padded + 3, impl.Padded))
+    {
+      impl.ReleaseTexture();
+      glGenTextures(1, &impl.Texture);
+      glBindTexture(GL_TEXTURE_3D, impl.Texture);
+      glTexStorage3D(GL_TEXTURE_3D, levelCount, GL_R32F, padded[0], padded[1], padded[2]);
+      CheckGL("allocating the density pyramid texture (beyond GL_MAX_3D_TEXTURE_SIZE or memory?)");
+    }
     glBindTexture(GL_TEXTURE_3D, impl.Texture);
-    glTexStorage3D(GL_TEXTURE_3D, impl.Levels, GL_R32F, impl.Padded[0], impl.Padded[1],
-      impl.Padded[2]);
-    CheckGL("allocating the density pyramid texture (beyond GL_MAX_3D_TEXTURE_SIZE or memory?)");
+    impl.Levels = levelCount;
+    std::copy(padded, padded + 3, impl.Padded);
     const float zero = 0.0f;
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
