@@ -33,6 +33,9 @@ error      time against error: Exact and Sampled(k), k = 1..8, against the PyPI 
            (exact sphere-hexahedron volumes; needs the venv) on a small scene (200 random
            non-overlapping spheres, radii 0.5 h to 3 h, 32^3), max and RMS error of the density;
            the times on a bigger scene (water, 1e5 atoms, 64^3).
+issue16    issue 16: Exact on the CPU backend (octant-volume tiles on every core) and Sampled(4)
+           against OpenVDB rasterizeSpheres (half band 1) + sdfToFogVolume, side by side: adk in
+           water (adk_oplsaa.gro) at 128, rho.pdb at 256, rho.pdb tiled 3x3x3 at 256.
 target     the issue's target: Exact Gather on the GPU path of the 1,058,424 water atoms at 256^3
            against vtkPointDensityFilter at the same grid (and ScatterSorted and OpenVDB beside it).
            Expensive (minutes per run on llvmpipe): --target-runs timed runs (default 1).
@@ -681,6 +684,76 @@ class Bench:
 
     # -- target --------------------------------------------------------------------------------
 
+    def Issue16(self):
+        """Issue 16: Exact on the CPU backend (octant-volume tiles, every core) against OpenVDB's
+        rasterizeSpheres (half band 1 voxel) + sdfToFogVolume on the same spheres and grid,
+        timed in turns (ours Exact, ours Sampled(4) CPU, OpenVDB), medians of --runs; errors
+        against our Exact (RMSE, max, mass ratio)."""
+        a = self.args
+        E = self.Emit
+        data = os.path.join(HERE, "..", "..", "Data")
+        reader = particleao.vtkParticlePDBReader()
+        reader.SetFileName(os.path.join(data, "rho.pdb"))
+        reader.Update()
+        rho = reader.GetOutput()
+        rxyz = numpy_support.vtk_to_numpy(rho.GetPoints().GetData()).astype(np.float64)
+        rrad = numpy_support.vtk_to_numpy(rho.GetPointData().GetArray("radius")).astype(np.float64)
+        span = rxyz.max(axis=0) - rxyz.min(axis=0) + 1.0  # tiles 1 A apart
+        txyz, trad = hashbench.Tile(rxyz, rrad, span, (3, 3, 3))
+        axyz, arad, _ = hashbench.ReadGRO(os.path.join(data, "adk_oplsaa.gro"))
+        cases = [("protein in water (adk_oplsaa.gro, %s atoms)" % format(len(axyz), ","), axyz, arad, 128),
+                 ("membrane + water (rho.pdb, %s atoms)" % format(len(rxyz), ","), rxyz, rrad, 256),
+                 ("rho.pdb tiled 3x3x3 (%s atoms)" % format(len(txyz), ","), txyz, trad, 256)]
+        if a.quick:
+            cases = [(c[0], c[1], c[2], 64) for c in cases[:2]]
+        rows = []
+        for label, xyz, r, res in cases:
+            poly = hashbench.MakePolyData(xyz, r)
+            exact = MakeVoxelizer(poly, res, "CPU", "Auto")
+            RunVoxelizer(exact)  # warm-up, and the grid
+            out = exact.GetOutput()
+            dims = out.GetDimensions()
+            h = out.GetSpacing()[0]
+            centre0 = np.array(out.GetOrigin())  # voxel (0,0,0)'s centre
+            reason = FieldValue(out, "method_reason")
+            ref = Density(exact)
+            sampled = MakeVoxelizer(poly, res, "CPU", "Auto", samples=4)
+            path = os.path.join(self.tmp, "issue16.xyzr")
+            fog = os.path.join(self.tmp, "issue16.fog")
+            WriteXYZR(path, xyz, r)
+            cmd = [self.GetOpenVDB().exe, path, repr(h), repr(centre0[0]), repr(centre0[1]),
+                   repr(centre0[2]), "2", "1", fog, str(dims[0]), str(dims[1]), str(dims[2])]
+            times = {"exact": [], "sampled": [], "openvdb": []}
+            for run in range(a.runs):
+                times["exact"].append(RunVoxelizer(exact)["wall"])
+                times["sampled"].append(RunVoxelizer(sampled)["wall"])
+                p = subprocess.run(cmd, capture_output=True, text=True)
+                if p.returncode != 0:
+                    raise RuntimeError("OpenVDBRasterize failed: " + p.stdout + p.stderr)
+                last = [ln for ln in p.stdout.splitlines() if ln.startswith("run ")][-1]
+                times["openvdb"].append(float(re.search(r"total ([0-9.]+) ms", last).group(1)))
+            med = {k: statistics.median(v) for k, v in times.items()}
+            errs = {}
+            for name, values in (("sampled", Density(sampled)),
+                                 ("openvdb", np.fromfile(fog, dtype="<f4"))):
+                d = values.astype(np.float64) - ref
+                errs[name] = (float(np.sqrt(np.mean(d * d))), float(np.abs(d).max()),
+                              float(values.sum() / ref.sum()))
+            rows.append([label, "%dx%dx%d" % dims, Fmt(med["exact"]), Fmt(med["sampled"]),
+                         Fmt(med["openvdb"]), "%.2f" % (med["exact"] / med["openvdb"]),
+                         "%.2f" % (med["sampled"] / med["openvdb"]),
+                         "%.3f / %.2f / %.3f" % errs["sampled"], "%.3f / %.2f / %.3f" % errs["openvdb"]])
+            self.Log("%s: %s" % (label, rows[-1]))
+        E("\n### Issue 16: Exact on the CPU against OpenVDB\n")
+        E("CPU backend, Method Auto (method_reason: \"%s\"); Sampled(4): CPU, Method Auto; "
+          "OpenVDB %s: rasterizeSpheres(half band 1 voxel) + sdfToFogVolume, TBB, timed inside its "
+          "process (points + sdf + fog; no file reading); ours = wall time of Update() (hash grid, "
+          "voxelize, pyramid). Times in ms, medians of %d runs taken in turns; errors against our "
+          "Exact: RMSE / max / mass ratio." % (reason, "10", a.runs))
+        E("")
+        E(Table(["data", "dims", "Exact CPU", "Sampled(4) CPU", "OpenVDB fog", "Exact / OpenVDB",
+                 "Sampled(4) / OpenVDB", "Sampled(4) error", "OpenVDB fog error"], rows))
+
     def Target(self):
         a = self.args
         n = min(a.target_n, len(self.tiled))
@@ -870,7 +943,8 @@ def main():
     parser.add_argument("--markdown", metavar="FILE", help="also write the report to FILE")
     parser.add_argument("--plots", metavar="DIR", help="write voxelizer_*.png into DIR")
     parser.add_argument("--parts", default="matrix,crossover,peers,error",
-                        help="comma-separated: matrix, crossover, peers (needs matrix), error, target")
+                        help="comma-separated: matrix, crossover, peers (needs matrix), error, target, "
+                             "issue16")
     parser.add_argument("--max-run-s", type=float, default=10.0,
                         help="skip configurations predicted to take longer per run (seconds)")
     parser.add_argument("--crossover-max-run-s", type=float, default=15.0,
@@ -940,7 +1014,7 @@ def main():
     E("- Command: `%s`" % " ".join([os.path.basename(sys.executable)] + sys.argv))
     bench.WarmUpShaders()
     for name, run in (("matrix", bench.Matrix), ("crossover", bench.Crossover), ("peers", bench.Peers),
-                      ("error", bench.Error), ("target", bench.Target)):
+                      ("error", bench.Error), ("target", bench.Target), ("issue16", bench.Issue16)):
         if name in parts:
             t = time.perf_counter()
             load = LoadAverage()

@@ -15,9 +15,11 @@
 // union's surface, not the fraction of the voxel's cube inside the spheres, and overlapping spheres
 // are not summed. It is the closest ready-made OpenVDB operation ("spheres -> density grid").
 //
-// Usage: OpenVDBRasterize FILE.xyzr VOXEL_SIZE OX OY OZ [RUNS=3] [HALFBAND=3]
+// Usage: OpenVDBRasterize FILE.xyzr VOXEL_SIZE OX OY OZ [RUNS=3] [HALFBAND=3] [OUT.raw NX NY NZ]
 //   (OX, OY, OZ) = world position of index (0,0,0). Prints one line per run and a summary line
 //   "median_ms points=.. sdf=.. fog=.. total=.." (wall times, std::chrono::steady_clock).
+//   With OUT.raw: the last run's fog at indices [0, NX) x [0, NY) x [0, NZ), x fastest, float32
+//   (not timed), for the benchmark's error against the voxelizer's Exact density.
 #include <openvdb/openvdb.h>
 #include <openvdb/points/PointConversion.h>
 #include <openvdb/points/PointDataGrid.h>
@@ -83,6 +85,9 @@ int main(int argc, char* argv[])
   }
 
   openvdb::initialize();
+  const char* outPath = argc > 11 ? argv[8] : nullptr;
+  const int outDims[3] = { argc > 11 ? std::atoi(argv[9]) : 0, argc > 11 ? std::atoi(argv[10]) : 0,
+    argc > 11 ? std::atoi(argv[11]) : 0 };
   std::vector<double> tPoints, tSdf, tFog, tTotal;
   for (int run = 0; run < runs; ++run)
   {
@@ -116,6 +121,18 @@ int main(int argc, char* argv[])
     for (auto it = sdf->cbeginValueOn(); it; ++it)
     {
       sum += double(*it) * double(it.getVoxelCount());
+    }
+    if (outPath && run == runs - 1)
+    {
+      std::vector<float> dense(std::size_t(outDims[0]) * outDims[1] * outDims[2]);
+      auto accessor = sdf->getConstAccessor();
+      std::size_t v = 0;
+      for (int k = 0; k < outDims[2]; ++k)
+        for (int j = 0; j < outDims[1]; ++j)
+          for (int i = 0; i < outDims[0]; ++i)
+            dense[v++] = accessor.getValue(openvdb::Coord(i, j, k));
+      std::ofstream out(outPath, std::ios::binary);
+      out.write(reinterpret_cast<const char*>(dense.data()), std::streamsize(dense.size() * sizeof(float)));
     }
     tPoints.push_back(t1 - t0);
     tSdf.push_back(t2 - t1);
