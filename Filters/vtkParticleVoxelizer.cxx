@@ -348,6 +348,9 @@ int vtkParticleVoxelizer::RequestInformation(
     }
     vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
     known = SphereBounds(input, this->GetInputArrayToProcess(0, input), this->Radius, b);
+    // No particles (an empty frame): the empty box, whose grid is the one voxel RequestData
+    // makes (a unit box here would advertise Resolution^3 voxels the output lacks).
+    known = known || (input && input->GetNumberOfPoints() == 0);
   }
   if (!known)
   {

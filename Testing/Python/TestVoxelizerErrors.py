@@ -6,6 +6,7 @@ and it recovers when the input or setting is fixed.
   voxelizer's own error;
 - an outlier far away: the hash grid's cap warning arrives as the voxelizer's warning, and the
   density is still exact (the same as the CPU reference)."""
+import os
 import re
 import sys
 
@@ -15,6 +16,8 @@ from vtk.util.numpy_support import vtk_to_numpy
 
 import particleao
 from particleao_testing import observe  # noqa: E402  (Testing/Python)
+
+DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 
 
 def particles(n, seed=1):
@@ -98,6 +101,36 @@ def main():
     diff = float(np.abs(results["GPU"] - results["CPU"]).max())
     print("outlier: GPU vs CPU max diff", diff)
     failures += diff > 1e-5
+
+    # An empty frame (drum.lammpstrj's first step: a pour) in a pipeline: one empty voxel, no
+    # message from the voxelizer or the pipeline (it advertised 72^3 and made one voxel: "update
+    # extent outside whole extent"); the next non-empty step gives its grid.
+    messages = vtk.vtkStringOutputWindow()
+    previous = vtk.vtkOutputWindow.GetInstance()
+    vtk.vtkOutputWindow.SetInstance(messages)
+    reader = particleao.vtkParticleLAMMPSDumpReader()
+    reader.SetFileName(os.path.join(DATA, "drum.lammpstrj"))
+    vox = particleao.vtkParticleVoxelizer()
+    vox.SetInputConnection(reader.GetOutputPort())
+    vox.SetResolution(72)
+    vox.UpdateInformation()
+    steps = vox.GetOutputInformation(0).Get(vtk.vtkStreamingDemandDrivenPipeline.TIME_STEPS())
+    vox.UpdateTimeStep(steps[0])
+    empty = vox.GetOutput()
+    density = vtk_to_numpy(empty.GetPointData().GetArray("density"))
+    print("empty frame: input", reader.GetOutput().GetNumberOfPoints(), "particles, dims",
+          empty.GetDimensions(), "density sum", float(density.sum()))
+    failures += reader.GetOutput().GetNumberOfPoints() != 0 or empty.GetNumberOfPoints() != 1
+    failures += float(density.sum()) != 0.0
+    vox.UpdateTimeStep(steps[-1])
+    full = vox.GetOutput()
+    print("last frame: dims", full.GetDimensions())
+    failures += max(full.GetDimensions()) != 72
+    vtk.vtkOutputWindow.SetInstance(previous)
+    text = messages.GetOutput()
+    print("pipeline messages:", text.strip()[:300] or "none")
+    failures += "ERR" in text or "rror" in text or "arning" in text
+
     print("failures:", failures)
     return 1 if failures else 0
 
