@@ -647,16 +647,16 @@ bool vtkParticleVoxelizer::VoxelizeBox(vtkPointSet* input, const double gridBoun
       {
         // Positions: the hash grid's floats (relative to its origin: what the GPU sees, so that
         // GPU and CPU differ by the formula's rounding only) while their rounding, half an ulp
-        // of the largest relative coordinate, stays below 1e-5 voxel; beyond (large grids,
+        // of the largest relative coordinate (at most the grid's extent), stays below 1e-5 voxel; beyond (large grids,
         // r/h in the hundreds, where the floats alone would cost more than the 1e-5 the
         // coverage is held to), the input's doubles relative to the voxel grid's origin.
-        double pb[6], ho[3];
-        grid->GetParticleBounds(pb);
-        grid->GetOrigin(ho);
+        // The hash grid's extent bounds the relative coordinates; it is laid out for the whole
+        // set (vtkPParticleVoxelizer's layout hint), so every rank decides as one process.
+        const particleao::HashGridLayout& layout = grid->GetLayout();
         double farthest = 0.0;
         for (int a = 0; a < 3; ++a)
         {
-          farthest = std::max({ farthest, std::abs(pb[2 * a] - ho[a]), std::abs(pb[2 * a + 1] - ho[a]) });
+          farthest = std::max(farthest, layout.Dims[a] * layout.CellSize);
         }
         const bool useDouble = farthest / voxels.Spacing * std::ldexp(1.0, -24) > 1e-5;
         std::vector<double> exact(useDouble ? 4 * cpuGrid.SortedIds.size() : 0);
