@@ -2,7 +2,7 @@
 # ctest, where every test must pass the first time, except for one reason: a test labelled "x"
 # (it opens an X connection for a VTK render window) whose output shows that the X connection
 # failed (in some sandboxes about 7 % of X connections fail, see shared/STACK.md). Only those
-# tests run again, up to 2 more times, and only while that is still the reason. Any other failure,
+# tests run again, up to 4 more times, and only while that is still the reason. Any other failure,
 # of any test, fails the run; so does an X connection failure of a test not labelled "x" (label
 # it). Run in a build tree with DISPLAY set (Utilities/with-xvfb.sh); the arguments go to the
 # first ctest run (e.g. -j 2 -L gl --timeout 900); reruns take the tests by exact name.
@@ -13,7 +13,9 @@ set -uo pipefail
 x_failure='bad X server connection|XCB_CONN_ERROR|[Cc]ould not open display|[Cc]annot open display'
 x_failure+='|XIO: +fatal IO error'
 x_failure+='|vtkXRenderWindowInteractor::Initialize\(\) \+ [0-9]+\s+1 +0x[0-9a-f]+ XSync \+'
-retries=2
+# 4: a test of 3 MPI ranks opens 3 X connections, so under load one run in five can lose one
+# (seen three times in a row with 2 retries on a loaded 2-core machine: Parallel.render.3).
+retries=4
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 

@@ -4,7 +4,7 @@
 # compute tests run headless (EGL/OSMesa) and do not need it. Extra arguments go to ctest.
 # Every test must pass the first time, with one exception: X connections fail now and then in some
 # sandboxes (XCB_CONN_ERROR, see shared/STACK.md), so a test labelled "x" whose X connection
-# failed runs again, up to twice (Utilities/ctest-retry-x.sh); nothing else is retried.
+# failed runs again, up to 4 times (Utilities/ctest-retry-x.sh); nothing else is retried.
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 "$top/Utilities/setup.sh"
