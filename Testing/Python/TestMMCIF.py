@@ -17,7 +17,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 import particleao
-from particleao_testing import observe  # noqa: E402  (Testing/Python)
+from particleao_testing import observe, run_case  # noqa: E402  (Testing/Python)
 
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 TMP = tempfile.mkdtemp(prefix="particleao_mmcif_")
@@ -278,20 +278,5 @@ def case_errors():
           "bad file after a good one: empty output, its own error")
 
 
-CASES = {name[5:]: f for name, f in globals().items() if name.startswith("case_")}
-
-
-def main():
-    if len(sys.argv) != 2 or sys.argv[1] not in CASES:
-        print("usage: TestMMCIF.py <case>; cases:", " ".join(CASES))
-        return 2
-    try:
-        CASES[sys.argv[1]]()
-    finally:
-        shutil.rmtree(TMP, ignore_errors=True)
-    print("failures:", len(failures))
-    return 1 if failures else 0
-
-
 if __name__ == "__main__":
-    sys.exit(main())
+    sys.exit(run_case(globals(), failures, lambda: shutil.rmtree(TMP, ignore_errors=True)))

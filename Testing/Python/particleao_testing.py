@@ -13,6 +13,24 @@ def check(ok, what):
         FAILURES.append(what)
 
 
+def run_case(namespace, failures, cleanup=None):
+    """The test program's main: run the case sys.argv[1] names among the namespace's case_*
+    functions, then `cleanup`; print the failures' count; the exit status (2: no such case)."""
+    import os
+    import sys
+    cases = {name[5:]: f for name, f in namespace.items() if name.startswith("case_")}
+    if len(sys.argv) != 2 or sys.argv[1] not in cases:
+        print(f"usage: {os.path.basename(sys.argv[0])} <case>; cases:", " ".join(cases))
+        return 2
+    try:
+        cases[sys.argv[1]]()
+    finally:
+        if cleanup:
+            cleanup()
+    print("failures:", len(failures))
+    return 1 if failures else 0
+
+
 def ao_image(mapper):
     """A vtkParticleAOMapper's A per pixel as float64 (rows from the bottom; NaN: no particle)."""
     a = vtk.vtkFloatArray()
