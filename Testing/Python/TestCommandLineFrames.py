@@ -76,7 +76,10 @@ try:
         # Frame 5 of the sequence is frame 5 on its own (--time 500).
         run("voxelize", gro, xtc, "-o", tmp("alone5.vti"), "--time", "500", "--resolution", "16")
         alone = density(tmp("alone5.vti"))
-        check(alone.shape == b.shape and (alone == b).all(), "adk_0005.vti = the --time 500 output, voxel for voxel")
+        # Auto picks a scatter here (atomic float adds: the sum's last bits depend on the
+        # order the GPU runs them in), so the same frame agrees to the scatters' 1e-5, not bits.
+        worst = float(abs(alone - b).max()) if alone.shape == b.shape else float("inf")
+        check(worst <= 1e-5, f"adk_0005.vti = the --time 500 output within 1e-5 (max {worst:.1e})")
     # The trajectory alone (its topology beside it), a time between frames: the frame before.
     p = run("voxelize", xtc, "-o", tmp("adk_t.vti"), "--time", "350", "--resolution", "16")
     check(p.returncode == 0 and "t=300: 47681 particles" in p.stdout, "adk_oplsaa.xtc --time 350: frame at t = 300")
