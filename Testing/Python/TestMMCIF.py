@@ -17,20 +17,13 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 import particleao
-from particleao_testing import observe, run_case  # noqa: E402  (Testing/Python)
+from particleao_testing import FAILURES, check, observe, run_case  # noqa: E402  (Testing/Python)
 
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 TMP = tempfile.mkdtemp(prefix="particleao_mmcif_")
 BONDI = {"H": 1.20, "C": 1.70, "N": 1.55, "O": 1.52, "S": 1.80, "P": 1.80}
 STEPS = vtk.vtkStreamingDemandDrivenPipeline.TIME_STEPS()
-failures = []
-
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    if not condition:
-        failures.append(what)
-    return condition
+failures = FAILURES  # check() (particleao_testing) records there
 
 
 def write(name, text):

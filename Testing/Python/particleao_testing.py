@@ -7,10 +7,12 @@ FAILURES = []  # what check() found wrong, in order
 
 
 def check(ok, what):
-    """Print one check's outcome; a failed one is kept in FAILURES (the test's exit status)."""
+    """Print one check's outcome; a failed one is kept in FAILURES (the test's exit status).
+    Returns `ok`."""
     print(("ok   " if ok else "FAIL ") + what, flush=True)
     if not ok:
         FAILURES.append(what)
+    return ok
 
 
 def run_case(namespace, failures, cleanup=None):
