@@ -9,23 +9,30 @@
 //      sphere stamping: the signed distance to the union of the spheres, min_p(|x - c_p| - r_p),
 //      in a band of +-halfband voxels around the surface, into a FloatGrid whose index (i,j,k)
 //      sits at origin + (i,j,k) h (the voxelizer's point (i,j,k));
-//   3. fog:    openvdb::tools::sdfToFogVolume(sdf) -- interior 1, exterior 0 (inactive), and a
-//      linear ramp from 0 at the surface to 1 at halfband voxels inside.
-// This is not coverage: the fog value of a voxel is a ramp of the distance from its centre to the
-// union's surface, not the fraction of the voxel's cube inside the spheres, and overlapping spheres
-// are not summed. It is the closest ready-made OpenVDB operation ("spheres -> density grid").
+//   3. fog (MODE fog, the default): openvdb::tools::sdfToFogVolume(sdf) -- interior 1, exterior 0
+//      (inactive), and a linear ramp from 0 at the surface to 1 at halfband voxels inside;
+//      planar (MODE planar): every value v of the same SDF, voxels and tiles, active or not,
+//      becomes clamp(0.5 - v / h, 0, 1) (tools::foreach, threaded), the background 0 -- the
+//      fraction of the voxel's cube behind a plane at distance v from its centre, normal to an
+//      axis: coverage where the surface is flat at the voxel's scale.
+// Neither is coverage of spheres: fog is a ramp of the distance from the voxel's centre to the
+// union's surface; planar takes the surface as a plane; overlapping spheres are not summed (the
+// union, not the sum). Fog is the closest ready-made OpenVDB operation ("spheres -> density grid").
 //
 // Usage: OpenVDBRasterize FILE.xyzr VOXEL_SIZE OX OY OZ [RUNS=3] [HALFBAND=3] [OUT.raw NX NY NZ]
+//                         [MODE=fog|planar]
 //   (OX, OY, OZ) = world position of index (0,0,0). Prints one line per run and a summary line
-//   "median_ms points=.. sdf=.. fog=.. total=.." (wall times, std::chrono::steady_clock).
-//   With OUT.raw: the last run's fog at indices [0, NX) x [0, NY) x [0, NZ), x fastest, float32
-//   (not timed), for the benchmark's error against the voxelizer's Exact density.
+//   "median_ms points=.. sdf=.. fog=.. total=.." (wall times, std::chrono::steady_clock; "fog" is
+//   the third step in either MODE). With OUT.raw: the last run's values at indices
+//   [0, NX) x [0, NY) x [0, NZ), x fastest, float32 (not timed), for the benchmark's error
+//   against the voxelizer's Exact density (OUT.raw "-" writes nothing: to give MODE alone).
 #include <openvdb/openvdb.h>
 #include <openvdb/points/PointConversion.h>
 #include <openvdb/points/PointDataGrid.h>
 #include <openvdb/points/PointRasterizeSDF.h>
 #include <openvdb/tools/LevelSetUtil.h>
 #include <openvdb/tools/PointIndexGrid.h>
+#include <openvdb/tools/ValueTransformer.h>
 
 #include <algorithm>
 #include <chrono>
@@ -51,13 +58,24 @@ double Median(std::vector<double> v)
   const std::size_t n = v.size();
   return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
+
+// clamp(0.5 - v / h, 0, 1) of every value of the SDF, in place; background 0 (outside).
+void PlanarCoverage(openvdb::FloatGrid& sdf, double h)
+{
+  const float invH = static_cast<float>(1.0 / h);
+  openvdb::tools::foreach(sdf.beginValueAll(), [invH](const openvdb::FloatGrid::ValueAllIter& it) {
+    it.setValue(std::min(1.0f, std::max(0.0f, 0.5f - *it * invH)));
+  });
+  sdf.tree().root().setBackground(0.0f, /*updateChildNodes=*/false);
+}
 }
 
 int main(int argc, char* argv[])
 {
   if (argc < 6)
   {
-    std::cerr << "usage: " << argv[0] << " FILE.xyzr VOXEL_SIZE OX OY OZ [RUNS=3] [HALFBAND=3]\n";
+    std::cerr << "usage: " << argv[0]
+              << " FILE.xyzr VOXEL_SIZE OX OY OZ [RUNS=3] [HALFBAND=3] [OUT.raw NX NY NZ] [MODE=fog]\n";
     return 2;
   }
   const double h = std::atof(argv[2]);
@@ -84,8 +102,14 @@ int main(int argc, char* argv[])
     radii[i] = raw[4 * i + 3];
   }
 
+  const std::string mode = argc > 12 ? argv[12] : "fog";
+  if (mode != "fog" && mode != "planar")
+  {
+    std::cerr << "MODE must be fog or planar, not " << mode << "\n";
+    return 2;
+  }
   openvdb::initialize();
-  const char* outPath = argc > 11 ? argv[8] : nullptr;
+  const char* outPath = argc > 11 && std::string(argv[8]) != "-" ? argv[8] : nullptr;
   const int outDims[3] = { argc > 11 ? std::atoi(argv[9]) : 0, argc > 11 ? std::atoi(argv[10]) : 0,
     argc > 11 ? std::atoi(argv[11]) : 0 };
   std::vector<double> tPoints, tSdf, tFog, tTotal;
@@ -113,12 +137,19 @@ int main(int argc, char* argv[])
       float, openvdb::FloatGrid>(*points, "radius", 1.0, halfband, target);
     const double t2 = NowMs();
 
-    openvdb::tools::sdfToFogVolume(*sdf);
+    if (mode == "fog")
+    {
+      openvdb::tools::sdfToFogVolume(*sdf);
+    }
+    else
+    {
+      PlanarCoverage(*sdf, h);
+    }
     const double t3 = NowMs();
 
     // Not timed: a summary of the fog, so that one can see what came out.
     double sum = 0.0;
-    for (auto it = sdf->cbeginValueOn(); it; ++it)
+    for (auto it = sdf->cbeginValueAll(); it; ++it)
     {
       sum += double(*it) * double(it.getVoxelCount());
     }
@@ -139,9 +170,9 @@ int main(int argc, char* argv[])
     tFog.push_back(t3 - t2);
     tTotal.push_back(t3 - t0);
     std::printf("run %d: points %.1f ms, sdf %.1f ms, fog %.1f ms, total %.1f ms; particles %zu, "
-                "active voxels %llu, fog sum x h^3 %.6g\n",
+                "active voxels %llu, %s sum x h^3 %.6g\n",
       run, t1 - t0, t2 - t1, t3 - t2, t3 - t0, n,
-      static_cast<unsigned long long>(sdf->activeVoxelCount()), sum * h * h * h);
+      static_cast<unsigned long long>(sdf->activeVoxelCount()), mode.c_str(), sum * h * h * h);
   }
   std::printf("median_ms points=%.3f sdf=%.3f fog=%.3f total=%.3f openvdb=%s\n", Median(tPoints),
     Median(tSdf), Median(tFog), Median(tTotal), openvdb::getLibraryVersionString());
