@@ -1,6 +1,7 @@
 # ParticleAO: GPU particle voxelization and ambient occlusion for VTK and ParaView.
 #
-# Out-of-tree VTK modules (Filters, Filters/Parallel, Rendering) built against ParaView 5.11's VTK, wrapped into the
+# Out-of-tree VTK modules (Filters, Filters/IO, Filters/GL, Filters/OpenVDB, Filters/Parallel,
+# Rendering; README.md, ARCHITECTURE) built against ParaView 5.11's VTK, wrapped into the
 # Python package `particleao`, and packaged as the ParaView plugin `ParticleAO` from the same
 # libraries (one copy of each). See README.md for the two set-up commands.
 cmake_minimum_required(VERSION 3.16)
@@ -48,11 +49,28 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/bin")
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY "${CMAKE_BINARY_DIR}/lib")
 
+# OpenVDB export (ParticleAO::FiltersOpenVDB) only where OpenVDB is found: its vtk.module's
+# CONDITION reads this. Debian ships FindOpenVDB.cmake but no config file (libopenvdb-dev,
+# libboost-iostreams-dev, libtbb-dev).
+list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
+find_package(OpenVDB QUIET)
+
+# The modules of the Python package and the plugin; FiltersOpenVDB where OpenVDB is found.
+set(particleao_library_modules ParticleAO::FiltersGL ParticleAO::FiltersIO ParticleAO::Filters
+  ParticleAO::FiltersParallel ParticleAO::Rendering)
+if (TARGET OpenVDB::openvdb)
+  message(STATUS "ParticleAO: OpenVDB ${OpenVDB_VERSION} found: building ParticleAO::FiltersOpenVDB")
+  list(APPEND particleao_library_modules ParticleAO::FiltersOpenVDB)
+  set(PARTICLEAO_HAVE_OPENVDB ON CACHE INTERNAL "vtkParticleVDBWriter is built")
+else ()
+  message(STATUS "ParticleAO: OpenVDB not found: ParticleAO::FiltersOpenVDB is not built")
+  set(PARTICLEAO_HAVE_OPENVDB OFF CACHE INTERNAL "vtkParticleVDBWriter is built")
+endif ()
+
 vtk_module_find_modules(particleao_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES     ${particleao_module_files}
-  REQUEST_MODULES  ParticleAO::Filters ParticleAO::FiltersParallel ParticleAO::Rendering
-                   ParticleAO::Representation
+  REQUEST_MODULES  ${particleao_library_modules} ParticleAO::Representation
   PROVIDES_MODULES particleao_modules
   ENABLE_TESTS     OFF) # tests live in Testing/ at the top level (DESIGN.md layout)
 vtk_module_build(
@@ -68,7 +86,7 @@ vtk_module_build(
 # RemotingViews, which `import particleao` must not.
 set(particleao_python_build_dir "${CMAKE_BINARY_DIR}/python")
 vtk_module_wrap_python(
-  MODULES           ParticleAO::Filters ParticleAO::FiltersParallel ParticleAO::Rendering
+  MODULES           ${particleao_library_modules}
   TARGET            ParticleAO::Python
   PYTHON_PACKAGE    particleao
   MODULE_DESTINATION "${particleao_python_destination}"

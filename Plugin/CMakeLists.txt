@@ -7,7 +7,6 @@ if (PARTICLEAO_HAVE_OPENVDB)
 endif ()
 paraview_add_plugin(ParticleAO
   VERSION "${PROJECT_VERSION}"
-  MODULES ParticleAO::Filters ParticleAO::FiltersParallel ParticleAO::Rendering
-    ParticleAO::Representation
+  MODULES ${particleao_library_modules} ParticleAO::Representation
   SERVER_MANAGER_XML ${xml}
   XML_DOCUMENTATION OFF)

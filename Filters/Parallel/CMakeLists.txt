@@ -1,11 +1,10 @@
-# The voxelizer (and the VDB writer) over MPI ranks. Only VTK's ParallelCore
-# (vtkMultiProcessController): the same library runs serially (no controller, or one process)
-# and under pvbatch/pvserver's MPI.
-set(classes vtkPParticleVoxelizer)
-if (PARTICLEAO_HAVE_OPENVDB)
-  list(APPEND classes vtkPParticleVDBWriter)
-endif ()
+# The voxelizer over MPI ranks. Only VTK's ParallelCore (vtkMultiProcessController): the same
+# library runs serially (no controller, or one process) and under pvbatch/pvserver's MPI.
 vtk_module_add_module(ParticleAO::FiltersParallel
-  CLASSES ${classes}
+  CLASSES vtkPParticleVoxelizer
   SOURCES ParticleAOParticleExchange.cxx
   HEADERS ParticleAOParticleExchange.h)
+# TEMPORARY (the next commit removes it): the voxel grid declarations are still in Filters' private
+# ParticleAOVoxelizerKernels.h.
+vtk_module_include(ParticleAO::FiltersParallel
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Private")

@@ -21,7 +21,7 @@ function (particleao_add_gl_test test exe)
   endforeach ()
 endfunction ()
 
-set(filters_deps ParticleAO::Filters VTK::IOChemistry VTK::CommonCore VTK::CommonDataModel)
+set(filters_deps ParticleAO::Filters ParticleAO::FiltersGL ParticleAO::FiltersIO VTK::IOChemistry VTK::CommonCore VTK::CommonDataModel)
 foreach (exe IN ITEMS TestHashGridBackends TestHashGridScan TestHashGridSizes
                       TestHashGridInvalidInput TestHashGridOutlier TestGLContextFallback
                       TestVoxelizerMethods TestVoxelizerHandCases)

@@ -43,12 +43,12 @@
 #ifndef vtkParticleMMCIFReader_h
 #define vtkParticleMMCIFReader_h
 
-#include "particleaoFiltersModule.h" // For export macro
+#include "particleaoFiltersIOModule.h" // For export macro
 #include "vtkParticleFileReader.h"
 
 #include <memory> // For the parsed structure
 
-class PARTICLEAOFILTERS_EXPORT vtkParticleMMCIFReader : public vtkParticleFileReader
+class PARTICLEAOFILTERSIO_EXPORT vtkParticleMMCIFReader : public vtkParticleFileReader
 {
 public:
   static vtkParticleMMCIFReader* New();

@@ -36,7 +36,7 @@
 #ifndef vtkParticleFileReader_h
 #define vtkParticleFileReader_h
 
-#include "particleaoFiltersModule.h" // For export macro
+#include "particleaoFiltersIOModule.h" // For export macro
 #include "vtkPolyDataAlgorithm.h"
 
 #include <memory> // For the private implementation
@@ -47,7 +47,7 @@ namespace particleao
 class LineReader;
 }
 
-class PARTICLEAOFILTERS_EXPORT vtkParticleFileReader : public vtkPolyDataAlgorithm
+class PARTICLEAOFILTERSIO_EXPORT vtkParticleFileReader : public vtkPolyDataAlgorithm
 {
 public:
   vtkTypeMacro(vtkParticleFileReader, vtkPolyDataAlgorithm);

@@ -31,10 +31,10 @@
 #ifndef vtkParticleLAMMPSDataReader_h
 #define vtkParticleLAMMPSDataReader_h
 
-#include "particleaoFiltersModule.h" // For export macro
+#include "particleaoFiltersIOModule.h" // For export macro
 #include "vtkParticleFileReader.h"
 
-class PARTICLEAOFILTERS_EXPORT vtkParticleLAMMPSDataReader : public vtkParticleFileReader
+class PARTICLEAOFILTERSIO_EXPORT vtkParticleLAMMPSDataReader : public vtkParticleFileReader
 {
 public:
   static vtkParticleLAMMPSDataReader* New();

@@ -20,12 +20,12 @@
 #ifndef vtkPParticleVDBWriter_h
 #define vtkPParticleVDBWriter_h
 
-#include "particleaoFiltersParallelModule.h" // For export macro
+#include "particleaoFiltersOpenVDBModule.h" // For export macro
 #include "vtkParticleVDBWriter.h"
 
 class vtkMultiProcessController;
 
-class PARTICLEAOFILTERSPARALLEL_EXPORT vtkPParticleVDBWriter : public vtkParticleVDBWriter
+class PARTICLEAOFILTERSOPENVDB_EXPORT vtkPParticleVDBWriter : public vtkParticleVDBWriter
 {
 public:
   static vtkPParticleVDBWriter* New();

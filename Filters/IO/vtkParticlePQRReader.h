@@ -26,10 +26,10 @@
 #ifndef vtkParticlePQRReader_h
 #define vtkParticlePQRReader_h
 
-#include "particleaoFiltersModule.h" // For export macro
+#include "particleaoFiltersIOModule.h" // For export macro
 #include "vtkParticlePDBReader.h"
 
-class PARTICLEAOFILTERS_EXPORT vtkParticlePQRReader : public vtkParticlePDBReader
+class PARTICLEAOFILTERSIO_EXPORT vtkParticlePQRReader : public vtkParticlePDBReader
 {
 public:
   static vtkParticlePQRReader* New();

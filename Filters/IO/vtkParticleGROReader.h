@@ -36,10 +36,10 @@
 #ifndef vtkParticleGROReader_h
 #define vtkParticleGROReader_h
 
-#include "particleaoFiltersModule.h" // For export macro
+#include "particleaoFiltersIOModule.h" // For export macro
 #include "vtkParticleFileReader.h"
 
-class PARTICLEAOFILTERS_EXPORT vtkParticleGROReader : public vtkParticleFileReader
+class PARTICLEAOFILTERSIO_EXPORT vtkParticleGROReader : public vtkParticleFileReader
 {
 public:
   static vtkParticleGROReader* New();

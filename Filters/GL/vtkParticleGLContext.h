@@ -33,14 +33,14 @@
 #ifndef vtkParticleGLContext_h
 #define vtkParticleGLContext_h
 
-#include "particleaoFiltersModule.h" // For export macro
+#include "particleaoFiltersGLModule.h" // For export macro
 #include "vtkObject.h"
 
 #include <functional> // For Run()
 #include <memory>     // For the private implementation
 #include <string>     // For ivars
 
-class PARTICLEAOFILTERS_EXPORT vtkParticleGLContext : public vtkObject
+class PARTICLEAOFILTERSGL_EXPORT vtkParticleGLContext : public vtkObject
 {
 public:
   static vtkParticleGLContext* New();

@@ -49,10 +49,10 @@
 #ifndef vtkParticleVDBWriter_h
 #define vtkParticleVDBWriter_h
 
-#include "particleaoFiltersModule.h" // For export macro
+#include "particleaoFiltersOpenVDBModule.h" // For export macro
 #include "vtkWriter.h"
 
-class PARTICLEAOFILTERS_EXPORT vtkParticleVDBWriter : public vtkWriter
+class PARTICLEAOFILTERSOPENVDB_EXPORT vtkParticleVDBWriter : public vtkWriter
 {
 public:
   static vtkParticleVDBWriter* New();

@@ -54,12 +54,12 @@
 #ifndef vtkParticlePDBReader_h
 #define vtkParticlePDBReader_h
 
-#include "particleaoFiltersModule.h" // For export macro
+#include "particleaoFiltersIOModule.h" // For export macro
 #include "vtkParticleFileReader.h"
 
 #include <vector> // For the header's cell
 
-class PARTICLEAOFILTERS_EXPORT vtkParticlePDBReader : public vtkParticleFileReader
+class PARTICLEAOFILTERSIO_EXPORT vtkParticlePDBReader : public vtkParticleFileReader
 {
 public:
   static vtkParticlePDBReader* New();

@@ -10,6 +10,8 @@
 #ifndef ParticleAOHeadlessGL_h
 #define ParticleAOHeadlessGL_h
 
+#include "particleaoFiltersGLModule.h" // For export macro
+
 #include <string>
 
 namespace particleao
@@ -54,7 +56,7 @@ void DestroyHeadlessContext(HeadlessContext& context);
  * Make sure the process-wide GL entry points belong to `kind` (EGL and GLX share glvnd's
  * dispatch; OSMesa has its own). Call on the thread where that context is current.
  */
-void EnsureGLLoaded(HeadlessKind kind);
+PARTICLEAOFILTERSGL_EXPORT void EnsureGLLoaded(HeadlessKind kind);
 
 }
 

@@ -32,10 +32,10 @@
 #ifndef vtkParticleXYZReader_h
 #define vtkParticleXYZReader_h
 
-#include "particleaoFiltersModule.h" // For export macro
+#include "particleaoFiltersIOModule.h" // For export macro
 #include "vtkParticleFileReader.h"
 
-class PARTICLEAOFILTERS_EXPORT vtkParticleXYZReader : public vtkParticleFileReader
+class PARTICLEAOFILTERSIO_EXPORT vtkParticleXYZReader : public vtkParticleFileReader
 {
 public:
   static vtkParticleXYZReader* New();

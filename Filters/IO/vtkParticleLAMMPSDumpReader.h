@@ -43,10 +43,10 @@
 #ifndef vtkParticleLAMMPSDumpReader_h
 #define vtkParticleLAMMPSDumpReader_h
 
-#include "particleaoFiltersModule.h" // For export macro
+#include "particleaoFiltersIOModule.h" // For export macro
 #include "vtkParticleFileReader.h"
 
-class PARTICLEAOFILTERS_EXPORT vtkParticleLAMMPSDumpReader : public vtkParticleFileReader
+class PARTICLEAOFILTERSIO_EXPORT vtkParticleLAMMPSDumpReader : public vtkParticleFileReader
 {
 public:
   static vtkParticleLAMMPSDumpReader* New();
