@@ -7,11 +7,12 @@ set(classes
 
 # Headers other modules include (installed, documented in each file): the particles of a point set
 # (Filters/Parallel, the representation), the stage clock (Filters/Parallel) and the AO mapper's
-# GPU scene (Rendering).
+# GPU scene (Rendering), the voxel grid and its pyramid (Filters/Parallel).
 set(headers
   ParticleAOParticles.h
   ParticleAOSceneGPU.h
-  ParticleAOTimer.h)
+  ParticleAOTimer.h
+  ParticleAOVoxelGrid.h)
 
 # Kernels and helpers behind the classes, in Private/ (on no other module's include path): plain
 # C++ on plain arrays (STYLE.md: the algorithm is separate from the pipeline class). Files that

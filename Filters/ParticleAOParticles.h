@@ -6,6 +6,8 @@
  * The one place where VTK data becomes kernel input, shared by the hash grid and the voxelizer.
  * Coordinates are made relative to the origin in double before they are rounded to float, so data
  * far from the world origin keeps float32's relative precision around its own bounds.
+ * A header of ParticleAO::Filters for other modules (installed): Filters/Parallel and the AO
+ * representation read their particles through it.
  */
 #ifndef ParticleAOParticles_h
 #define ParticleAOParticles_h

@@ -17,7 +17,8 @@
  *     (ceil(d / 2^L)) and the padding is the "child outside counts 0" of DESIGN.md: hardware
  *     trilinear filtering within a level and linear filtering between levels read exactly the
  *     pyramid. Outside the texture the border colour is 0 (empty space).
- * Exported for ParticleAO::Rendering; not a public API.
+ * A header of ParticleAO::Filters for ParticleAO::Rendering (installed): the mapper's contract with
+ * the scene. The kernel headers named above are private to Filters (Filters/Private/).
  */
 #ifndef ParticleAOSceneGPU_h
 #define ParticleAOSceneGPU_h

@@ -1,6 +1,8 @@
 /**
  * @file ParticleAOTimer.h
  * @brief Wall-clock milliseconds (steady clock) for stage timings; no GL involved.
+ * A header of ParticleAO::Filters for other modules (installed): Filters/Parallel times its
+ * stages with it.
  */
 #ifndef ParticleAOTimer_h
 #define ParticleAOTimer_h

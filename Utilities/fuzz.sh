@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # A bounded libFuzzer run over ParticleAO's particle readers (PDB, PQR, GRO, XYZ, LAMMPS dump,
-# LAMMPS data). Builds Testing/Fuzz/ (a standalone CMake project: the reader sources of Filters/
+# LAMMPS data). Builds Testing/Fuzz/ (a standalone CMake project: the readers' module, Filters/IO,
 # compiled with clang, ASan + UBSan and libFuzzer's coverage, against ParaView 5.11's VTK) in
 # build-fuzz/, one target per format (fuzz_<format>). Then, per format:
 #   1. replays Testing/Fuzz/regressions/<format>/ (inputs of past findings) and the whole real

@@ -4,7 +4,3 @@ vtk_module_add_module(ParticleAO::FiltersParallel
   CLASSES vtkPParticleVoxelizer
   SOURCES ParticleAOParticleExchange.cxx
   HEADERS ParticleAOParticleExchange.h)
-# TEMPORARY (the next commit removes it): the voxel grid declarations are still in Filters' private
-# ParticleAOVoxelizerKernels.h.
-vtk_module_include(ParticleAO::FiltersParallel
-  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/../Private")

@@ -3,7 +3,7 @@
 #include "ParticleAOParticleExchange.h"
 #include "ParticleAOParticles.h"
 #include "ParticleAOTimer.h"
-#include "ParticleAOVoxelizerKernels.h"
+#include "ParticleAOVoxelGrid.h"
 
 #include "vtkDataArray.h"
 #include "vtkDoubleArray.h"

@@ -13,6 +13,7 @@
 #define ParticleAOVoxelizerKernels_h
 
 #include "ParticleAOHashGridKernels.h"
+#include "ParticleAOVoxelGrid.h" // VoxelGridLayout, the grid and pyramid shapes
 #include "particleaoFiltersModule.h" // For export macro
 
 #include <array>
@@ -23,25 +24,6 @@
 
 namespace particleao
 {
-
-/// The voxel grid of DESIGN.md.
-struct VoxelGridLayout
-{
-  double Origin[3] = { 0, 0, 0 }; ///< min corner o of voxel (0,0,0)
-  double Spacing = 1.0;           ///< voxel edge h
-  int Dims[3] = { 1, 1, 1 };
-  std::size_t NumberOfVoxels() const
-  {
-    return std::size_t(this->Dims[0]) * std::size_t(this->Dims[1]) * std::size_t(this->Dims[2]);
-  }
-};
-
-/// h = longest edge / resolution, dims = max(1, ceil(edge / h)). Empty or degenerate bounds give a
-/// 1×1×1 grid of edge 1 at the bounds' minimum.
-PARTICLEAOFILTERS_EXPORT VoxelGridLayout ComputeVoxelGrid(const double bounds[6], int resolution);
-
-/// Dimensions of each pyramid level, level 0 first, down to 1×1×1 or `levels` levels (0 = all).
-PARTICLEAOFILTERS_EXPORT std::vector<std::array<int, 3>> PyramidDims(const int dims[3], int levels);
 
 /// What to compute: samplesPerAxis 0 = Exact coverage, k > 0 = Sampled(k). LoopBudget: the most
 /// loop iterations one shader invocation may run (0 = no limit). Mesa's llvmpipe stops all loops
@@ -94,9 +76,6 @@ VoxelizeFrame MakeVoxelizeFrame(
 /// indices into frame.Voxels, which must be the whole grid).
 VoxelizeFrame RestrictFrame(const VoxelizeFrame& frame, const int extent[6]);
 
-/// The sub-box extent[6] (inclusive indices into a grid of `dims`) of `values`, x fastest.
-PARTICLEAOFILTERS_EXPORT std::vector<float> CropBox(const std::vector<float>& values, const int dims[3], const int extent[6]);
-
 /// Threads the CPU kernels run: PARTICLEAO_NUM_THREADS, else VTK_SMP_MAX_THREADS, else every
 /// hardware thread (VTK's default SMP backend here is Sequential).
 PARTICLEAOFILTERS_EXPORT int CPUThreads();
@@ -135,9 +114,6 @@ std::vector<float> GatherCPU(
 /// a few huge particles. Returns d(v) (clamped).
 std::vector<float> ScatterCPU(const float* particles, std::size_t count, const VoxelizeFrame& frame,
   const VoxelizeSettings& settings);
-
-/// CPU pyramid: levels[0] = `level0` (moved in), then each coarser level.
-PARTICLEAOFILTERS_EXPORT std::vector<std::vector<float>> BuildPyramidCPU(std::vector<float> level0, const int dims[3], int levels);
 
 /// The GPU voxelizer; call with the hash grid's GL context current. Throws std::runtime_error
 /// with the reason (GL error, a buffer beyond `maxBufferBytes`).
