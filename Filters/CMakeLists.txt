@@ -7,7 +7,7 @@ set(classes
 
 # Headers other modules include (installed, documented in each file): the particles of a point set
 # (Filters/Parallel, the representation), the stage clock (Filters/Parallel) and the AO mapper's
-# GPU scene (Rendering), the voxel grid and its pyramid (Filters/Parallel).
+# GPU scene (Rendering), the voxel grid and its pyramid (Filters/Parallel). C++ only: not wrapped.
 set(headers
   ParticleAOParticles.h
   ParticleAOSceneGPU.h
@@ -18,6 +18,7 @@ set(headers
 # C++ on plain arrays (STYLE.md: the algorithm is separate from the pipeline class). Files that
 # include the glad loader never include VTK's GL.
 set(private_sources
+  Private/ParticleAOAutoChoice.cxx
   Private/ParticleAOGLUtilities.cxx
   Private/ParticleAOHashGridCPU.cxx
   Private/ParticleAOHashGridGPU.cxx
@@ -33,6 +34,7 @@ set(private_sources
   Private/ParticleAOVoxelizeCPU.cxx
   Private/ParticleAOVoxelizeGPU.cxx)
 set(private_headers
+  Private/ParticleAOAutoChoice.h
   Private/ParticleAOGLSLShim.h
   Private/ParticleAOGLUtilities.h
   Private/ParticleAOHashGridKernels.h
@@ -59,7 +61,7 @@ particleao_embed_shaders(shader_files ${shaders})
 
 vtk_module_add_module(ParticleAO::Filters
   CLASSES ${classes}
-  HEADERS ${headers}
+  NOWRAP_HEADERS ${headers}
   SOURCES ${private_sources} ${shader_files}
   PRIVATE_HEADERS ${private_headers})
 find_package(glm REQUIRED) # GLSL's types for the CPU side of the shared coverage formula

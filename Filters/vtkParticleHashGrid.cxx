@@ -125,7 +125,23 @@ void vtkParticleHashGrid::ClearLayoutHint()
 
 bool vtkParticleHashGrid::Build()
 {
+  BuildStatus status;
+  const bool built = this->Build(status);
+  for (const std::string& warning : status.Warnings)
+  {
+    vtkWarningMacro(<< warning);
+  }
+  if (!built)
+  {
+    vtkErrorMacro(<< status.Error);
+  }
+  return built;
+}
+
+bool vtkParticleHashGrid::Build(BuildStatus& status)
+{
   Internals& impl = *this->Impl;
+  status = BuildStatus();
   vtkMTimeType mtime = this->GetMTime();
   if (impl.DataSet)
   {
@@ -152,7 +168,7 @@ bool vtkParticleHashGrid::Build()
   if (!particleao::ExtractParticles(impl.DataSet, this->RadiusArrayName.c_str(), this->Radius,
         hint ? hintOrigin : nullptr, particles, error))
   {
-    vtkErrorMacro(<< "Cannot build the hash grid: " << error);
+    status.Error = "Cannot build the hash grid: " + error;
     return false;
   }
   particleao::HashGridSettings settings;
@@ -173,7 +189,7 @@ bool vtkParticleHashGrid::Build()
   }
   if (!warning.empty())
   {
-    vtkWarningMacro(<< warning);
+    status.Warnings.push_back(warning);
   }
   impl.Count = particles.Count;
   impl.MaxRadius = hint ? std::max(this->HintMaxRadius, particles.MaxRadius) : particles.MaxRadius;
@@ -186,13 +202,14 @@ bool vtkParticleHashGrid::Build()
   {
     if (this->Backend == GPU)
     {
-      vtkErrorMacro(<< "The GPU backend was requested but no OpenGL 4.3 context could be made:\n"
-                    << impl.Context->GetFailureReason()
-                    << "Use SetBackendToCPU() or SetBackendToAuto().");
+      status.Error = std::string("The GPU backend was requested but no OpenGL 4.3 context could "
+                                 "be made:\n") +
+        impl.Context->GetFailureReason() + "Use SetBackendToCPU() or SetBackendToAuto().";
       return false;
     }
-    vtkWarningMacro(<< "No OpenGL 4.3 context could be made, using the CPU backend:\n"
-                    << impl.Context->GetFailureReason());
+    status.Warnings.push_back(
+      std::string("No OpenGL 4.3 context could be made, using the CPU backend:\n") +
+      impl.Context->GetFailureReason());
     useGPU = false;
   }
 
@@ -212,8 +229,8 @@ bool vtkParticleHashGrid::Build()
     }
     catch (const std::exception& e)
     {
-      vtkErrorMacro(<< "GPU hash grid failed: " << e.what()
-                    << " The CPU backend (SetBackendToCPU()) has no GL limits.");
+      status.Error = std::string("GPU hash grid failed: ") + e.what() +
+        " The CPU backend (SetBackendToCPU()) has no GL limits.";
       impl.ReleaseGPU();
       return false;
     }

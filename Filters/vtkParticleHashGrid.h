@@ -44,6 +44,7 @@
 
 #include <memory> // For the private implementation
 #include <string> // For ivars
+#include <vector> // For BuildStatus
 
 class vtkIdTypeArray;
 class vtkFloatArray;
@@ -220,6 +221,19 @@ public:
   const particleao::HashGridCPU* GetCPUGrid();
   /// The layout of the last Build().
   const particleao::HashGridLayout& GetLayout();
+
+  /// What a Build(BuildStatus&) had to say: the error of a failed build, the warnings of any.
+  struct BuildStatus
+  {
+    std::string Error;                 ///< empty unless the build failed
+    std::vector<std::string> Warnings; ///< in the order they arose
+  };
+  /**
+   * Build() for a caller that reports in its own name (vtkParticleVoxelizer): the error and the
+   * warnings go into `status` (each message as Build() would report it) instead of this object's
+   * error and warning events.
+   */
+  bool Build(BuildStatus& status);
 #endif
 
   /**

@@ -1,6 +1,8 @@
 #include "vtkParticleVoxelizer.h"
 
+#include "ParticleAOAutoChoice.h"
 #include "ParticleAOOctantVolume.h"
+#include "ParticleAOParticles.h"
 #include "ParticleAORadiusSplit.h"
 #include "ParticleAOTimer.h"
 #include "ParticleAOVoxelizerKernels.h"
@@ -42,47 +44,6 @@ struct vtkParticleVoxelizer::Internals
   vtkNew<vtkParticleHashGrid> LargeGrid; // polydisperse split: the scattered particles
   std::unique_ptr<particleao::VoxelizerGPU> GPU; // lives in Grid's context
 
-  // The hash grids' errors and warnings, caught so that they reach the user as the voxelizer's.
-  vtkNew<vtkCallbackCommand> Catcher;
-  std::string GridError;
-  std::vector<std::string> GridWarnings;
-
-  static void Catch(vtkObject*, unsigned long event, void* clientData, void* callData)
-  {
-    auto* self = static_cast<Internals*>(clientData);
-    std::string text = callData ? static_cast<const char*>(callData) : "";
-    // Drop VTK's "ERROR: In file, line N\nvtkClass (0x...): " header; keep the message.
-    const std::size_t header = text.find("): ");
-    if (header != std::string::npos)
-    {
-      text = text.substr(header + 3);
-    }
-    while (!text.empty() && (text.back() == '\n' || text.back() == ' '))
-    {
-      text.pop_back();
-    }
-    if (event == vtkCommand::ErrorEvent)
-    {
-      self->GridError = text;
-    }
-    else
-    {
-      self->GridWarnings.push_back(text);
-    }
-  }
-
-  Internals()
-  {
-    this->Catcher->SetCallback(&Internals::Catch);
-    this->Catcher->SetClientData(this);
-    for (vtkParticleHashGrid* g : { this->Grid.Get(), this->SmallGrid.Get(), this->LargeGrid.Get() })
-    {
-      g->AddObserver(vtkCommand::ErrorEvent, this->Catcher);
-      g->AddObserver(vtkCommand::WarningEvent, this->Catcher);
-    }
-  }
-
-
   void ReleaseGPU()
   {
     if (this->GPU)
@@ -91,6 +52,24 @@ struct vtkParticleVoxelizer::Internals
     }
     this->GPU.reset();
   }
+
+  // VoxelizeBox's steps, in order (defined below it). Each reports its errors as `self`'s and
+  // returns false after one.
+  bool BuildHashGrid(vtkParticleVoxelizer& self, vtkPointSet* input, vtkDataArray* radii,
+    const WholeSet* whole);
+  particleao::MethodChoice ChooseMethod(vtkParticleVoxelizer& self, vtkPointSet* input,
+    vtkDataArray* radii, const particleao::VoxelGridLayout& voxels, const double bounds[6],
+    const WholeSet* whole, bool gpu);
+  bool BuildSplitGrids(vtkParticleVoxelizer& self, vtkPointSet* input, vtkDataArray* radii,
+    const particleao::RadiusSplit& split);
+  bool VoxelizeOnGPU(vtkParticleVoxelizer& self, const particleao::VoxelGridLayout& voxels,
+    const particleao::VoxelizeFrame& frame,
+    const int box[6], const particleao::MethodChoice& choice, particleao::VoxelizeSettings settings,
+    int levels, Result& result);
+  bool VoxelizeOnCPU(vtkParticleVoxelizer& self, vtkPointSet* input, vtkDataArray* radii,
+    const particleao::VoxelGridLayout& voxels, const particleao::VoxelizeFrame& frame, const double bounds[6], const int box[6],
+    const particleao::MethodChoice& choice, const particleao::VoxelizeSettings& settings,
+    int levels, Result& result);
 };
 
 vtkParticleVoxelizer::vtkParticleVoxelizer()
@@ -172,26 +151,6 @@ int vtkParticleVoxelizer::FillOutputPortInformation(int port, vtkInformation* in
 
 namespace
 {
-// The spheres' box of an input (or an empty box), without building anything.
-bool SphereBounds(vtkPointSet* input, vtkDataArray* radii, double radius, double b[6])
-{
-  const vtkIdType n = input ? input->GetNumberOfPoints() : 0;
-  b[0] = b[2] = b[4] = VTK_DOUBLE_MAX;
-  b[1] = b[3] = b[5] = -VTK_DOUBLE_MAX;
-  for (vtkIdType i = 0; i < n; ++i)
-  {
-    double p[3];
-    input->GetPoint(i, p);
-    const double r = radii ? radii->GetComponent(i, 0) : radius;
-    for (int a = 0; a < 3; ++a)
-    {
-      b[2 * a] = std::min(b[2 * a], p[a] - r);
-      b[2 * a + 1] = std::max(b[2 * a + 1], p[a] + r);
-    }
-  }
-  return n > 0 && std::isfinite(b[0] + b[1] + b[2] + b[3] + b[4] + b[5]);
-}
-
 // Radii sorted ascending, but only when the set is polydisperse enough for a split to matter
 // (largest radius > 4 x the median); empty otherwise (and for one constant radius).
 std::vector<double> SortedRadiiIfPolydisperse(vtkPointSet* input, vtkDataArray* radii, double)
@@ -246,18 +205,6 @@ void SplitByRadius(vtkPointSet* input, vtkDataArray* radii, double radius, doubl
   small->GetPointData()->AddArray(r[0]);
   large->SetPoints(pts[1]);
   large->GetPointData()->AddArray(r[1]);
-}
-
-void SetImageInformation(vtkInformation* info, const particleao::VoxelGridLayout& grid)
-{
-  const int extent[6] = { 0, grid.Dims[0] - 1, 0, grid.Dims[1] - 1, 0, grid.Dims[2] - 1 };
-  const double origin[3] = { grid.Origin[0] + grid.Spacing / 2, grid.Origin[1] + grid.Spacing / 2,
-    grid.Origin[2] + grid.Spacing / 2 };
-  const double spacing[3] = { grid.Spacing, grid.Spacing, grid.Spacing };
-  info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  info->Set(vtkDataObject::ORIGIN(), origin, 3);
-  info->Set(vtkDataObject::SPACING(), spacing, 3);
-  vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_FLOAT, 1);
 }
 
 // Host bytes per voxel of a CPU run at its peak: level 0 and its levels (8/7 of it) as floats,
@@ -346,18 +293,24 @@ int vtkParticleVoxelizer::RequestInformation(
     {
       upstream->UpdatePiece(0, 1, 0);
     }
+    // The spheres' box as the hash grid will see it. No particles (an empty frame): the empty
+    // box, whose grid is the one voxel RequestData makes (a unit box here would advertise
+    // Resolution^3 voxels the output lacks). Invalid particles: RequestData reports them.
     vtkPointSet* input = vtkPointSet::GetData(inputVector[0]);
-    known = SphereBounds(input, this->GetInputArrayToProcess(0, input), this->Radius, b);
-    // No particles (an empty frame): the empty box, whose grid is the one voxel RequestData
-    // makes (a unit box here would advertise Resolution^3 voxels the output lacks).
-    known = known || (input && input->GetNumberOfPoints() == 0);
+    vtkDataArray* radii = this->GetInputArrayToProcess(0, input);
+    particleao::ParticleSet particles;
+    std::string error;
+    known = input &&
+      particleao::ExtractParticles(input, radii && radii->GetName() ? radii->GetName() : "",
+        this->Radius, nullptr, particles, error);
+    std::copy(particles.Bounds, particles.Bounds + 6, b);
   }
   if (!known)
   {
     b[0] = b[2] = b[4] = 0.0;
     b[1] = b[3] = b[5] = 1.0;
   }
-  SetImageInformation(
+  SetGridInformation(
     outputVector->GetInformationObject(0), particleao::ComputeVoxelGrid(b, this->Resolution));
   return 1;
 }
@@ -404,7 +357,7 @@ int vtkParticleVoxelizer::RequestData(
   {
     voxels.Dims[a] = int(result.Grid[4 + a]);
   }
-  SetImageInformation(outInfo, voxels);
+  SetGridInformation(outInfo, voxels);
   this->UpdateProgress(0.9);
 
   // Outputs: level 0 on port 0, all levels on port 1, field data on both.
@@ -429,35 +382,12 @@ bool vtkParticleVoxelizer::VoxelizeBox(vtkPointSet* input, const double gridBoun
 
   // 1. The hash grid (GPU or CPU) of the input.
   vtkDataArray* radii = this->GetInputArrayToProcess(0, input);
-  vtkParticleHashGrid* grid = impl.Grid;
-  grid->SetDataSet(input);
-  grid->SetRadiusArrayName(radii && radii->GetName() ? radii->GetName() : "");
-  grid->SetRadius(this->Radius);
-  grid->SetBackend(this->Backend == BACKEND_GPU ? vtkParticleHashGrid::GPU
-      : this->Backend == BACKEND_CPU           ? vtkParticleHashGrid::CPU
-                                               : vtkParticleHashGrid::AUTO);
-  if (whole)
+  if (!impl.BuildHashGrid(*this, input, radii, whole))
   {
-    grid->SetLayoutHint(whole->SphereBounds, whole->MaxRadius, whole->Count);
-  }
-  else
-  {
-    grid->ClearLayoutHint();
-  }
-  grid->Modified(); // the input's contents may have changed without its MTime on this object
-  impl.GridError.clear();
-  impl.GridWarnings.clear();
-  const bool built = grid->Build();
-  for (const std::string& warning : impl.GridWarnings)
-  {
-    vtkWarningMacro(<< warning);
-  }
-  if (!built)
-  {
-    vtkErrorMacro(<< "Cannot voxelize: " << impl.GridError);
     return false;
   }
   this->UpdateProgress(0.3);
+  vtkParticleHashGrid* grid = impl.Grid;
   const bool gpu = std::string(grid->GetBackendUsed()) == "GPU";
 
   // 2. The voxel grid, and the box of it to compute.
@@ -478,241 +408,312 @@ bool vtkParticleVoxelizer::VoxelizeBox(vtkPointSet* input, const double gridBoun
     result.Grid[4 + a] = voxels.Dims[a];
   }
   const int all[6] = { 0, voxels.Dims[0] - 1, 0, voxels.Dims[1] - 1, 0, voxels.Dims[2] - 1 };
+  box = box ? box : all;
   const particleao::VoxelizeFrame frame = particleao::RestrictFrame(
-    particleao::MakeVoxelizeFrame(voxels, grid->GetLayout(), grid->GetMaxRadius()), box ? box : all);
-  particleao::VoxelizeSettings settings; // LoopBudget set below for the GPU
+    particleao::MakeVoxelizeFrame(voxels, grid->GetLayout(), grid->GetMaxRadius()), box);
+  particleao::VoxelizeSettings settings; // LoopBudget set by the GPU step
   settings.SamplesPerAxis = this->Coverage == SAMPLED ? this->SamplesPerAxis : 0;
 
-  // 3. Method. Auto, and Gather on polydisperse data, compare work estimates
-  // (ParticleAORadiusSplit.h): gather all, gather the small and scatter the large, scatter all.
-  int method = this->Method;
-  particleao::RadiusSplit split;
-  bool useSplit = false;
-  const bool cpuExact = !gpu && settings.SamplesPerAxis == 0;
-  const int cpuThreads = particleao::CPUThreads();
-  if (cpuExact && (method == AUTO || method == GATHER))
+  // 3. Method (ParticleAOAutoChoice.h), and the two grids of a polydisperse split.
+  const particleao::MethodChoice choice = impl.ChooseMethod(*this, input, radii, voxels, b, whole, gpu);
+  if (choice.UseSplit && !impl.BuildSplitGrids(*this, input, radii, choice.Split))
   {
-    // The octant-volume tiles: exact, all cores, cost per sphere O(its surface voxels); the
-    // scatter is one thread of the per-voxel formula, which costs ~2 us per (sphere, voxel).
-    result.MethodReason = std::string(method == AUTO ? "Auto" : "requested") +
-      ": CPU Exact = octant-volume tiles on " + std::to_string(cpuThreads) +
-      " threads (every core; full voxels and duplicate spheres skipped)";
-    method = GATHER;
+    return false;
   }
-  else if (method == AUTO || (gpu && method == GATHER))
-  {
-    const std::vector<double> sortedRadii =
-      whole ? std::vector<double>() : SortedRadiiIfPolydisperse(input, radii, this->Radius);
-    const double edges[3] = { b[1] - b[0], b[3] - b[2], b[5] - b[4] };
-    const double scatterCost = 1.0 / std::max(this->AutoGatherFactor, 1e-12);
-    if (!sortedRadii.empty())
-    {
-      split = particleao::ChooseRadiusSplit(sortedRadii, voxels, edges, scatterCost);
-      useSplit = split.Large > 0 && this->SplitLargeParticles && gpu;
-    }
-    if (method == AUTO)
-    {
-      const double n = whole ? double(whole->Count) : double(grid->GetNumberOfParticles());
-      const double h = voxels.Spacing, cs = grid->GetCellSize(), rmax = grid->GetMaxRadius();
-      double gatherWork = useSplit ? split.Work() : 0.0;
-      if (!useSplit)
-      {
-        const double cellsPerAxis = (h + 2 * rmax) / cs + 1.0;
-        const double perCell = n / std::max<double>(1.0, double(grid->GetNumberOfCells()));
-        gatherWork = double(voxels.NumberOfVoxels()) * std::pow(cellsPerAxis, 3) * perCell;
-      }
-      const double scatterWork = scatterCost * n * std::pow(2 * rmax / h + 1.0, 3);
-      // The CPU gather runs on every core, the CPU scatter on one.
-      const double gatherShare = gpu ? gatherWork : gatherWork / cpuThreads;
-      method = gatherShare <= scatterWork ? GATHER : SCATTER_SORTED;
-      useSplit = useSplit && method == GATHER;
-      std::ostringstream why;
-      why << "Auto: " << (gpu ? "GPU" : "CPU") << " estimated work, gather "
-          << gatherWork << (gpu ? "" : " / " + std::to_string(cpuThreads) + " threads")
-          << " vs scatter " << scatterWork << " x AutoGatherFactor^-1";
-      result.MethodReason = why.str();
-    }
-  }
-  if (useSplit)
-  {
-    // Two grids: the small particles (fine cells) and the large ones.
-    vtkSmartPointer<vtkPolyData> small, large;
-    SplitByRadius(input, radii, this->Radius, split.SplitRadius, small, large);
-    for (vtkParticleHashGrid* g : { impl.SmallGrid.Get(), impl.LargeGrid.Get() })
-    {
-      g->SetContext(grid->GetContext());
-      g->SetBackendToGPU();
-      g->SetRadiusArrayName("radius");
-    }
-    impl.SmallGrid->SetDataSet(small);
-    impl.LargeGrid->SetDataSet(large);
-    if (!impl.SmallGrid->Build() || !impl.LargeGrid->Build())
-    {
-      vtkErrorMacro(<< "Cannot voxelize (split into small and large particles): " << impl.GridError);
-      return false;
-    }
-  }
-  result.Method = useSplit ? "Gather+ScatterLarge"
-    : method == GATHER     ? "Gather"
-    : method == SCATTER    ? "Scatter"
-                           : "ScatterSorted";
+  result.MethodReason = choice.Reason;
+  result.Method = choice.UseSplit               ? "Gather+ScatterLarge"
+    : choice.Method == particleao::VoxelizeMethod::Gather  ? "Gather"
+    : choice.Method == particleao::VoxelizeMethod::Scatter ? "Scatter"
+                                                           : "ScatterSorted";
   result.GPU = gpu;
-  result.Split = useSplit;
+  result.Split = choice.UseSplit;
 
   // 4. Density and pyramid of the box.
-  if (gpu)
+  const bool done = gpu
+    ? impl.VoxelizeOnGPU(*this, voxels, frame, box, choice, settings, numberOfLevels, result)
+    : impl.VoxelizeOnCPU(*this, input, radii, voxels, frame, b, box, choice, settings, numberOfLevels, result);
+  if (done && choice.UseSplit)
   {
-    vtkParticleGLContext* context = grid->GetContext();
-    const bool atomicFloat = context->HasAtomicFloat() && !std::getenv("PARTICLEAO_NO_ATOMIC_FLOAT");
-    if (method != GATHER || useSplit)
-    {
-      result.Atomics = atomicFloat ? "GL_NV_shader_atomic_float" : "compare-and-swap";
-    }
-    const long long maxBytes = context->GetMaxStorageBlockSize();
-    settings.LoopBudget = particleao::LoopBudgetFor(context->GetRendererString());
-    settings.SimdLanes = particleao::SimdLanesFor(context->GetRendererString());
-    try
-    {
-      context->Run([&] {
-        if (!impl.GPU)
-        {
-          impl.GPU.reset(new particleao::VoxelizerGPU);
-        }
-        const auto m = method == GATHER ? particleao::VoxelizerGPU::Method::Gather
-          : method == SCATTER           ? particleao::VoxelizerGPU::Method::Scatter
-                                        : particleao::VoxelizerGPU::Method::ScatterSorted;
-        if (useSplit)
-        {
-          const particleao::VoxelizeFrame smallFrame = particleao::RestrictFrame(
-            particleao::MakeVoxelizeFrame(
-              voxels, impl.SmallGrid->GetLayout(), impl.SmallGrid->GetMaxRadius()), box ? box : all);
-          const particleao::VoxelizeFrame largeFrame = particleao::RestrictFrame(
-            particleao::MakeVoxelizeFrame(
-              voxels, impl.LargeGrid->GetLayout(), impl.LargeGrid->GetMaxRadius()), box ? box : all);
-          impl.GPU->VoxelizeSplit(*impl.SmallGrid->GetGPUGrid(), smallFrame,
-            *impl.LargeGrid->GetGPUGrid(), largeFrame, settings, atomicFloat, maxBytes,
-            result.VoxelizeMs);
-        }
-        else
-        {
-          impl.GPU->Voxelize(
-            *grid->GetGPUGrid(), frame, settings, m, atomicFloat, maxBytes, result.VoxelizeMs);
-        }
-        impl.GPU->BuildPyramid(numberOfLevels, result.PyramidMs);
-        const double r0 = particleao::NowMs();
-        result.Values = impl.GPU->ReadLevels();
-        result.Dims = impl.GPU->LevelDims();
-        result.ReadbackMs = particleao::NowMs() - r0;
-      });
-    }
-    catch (const std::exception& e)
-    {
-      vtkErrorMacro(<< "GPU voxelization failed: " << e.what()
-                    << " The CPU backend (SetBackendToCPU()) has no GL limits.");
-      impl.ReleaseGPU();
-      return false;
-    }
-    if (method == GATHER || useSplit)
-    {
-      result.GatherPasses = impl.GPU->GatherPasses();
-    }
-    result.GPUBytes = double(grid->GetGPUBytes()) + double(impl.GPU->GPUBytes());
+    result.SplitRadius = choice.Split.SplitRadius;
+    result.LargeParticles = double(choice.Split.Large);
+  }
+  return done;
+}
+
+bool vtkParticleVoxelizer::Internals::BuildHashGrid(
+  vtkParticleVoxelizer& self, vtkPointSet* input, vtkDataArray* radii, const WholeSet* whole)
+{
+  vtkParticleHashGrid* grid = this->Grid;
+  grid->SetDataSet(input);
+  grid->SetRadiusArrayName(radii && radii->GetName() ? radii->GetName() : "");
+  grid->SetRadius(self.Radius);
+  grid->SetBackend(self.Backend == BACKEND_GPU ? vtkParticleHashGrid::GPU
+      : self.Backend == BACKEND_CPU           ? vtkParticleHashGrid::CPU
+                                              : vtkParticleHashGrid::AUTO);
+  if (whole)
+  {
+    grid->SetLayoutHint(whole->SphereBounds, whole->MaxRadius, whole->Count);
   }
   else
   {
-    impl.ReleaseGPU();
-    // Memory: refuse a grid that cannot fit, before allocating it (the kernel would throw
-    // std::bad_alloc, or the system kill the process when it overcommits).
-    const double need = CPUBytesPerVoxel * double(frame.Voxels.NumberOfVoxels());
-    const double available = AvailableMemoryBytes();
-    if (need > available)
-    {
-      const int fits = LargestFittingResolution(b, this->Resolution, available, box ? box : all, voxels);
-      vtkErrorMacro(<< "Cannot voxelize on the CPU: a grid of " << frame.Voxels.Dims[0] << " x "
-                    << frame.Voxels.Dims[1] << " x " << frame.Voxels.Dims[2] << " voxels needs "
-                    << need / 1e9 << " GB (the density, its levels and the output's copy) and "
-                    << available / 1e9 << " GB are available; the largest Resolution that fits is "
-                    << fits << ".");
-      return false;
-    }
-    try
-    {
-      double v0 = particleao::NowMs();
-      // Exact: the octant-volume tiles; Sampled: the shader text per voxel (gather on all
-      // cores); a scatter when asked to (either scatter; order is irrelevant on one thread) or
-      // when Auto estimates scattering to be cheaper.
-      const particleao::HashGridCPU& cpuGrid = *grid->GetCPUGrid();
-      std::vector<float> level0;
-      if (method == GATHER && cpuExact)
+    grid->ClearLayoutHint();
+  }
+  grid->Modified(); // the input's contents may have changed without its MTime on this object
+  vtkParticleHashGrid::BuildStatus status;
+  const bool built = grid->Build(status);
+  for (const std::string& warning : status.Warnings)
+  {
+    vtkWarningWithObjectMacro(&self, << warning);
+  }
+  if (!built)
+  {
+    vtkErrorWithObjectMacro(&self, << "Cannot voxelize: " << status.Error);
+  }
+  return built;
+}
+
+particleao::MethodChoice vtkParticleVoxelizer::Internals::ChooseMethod(vtkParticleVoxelizer& self,
+  vtkPointSet* input, vtkDataArray* radii, const particleao::VoxelGridLayout& voxels,
+  const double b[6], const WholeSet* whole, bool gpu)
+{
+  vtkParticleHashGrid* grid = this->Grid;
+  particleao::MethodQuery query;
+  query.Requested = static_cast<particleao::VoxelizeMethod>(self.Method);
+  query.GPU = gpu;
+  query.SamplesPerAxis = self.Coverage == SAMPLED ? self.SamplesPerAxis : 0;
+  query.CPUThreads = particleao::CPUThreads();
+  query.AutoGatherFactor = self.AutoGatherFactor;
+  query.SplitLargeParticles = self.SplitLargeParticles;
+  query.Voxels = voxels;
+  for (int a = 0; a < 3; ++a)
+  {
+    query.Edges[a] = b[2 * a + 1] - b[2 * a];
+  }
+  query.Particles = whole ? double(whole->Count) : double(grid->GetNumberOfParticles());
+  query.CellSize = grid->GetCellSize();
+  query.MaxRadius = grid->GetMaxRadius();
+  query.Cells = double(grid->GetNumberOfCells());
+  // A part of the set (an MPI rank's) would decide its split on a part: none then.
+  const double radius = self.Radius;
+  query.SortedRadii = [=]() {
+    return whole ? std::vector<double>() : SortedRadiiIfPolydisperse(input, radii, radius);
+  };
+  return particleao::ChooseMethod(query);
+}
+
+bool vtkParticleVoxelizer::Internals::BuildSplitGrids(vtkParticleVoxelizer& self,
+  vtkPointSet* input, vtkDataArray* radii, const particleao::RadiusSplit& split)
+{
+  // Two grids: the small particles (fine cells) and the large ones.
+  vtkSmartPointer<vtkPolyData> small, large;
+  SplitByRadius(input, radii, self.Radius, split.SplitRadius, small, large);
+  for (vtkParticleHashGrid* g : { this->SmallGrid.Get(), this->LargeGrid.Get() })
+  {
+    g->SetContext(this->Grid->GetContext());
+    g->SetBackendToGPU();
+    g->SetRadiusArrayName("radius");
+  }
+  this->SmallGrid->SetDataSet(small);
+  this->LargeGrid->SetDataSet(large);
+  vtkParticleHashGrid::BuildStatus status;
+  if (!this->SmallGrid->Build(status) || !this->LargeGrid->Build(status))
+  {
+    vtkErrorWithObjectMacro(
+      &self, << "Cannot voxelize (split into small and large particles): " << status.Error);
+    return false;
+  }
+  return true;
+}
+
+bool vtkParticleVoxelizer::Internals::VoxelizeOnGPU(vtkParticleVoxelizer& self,
+  const particleao::VoxelGridLayout& voxels, const particleao::VoxelizeFrame& frame, const int box[6], const particleao::MethodChoice& choice,
+  particleao::VoxelizeSettings settings, int levels, Result& result)
+{
+  using particleao::VoxelizeMethod;
+  vtkParticleHashGrid* grid = this->Grid;
+  vtkParticleGLContext* context = grid->GetContext();
+  const bool atomicFloat = context->HasAtomicFloat() && !std::getenv("PARTICLEAO_NO_ATOMIC_FLOAT");
+  if (choice.Method != VoxelizeMethod::Gather || choice.UseSplit)
+  {
+    result.Atomics = atomicFloat ? "GL_NV_shader_atomic_float" : "compare-and-swap";
+  }
+  const long long maxBytes = context->GetMaxStorageBlockSize();
+  settings.LoopBudget = particleao::LoopBudgetFor(context->GetRendererString());
+  settings.SimdLanes = particleao::SimdLanesFor(context->GetRendererString());
+  try
+  {
+    context->Run([&] {
+      if (!this->GPU)
       {
-        // Positions: the hash grid's floats (relative to its origin: what the GPU sees, so that
-        // GPU and CPU differ by the formula's rounding only) while their rounding, half an ulp
-        // of the largest relative coordinate (at most the grid's extent), stays below 1e-5 voxel; beyond (large grids,
-        // r/h in the hundreds, where the floats alone would cost more than the 1e-5 the
-        // coverage is held to), the input's doubles relative to the voxel grid's origin.
-        // The hash grid's extent bounds the relative coordinates; it is laid out for the whole
-        // set (vtkPParticleVoxelizer's layout hint), so every rank decides as one process.
-        const particleao::HashGridLayout& layout = grid->GetLayout();
-        double farthest = 0.0;
-        for (int a = 0; a < 3; ++a)
-        {
-          farthest = std::max(farthest, layout.Dims[a] * layout.CellSize);
-        }
-        const bool useDouble = farthest / voxels.Spacing * std::ldexp(1.0, -24) > 1e-5;
-        std::vector<double> exact(useDouble ? 4 * cpuGrid.SortedIds.size() : 0);
-        for (std::size_t p = 0; p < exact.size() / 4; ++p)
-        {
-          const vtkIdType id = cpuGrid.SortedIds[p];
-          double x[3];
-          input->GetPoint(id, x);
-          for (int a = 0; a < 3; ++a)
-          {
-            exact[4 * p + a] = x[a] - voxels.Origin[a];
-          }
-          exact[4 * p + 3] = radii ? radii->GetComponent(id, 0) : this->Radius;
-        }
-        particleao::OctantGatherStats stats;
-        level0 = particleao::GatherOctantCPU(
-          cpuGrid, frame, useDouble ? exact.data() : nullptr, voxels.Spacing, &stats);
-        result.CPUPositions = useDouble ? "double" : "float";
-        result.CPUThreads = stats.Threads;
-        result.MergedDuplicates = double(stats.MergedDuplicates);
-        result.SaturatedSkips = double(stats.SaturatedSkips);
+        this->GPU.reset(new particleao::VoxelizerGPU);
       }
-      else if (method == GATHER)
+      const auto m = choice.Method == VoxelizeMethod::Gather ? particleao::VoxelizerGPU::Method::Gather
+        : choice.Method == VoxelizeMethod::Scatter           ? particleao::VoxelizerGPU::Method::Scatter
+                                                    : particleao::VoxelizerGPU::Method::ScatterSorted;
+      if (choice.UseSplit)
       {
-        level0 = particleao::GatherCPU(cpuGrid, frame, settings);
-        result.CPUThreads = cpuThreads;
+        const particleao::VoxelizeFrame smallFrame = particleao::RestrictFrame(
+          particleao::MakeVoxelizeFrame(
+            voxels, this->SmallGrid->GetLayout(), this->SmallGrid->GetMaxRadius()), box);
+        const particleao::VoxelizeFrame largeFrame = particleao::RestrictFrame(
+          particleao::MakeVoxelizeFrame(
+            voxels, this->LargeGrid->GetLayout(), this->LargeGrid->GetMaxRadius()), box);
+        this->GPU->VoxelizeSplit(*this->SmallGrid->GetGPUGrid(), smallFrame,
+          *this->LargeGrid->GetGPUGrid(), largeFrame, settings, atomicFloat, maxBytes,
+          result.VoxelizeMs);
       }
       else
       {
-        level0 = particleao::ScatterCPU(
-          cpuGrid.SortedParticles.data(), cpuGrid.SortedIds.size(), frame, settings);
-        result.CPUThreads = 1;
+        this->GPU->Voxelize(
+          *grid->GetGPUGrid(), frame, settings, m, atomicFloat, maxBytes, result.VoxelizeMs);
       }
-      result.VoxelizeMs = particleao::NowMs() - v0;
-      v0 = particleao::NowMs();
-      result.Values = particleao::BuildPyramidCPU(std::move(level0), frame.Voxels.Dims, numberOfLevels);
-      result.Dims = particleao::PyramidDims(frame.Voxels.Dims, numberOfLevels);
-      result.PyramidMs = particleao::NowMs() - v0;
-    }
-    catch (const std::bad_alloc&)
-    {
-      result.Values.clear();
-      const int fits = LargestFittingResolution(b, this->Resolution, 0.5 * need, box ? box : all, voxels);
-      vtkErrorMacro(<< "Cannot voxelize on the CPU: out of memory for a grid of "
-                    << frame.Voxels.Dims[0] << " x " << frame.Voxels.Dims[1] << " x "
-                    << frame.Voxels.Dims[2] << " voxels (" << need / 1e9
-                    << " GB); a Resolution of at most " << fits << " needs half of that.");
-      return false;
-    }
+      this->GPU->BuildPyramid(levels, result.PyramidMs);
+      const double r0 = particleao::NowMs();
+      result.Values = this->GPU->ReadLevels();
+      result.Dims = this->GPU->LevelDims();
+      result.ReadbackMs = particleao::NowMs() - r0;
+    });
   }
-  if (useSplit)
+  catch (const std::exception& e)
   {
-    result.SplitRadius = split.SplitRadius;
-    result.LargeParticles = double(split.Large);
+    vtkErrorWithObjectMacro(&self, << "GPU voxelization failed: " << e.what()
+                                   << " The CPU backend (SetBackendToCPU()) has no GL limits.");
+    this->ReleaseGPU();
+    return false;
+  }
+  if (choice.Method == VoxelizeMethod::Gather || choice.UseSplit)
+  {
+    result.GatherPasses = this->GPU->GatherPasses();
+  }
+  result.GPUBytes = double(grid->GetGPUBytes()) + double(this->GPU->GPUBytes());
+  return true;
+}
+
+namespace
+{
+// Whether the CPU Exact kernel takes the input's doubles: the hash grid's floats (relative to its
+// origin: what the GPU sees, so that GPU and CPU differ by the formula's rounding only) while
+// their rounding, half an ulp of the largest relative coordinate (at most the grid's extent),
+// stays below 1e-5 voxel; beyond (large grids, r/h in the hundreds, where the floats alone would
+// cost more than the 1e-5 the coverage is held to), the input's doubles relative to the voxel
+// grid's origin. The hash grid's extent bounds the relative coordinates; it is laid out for the
+// whole set (vtkPParticleVoxelizer's layout hint), so every rank decides as one process.
+bool ExactNeedsDoubles(const particleao::HashGridLayout& layout, double spacing)
+{
+  double farthest = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    farthest = std::max(farthest, layout.Dims[a] * layout.CellSize);
+  }
+  return farthest / spacing * std::ldexp(1.0, -24) > 1e-5;
+}
+
+// The spheres in double, 4 per sorted particle of `grid`: centre relative to `origin`, radius.
+std::vector<double> SpheresInDouble(const particleao::HashGridCPU& grid, vtkPointSet* input,
+  vtkDataArray* radii, double radius, const double origin[3])
+{
+  std::vector<double> exact(4 * grid.SortedIds.size());
+  for (std::size_t p = 0; p < grid.SortedIds.size(); ++p)
+  {
+    const vtkIdType id = grid.SortedIds[p];
+    double x[3];
+    input->GetPoint(id, x);
+    for (int a = 0; a < 3; ++a)
+    {
+      exact[4 * p + a] = x[a] - origin[a];
+    }
+    exact[4 * p + 3] = radii ? radii->GetComponent(id, 0) : radius;
+  }
+  return exact;
+}
+}
+
+bool vtkParticleVoxelizer::Internals::VoxelizeOnCPU(vtkParticleVoxelizer& self,
+  vtkPointSet* input, vtkDataArray* radii, const particleao::VoxelGridLayout& voxels,
+  const particleao::VoxelizeFrame& frame, const double b[6], const int box[6],
+  const particleao::MethodChoice& choice, const particleao::VoxelizeSettings& settings,
+  int levels, Result& result)
+{
+  this->ReleaseGPU();
+  // Memory: refuse a grid that cannot fit, before allocating it (the kernel would throw
+  // std::bad_alloc, or the system kill the process when it overcommits).
+  const double need = CPUBytesPerVoxel * double(frame.Voxels.NumberOfVoxels());
+  const double available = AvailableMemoryBytes();
+  if (need > available)
+  {
+    const int fits = LargestFittingResolution(b, self.Resolution, available, box, voxels);
+    vtkErrorWithObjectMacro(&self, << "Cannot voxelize on the CPU: a grid of "
+                  << frame.Voxels.Dims[0] << " x " << frame.Voxels.Dims[1] << " x "
+                  << frame.Voxels.Dims[2] << " voxels needs " << need / 1e9
+                  << " GB (the density, its levels and the output's copy) and "
+                  << available / 1e9 << " GB are available; the largest Resolution that fits is "
+                  << fits << ".");
+    return false;
+  }
+  try
+  {
+    double v0 = particleao::NowMs();
+    // Exact: the octant-volume tiles; Sampled: the shader text per voxel (gather on all
+    // cores); a scatter when asked to (either scatter; order is irrelevant on one thread) or
+    // when Auto estimates scattering to be cheaper.
+    const particleao::HashGridCPU& cpuGrid = *this->Grid->GetCPUGrid();
+    std::vector<float> level0;
+    const bool gather = choice.Method == particleao::VoxelizeMethod::Gather;
+    if (gather && settings.SamplesPerAxis == 0)
+    {
+      const bool useDouble = ExactNeedsDoubles(this->Grid->GetLayout(), voxels.Spacing);
+      const std::vector<double> exact = useDouble
+        ? SpheresInDouble(cpuGrid, input, radii, self.Radius, voxels.Origin)
+        : std::vector<double>();
+      particleao::OctantGatherStats stats;
+      level0 = particleao::GatherOctantCPU(
+        cpuGrid, frame, useDouble ? exact.data() : nullptr, voxels.Spacing, &stats);
+      result.CPUPositions = useDouble ? "double" : "float";
+      result.CPUThreads = stats.Threads;
+      result.MergedDuplicates = double(stats.MergedDuplicates);
+      result.SaturatedSkips = double(stats.SaturatedSkips);
+    }
+    else if (gather)
+    {
+      level0 = particleao::GatherCPU(cpuGrid, frame, settings);
+      result.CPUThreads = particleao::CPUThreads();
+    }
+    else
+    {
+      level0 = particleao::ScatterCPU(
+        cpuGrid.SortedParticles.data(), cpuGrid.SortedIds.size(), frame, settings);
+      result.CPUThreads = 1;
+    }
+    result.VoxelizeMs = particleao::NowMs() - v0;
+    v0 = particleao::NowMs();
+    result.Values = particleao::BuildPyramidCPU(std::move(level0), frame.Voxels.Dims, levels);
+    result.Dims = particleao::PyramidDims(frame.Voxels.Dims, levels);
+    result.PyramidMs = particleao::NowMs() - v0;
+  }
+  catch (const std::bad_alloc&)
+  {
+    result.Values.clear();
+    const int fits = LargestFittingResolution(b, self.Resolution, 0.5 * need, box, voxels);
+    vtkErrorWithObjectMacro(&self, << "Cannot voxelize on the CPU: out of memory for a grid of "
+                  << frame.Voxels.Dims[0] << " x " << frame.Voxels.Dims[1] << " x "
+                  << frame.Voxels.Dims[2] << " voxels (" << need / 1e9
+                  << " GB); a Resolution of at most " << fits << " needs half of that.");
+    return false;
   }
   return true;
+}
+
+void vtkParticleVoxelizer::SetGridInformation(
+  vtkInformation* info, const particleao::VoxelGridLayout& grid)
+{
+  const int extent[6] = { 0, grid.Dims[0] - 1, 0, grid.Dims[1] - 1, 0, grid.Dims[2] - 1 };
+  const double origin[3] = { grid.Origin[0] + grid.Spacing / 2, grid.Origin[1] + grid.Spacing / 2,
+    grid.Origin[2] + grid.Spacing / 2 };
+  const double spacing[3] = { grid.Spacing, grid.Spacing, grid.Spacing };
+  info->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  info->Set(vtkDataObject::ORIGIN(), origin, 3);
+  info->Set(vtkDataObject::SPACING(), spacing, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(info, VTK_FLOAT, 1);
 }
 
 void vtkParticleVoxelizer::AddFieldData(vtkDataObject* output, const Result& result, double totalMs)

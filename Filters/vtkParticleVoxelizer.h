@@ -68,6 +68,12 @@ class vtkImageData;
 class vtkMultiBlockDataSet;
 class vtkParticleGLContext;
 class vtkPointSet;
+#ifndef __VTK_WRAP__
+namespace particleao
+{
+struct VoxelGridLayout; // ParticleAOVoxelGrid.h
+}
+#endif
 
 class PARTICLEAOFILTERS_EXPORT vtkParticleVoxelizer : public vtkImageAlgorithm
 {
@@ -282,6 +288,9 @@ protected:
    */
   bool VoxelizeBox(vtkPointSet* input, const double gridBounds[6], const int box[6], int levels,
     const WholeSet* whole, Result& result);
+  /// The image information of the voxel grid `grid` (whole extent, origin at the first voxel's
+  /// centre, spacing, one float scalar), for this filter's and vtkPParticleVoxelizer's output.
+  static void SetGridInformation(vtkInformation* info, const particleao::VoxelGridLayout& grid);
   /// The field data of the class description for `result`, on `output`.
   void AddFieldData(vtkDataObject* output, const Result& result, double totalMs);
   /// Level `level` of the grid `grid` (as Result::Grid) as an image holding the voxels `extent`

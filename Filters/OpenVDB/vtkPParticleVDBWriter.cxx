@@ -1,5 +1,7 @@
 #include "vtkPParticleVDBWriter.h"
 
+#include "ParticleAOGatherPieces.h"
+
 #include "vtkCompositeDataSet.h"
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
@@ -54,22 +56,21 @@ vtkSmartPointer<vtkImageData> JoinPieces(
   vtkMultiProcessController* c, vtkImageData* piece, const char* arrayName)
 {
   const int ranks = c->GetNumberOfProcesses();
-  std::vector<double> header(13, 0.0); // extent (6), origin (3), spacing (3), has-values
+  std::vector<double> geometry(7, 0.0); // origin (3), spacing (3), has-values
+  int extent[6] = { 0, -1, 0, -1, 0, -1 };
   std::vector<float> values;
   std::string name = "density";
   if (piece)
   {
-    int ext[6];
-    piece->GetExtent(ext);
-    std::copy(ext, ext + 6, header.begin());
-    piece->GetOrigin(&header[6]);
-    piece->GetSpacing(&header[9]);
     vtkPointData* pd = piece->GetPointData();
     vtkDataArray* a = arrayName ? pd->GetArray(arrayName) : nullptr;
     a = a ? a : pd->GetScalars();
     if (a && a->GetNumberOfTuples() == piece->GetNumberOfPoints() && piece->GetNumberOfPoints() > 0)
     {
-      header[12] = 1.0;
+      piece->GetExtent(extent);
+      piece->GetOrigin(&geometry[0]);
+      piece->GetSpacing(&geometry[3]);
+      geometry[6] = 1.0;
       name = a->GetName() ? a->GetName() : name;
       values.resize(static_cast<std::size_t>(a->GetNumberOfTuples()));
       for (vtkIdType i = 0; i < a->GetNumberOfTuples(); ++i)
@@ -78,77 +79,28 @@ vtkSmartPointer<vtkImageData> JoinPieces(
       }
     }
   }
-  if (header[12] == 0.0)
-  {
-    header[0] = header[2] = header[4] = 0;
-    header[1] = header[3] = header[5] = -1;
-  }
-  std::vector<double> headers(13 * std::size_t(ranks));
-  c->Gather(header.data(), headers.data(), 13, 0);
-  vtkIdType length = static_cast<vtkIdType>(values.size());
-  std::vector<vtkIdType> lengths(static_cast<std::size_t>(ranks)), offsets(static_cast<std::size_t>(ranks));
-  c->Gather(&length, lengths.data(), 1, 0);
-  vtkIdType total = 0;
-  for (int r = 0; r < ranks; ++r)
-  {
-    offsets[r] = total;
-    total += lengths[r];
-  }
-  std::vector<float> all(c->GetLocalProcessId() == 0 ? static_cast<std::size_t>(total) : 0);
-  c->GatherV(values.data(), all.data(), length, lengths.data(), offsets.data(), 0);
-  if (c->GetLocalProcessId() != 0)
-  {
-    return nullptr;
-  }
+  std::vector<double> geometries(7 * std::size_t(ranks));
+  c->Gather(geometry.data(), geometries.data(), 7, 0);
   // The union of the extents; geometry from the first piece with data.
-  int whole[6] = { VTK_INT_MAX, VTK_INT_MIN, VTK_INT_MAX, VTK_INT_MIN, VTK_INT_MAX, VTK_INT_MIN };
-  int first = -1;
-  for (int r = 0; r < ranks; ++r)
-  {
-    const double* h = &headers[13 * std::size_t(r)];
-    if (h[12] == 0.0)
-    {
-      continue;
-    }
-    first = first < 0 ? r : first;
-    for (int a = 0; a < 3; ++a)
-    {
-      whole[2 * a] = std::min(whole[2 * a], int(h[2 * a]));
-      whole[2 * a + 1] = std::max(whole[2 * a + 1], int(h[2 * a + 1]));
-    }
-  }
-  if (first < 0)
+  int whole[6];
+  std::vector<float> joinedValues = particleao::GatherPiecesOnRank0(c, extent, values, whole, true);
+  if (c->GetLocalProcessId() != 0 || joinedValues.empty())
   {
     return nullptr;
+  }
+  int first = 0;
+  while (geometries[7 * std::size_t(first) + 6] == 0.0)
+  {
+    ++first;
   }
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetExtent(whole);
-  image->SetOrigin(&headers[13 * std::size_t(first) + 6]);
-  image->SetSpacing(&headers[13 * std::size_t(first) + 9]);
+  image->SetOrigin(&geometries[7 * std::size_t(first)]);
+  image->SetSpacing(&geometries[7 * std::size_t(first) + 3]);
   vtkNew<vtkFloatArray> joined;
   joined->SetName(name.c_str());
   joined->SetNumberOfValues(image->GetNumberOfPoints());
-  joined->FillValue(0.0f);
-  const int nx = whole[1] - whole[0] + 1, ny = whole[3] - whole[2] + 1;
-  for (int r = 0; r < ranks; ++r)
-  {
-    const double* h = &headers[13 * std::size_t(r)];
-    if (h[12] == 0.0)
-    {
-      continue;
-    }
-    const float* p = all.data() + offsets[r];
-    const int e[6] = { int(h[0]), int(h[1]), int(h[2]), int(h[3]), int(h[4]), int(h[5]) };
-    const int n = e[1] - e[0] + 1;
-    for (int k = e[4]; k <= e[5]; ++k)
-    {
-      for (int j = e[2]; j <= e[3]; ++j, p += n)
-      {
-        std::copy(p, p + n, joined->GetPointer(0) +
-            ((e[0] - whole[0]) + std::size_t(nx) * ((j - whole[2]) + std::size_t(ny) * (k - whole[4]))));
-      }
-    }
-  }
+  std::copy(joinedValues.begin(), joinedValues.end(), joined->GetPointer(0));
   image->GetPointData()->SetScalars(joined);
   return image;
 }

@@ -2,5 +2,5 @@
 # library runs serially (no controller, or one process) and under pvbatch/pvserver's MPI.
 vtk_module_add_module(ParticleAO::FiltersParallel
   CLASSES vtkPParticleVoxelizer
-  SOURCES ParticleAOParticleExchange.cxx
-  HEADERS ParticleAOParticleExchange.h)
+  SOURCES ParticleAOGatherPieces.cxx ParticleAOParticleExchange.cxx
+  NOWRAP_HEADERS ParticleAOGatherPieces.h ParticleAOParticleExchange.h) # C++ only

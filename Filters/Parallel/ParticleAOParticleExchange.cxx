@@ -149,4 +149,29 @@ vtkSmartPointer<vtkPolyData> ExchangeParticles(vtkMultiProcessController* contro
   return out;
 }
 
+
+bool ReduceLocalParticles(vtkMultiProcessController* c, vtkPointSet* local, vtkDataArray* radii,
+  double radius, ParticleSet& mine, GlobalParticles& all, std::string& error)
+{
+  error.clear();
+  const bool ok = local &&
+    ExtractParticles(local, radii && radii->GetName() ? radii->GetName() : "", radius, nullptr, mine,
+      error);
+  return ReduceParticles(c, ok, mine.Bounds, mine.MaxRadius, ok ? vtkIdType(mine.Count) : 0, all);
+}
+
+vtkSmartPointer<vtkPolyData> ParticlesWithinReach(vtkMultiProcessController* c, vtkPointSet* local,
+  vtkDataArray* radii, double radius, const Box& region, double reach, vtkIdType& fromOthers)
+{
+  Box box = { 0, -1, 0, -1, 0, -1 };
+  if (region[0] <= region[1] && region[2] <= region[3] && region[4] <= region[5])
+  {
+    for (int a = 0; a < 6; ++a)
+    {
+      box[a] = region[a] + (a % 2 ? reach : -reach);
+    }
+  }
+  return ExchangeParticles(c, local, radii, radius, GatherBoxes(c, box), fromOthers);
+}
+
 }

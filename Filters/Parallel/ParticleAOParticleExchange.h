@@ -18,6 +18,7 @@
 #ifndef ParticleAOParticleExchange_h
 #define ParticleAOParticleExchange_h
 
+#include "ParticleAOParticles.h" // For ParticleSet
 #include "particleaoFiltersParallelModule.h" // For export macro
 
 #include "vtkSmartPointer.h"
@@ -71,6 +72,26 @@ PARTICLEAOFILTERSPARALLEL_EXPORT std::vector<Box> GatherBoxes(
 PARTICLEAOFILTERSPARALLEL_EXPORT vtkSmartPointer<vtkPolyData> ExchangeParticles(
   vtkMultiProcessController* controller, vtkPointSet* local, vtkDataArray* radii, double radius,
   const std::vector<Box>& boxes, vtkIdType& fromOthers);
+
+/**
+ * Collective: this rank's particles `local` (radii from `radii`, first component, or the constant
+ * `radius`; validated as the hash grid does, ExtractParticles) into `mine`, and the figures of
+ * all ranks' into `all`. False on every rank when any rank's particles are invalid (or a rank has
+ * no `local`); `error` then says what is wrong with this rank's (empty when it is another's).
+ */
+PARTICLEAOFILTERSPARALLEL_EXPORT bool ReduceLocalParticles(vtkMultiProcessController* controller,
+  vtkPointSet* local, vtkDataArray* radii, double radius, ParticleSet& mine, GlobalParticles& all,
+  std::string& error);
+
+/**
+ * Collective: the particles of all ranks that can reach this rank's `region` (a box; empty:
+ * none): those whose centre lies within `reach` of it, by ExchangeParticles with every rank's
+ * region grown by its reach. The occluders a rank's AO needs, the ghost particles its share of
+ * the voxels needs.
+ */
+PARTICLEAOFILTERSPARALLEL_EXPORT vtkSmartPointer<vtkPolyData> ParticlesWithinReach(
+  vtkMultiProcessController* controller, vtkPointSet* local, vtkDataArray* radii, double radius,
+  const Box& region, double reach, vtkIdType& fromOthers);
 
 }
 

@@ -352,12 +352,9 @@ void vtkParticleAORepresentation::UpdateAOScene(vtkPolyData* local)
   const std::string name = mapper->GetRadiusArrayName() ? mapper->GetRadiusArrayName() : "";
   vtkDataArray* radii = name.empty() ? nullptr : local->GetPointData()->GetArray(name.c_str());
   particleao::ParticleSet mine;
-  std::string error;
-  const bool ok = particleao::ExtractParticles(
-    local, radii ? name.c_str() : "", mapper->GetRadius(), nullptr, mine, error);
   particleao::GlobalParticles all;
-  if (!particleao::ReduceParticles(
-        c, ok, mine.Bounds, mine.MaxRadius, ok ? vtkIdType(mine.Count) : 0, all))
+  std::string error;
+  if (!particleao::ReduceLocalParticles(c, local, radii, mapper->GetRadius(), mine, all, error))
   {
     // The mapper reports invalid particles itself; without the global scene, each rank's AO
     // would see only its own particles.
@@ -367,18 +364,14 @@ void vtkParticleAORepresentation::UpdateAOScene(vtkPolyData* local)
     }
     return;
   }
-  particleao::Box box = { 0, -1, 0, -1, 0, -1 };
-  if (mine.Count > 0)
-  {
-    const double reach = mapper->GetAOReach(all.SphereBounds, all.MaxRadius) + all.MaxRadius;
-    for (int a = 0; a < 6; ++a)
-    {
-      box[a] = mine.Bounds[a] + (a % 2 ? reach : -reach);
-    }
-  }
+  particleao::Box region;
+  std::copy(mine.Bounds, mine.Bounds + 6, region.begin()); // empty when this rank has none
+  const double reach = mine.Count > 0
+    ? mapper->GetAOReach(all.SphereBounds, all.MaxRadius) + all.MaxRadius
+    : 0.0;
   vtkIdType ghosts = 0;
-  vtkSmartPointer<vtkPolyData> occluders = particleao::ExchangeParticles(
-    c, local, radii, mapper->GetRadius(), particleao::GatherBoxes(c, box), ghosts);
+  vtkSmartPointer<vtkPolyData> occluders = particleao::ParticlesWithinReach(
+    c, local, radii, mapper->GetRadius(), region, reach, ghosts);
   for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
   {
     m->SetAOScene(occluders, all.SphereBounds, all.MaxRadius);
