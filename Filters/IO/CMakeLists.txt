@@ -10,9 +10,11 @@ set(classes
   vtkParticlePQRReader
   vtkParticleXYZReader)
 set(private_sources
+  Private/ParticleAOAtomArrays.cxx
   Private/ParticleAOElementRadii.cxx
   Private/ParticleAOLineReader.cxx)
 set(private_headers
+  Private/ParticleAOAtomArrays.h
   Private/ParticleAOElementRadii.h
   Private/ParticleAOLineReader.h)
 

@@ -1,5 +1,6 @@
 #include "vtkParticleMMCIFReader.h"
 
+#include "ParticleAOAtomArrays.h"
 #include "ParticleAOElementRadii.h"
 #include "ParticleAOLineReader.h"
 
@@ -123,28 +124,17 @@ void vtkParticleMMCIFReader::ReadFileFrame(
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(n);
-  auto named = [n](auto* array, const char* name) {
-    array->SetName(name);
+  particleao::AtomArrays atoms;
+  atoms.SetNumberOfValues(n);
+  vtkNew<vtkStringArray> chainName;
+  vtkNew<vtkUnsignedCharArray> insertion, altloc;
+  chainName->SetName("chain_name");
+  insertion->SetName("insertion_code");
+  altloc->SetName("altloc");
+  for (vtkAbstractArray* array : std::initializer_list<vtkAbstractArray*>{ chainName, insertion, altloc })
+  {
     array->SetNumberOfValues(n);
-    return array;
-  };
-  vtkNew<vtkDoubleArray> radius, occupancy, bfactor;
-  vtkNew<vtkIntArray> element, id, residue;
-  vtkNew<vtkUnsignedCharArray> chain, hetatm, insertion, altloc;
-  vtkNew<vtkStringArray> atomName, residueName, chainName;
-  named(radius.Get(), "radius");
-  named(element.Get(), "element");
-  named(id.Get(), "id");
-  named(residue.Get(), "residue");
-  named(chain.Get(), "chain");
-  named(hetatm.Get(), "ishetatm");
-  named(atomName.Get(), "atom_name");
-  named(residueName.Get(), "residue_name");
-  named(occupancy.Get(), "occupancy");
-  named(bfactor.Get(), "bfactor");
-  named(chainName.Get(), "chain_name");
-  named(insertion.Get(), "insertion_code");
-  named(altloc.Get(), "altloc");
+  }
 
   vtkIdType i = 0;
   for (const auto& ch : model.chains)
@@ -168,16 +158,16 @@ void vtkParticleMMCIFReader::ReadFileFrame(
           z = particleao::ElementFromAtomName(atom.name, res.name);
         }
         points->SetPoint(i, x);
-        radius->SetValue(i, particleao::VdWRadius(z));
-        element->SetValue(i, z);
-        id->SetValue(i, atom.serial);
-        residue->SetValue(i, res.seqid.num.has_value() ? res.seqid.num.value : -1);
-        chain->SetValue(i, chainId);
-        hetatm->SetValue(i, res.het_flag == 'H' ? 1 : 0);
-        atomName->SetValue(i, atom.name);
-        residueName->SetValue(i, res.name);
-        occupancy->SetValue(i, atom.occ);
-        bfactor->SetValue(i, atom.b_iso);
+        atoms.Radius->SetValue(i, particleao::VdWRadius(z));
+        atoms.Element->SetValue(i, z);
+        atoms.Id->SetValue(i, atom.serial);
+        atoms.Residue->SetValue(i, res.seqid.num.has_value() ? res.seqid.num.value : -1);
+        atoms.Chain->SetValue(i, chainId);
+        atoms.HetAtm->SetValue(i, res.het_flag == 'H' ? 1 : 0);
+        atoms.AtomName->SetValue(i, atom.name);
+        atoms.ResidueName->SetValue(i, res.name);
+        atoms.Occupancy->SetValue(i, atom.occ);
+        atoms.BFactor->SetValue(i, atom.b_iso);
         chainName->SetValue(i, ch.name);
         insertion->SetValue(i, static_cast<unsigned char>(res.seqid.icode ? res.seqid.icode : ' '));
         altloc->SetValue(i, static_cast<unsigned char>(atom.altloc_or(' ')));
@@ -188,9 +178,8 @@ void vtkParticleMMCIFReader::ReadFileFrame(
 
   output->SetPoints(points);
   auto* pd = output->GetPointData();
-  for (vtkAbstractArray* array : std::initializer_list<vtkAbstractArray*>{ radius, element, id,
-         residue, chain, hetatm, atomName, residueName, occupancy, bfactor, chainName, insertion,
-         altloc })
+  atoms.AddTo(pd, true);
+  for (vtkAbstractArray* array : std::initializer_list<vtkAbstractArray*>{ chainName, insertion, altloc })
   {
     pd->AddArray(array);
   }

@@ -1,5 +1,6 @@
 #include "vtkParticlePDBReader.h"
 
+#include "ParticleAOAtomArrays.h"
 #include "ParticleAOElementRadii.h"
 #include "ParticleAOLineReader.h"
 
@@ -121,26 +122,9 @@ void vtkParticlePDBReader::ReadFrame(LineReader& reader, const Frame& frame, vtk
 {
   vtkNew<vtkPoints> points;
   points->SetDataTypeToDouble();
-  auto named = [](auto* array, const char* name) {
-    array->SetName(name);
-    return array;
-  };
-  vtkNew<vtkDoubleArray> radius;
-  vtkNew<vtkIntArray> element, id, residue;
-  vtkNew<vtkUnsignedCharArray> chain, hetatm;
-  vtkNew<vtkStringArray> atomName, residueName;
-  vtkNew<vtkDoubleArray> occupancy, bfactor, charge;
-  named(radius.Get(), "radius");
-  named(element.Get(), "element");
-  named(id.Get(), "id");
-  named(residue.Get(), "residue");
-  named(chain.Get(), "chain");
-  named(hetatm.Get(), "ishetatm");
-  named(atomName.Get(), "atom_name");
-  named(residueName.Get(), "residue_name");
-  named(occupancy.Get(), "occupancy");
-  named(bfactor.Get(), "bfactor");
-  named(charge.Get(), "charge");
+  particleao::AtomArrays atoms;
+  vtkNew<vtkDoubleArray> charge;
+  charge->SetName("charge");
 
   std::vector<std::string_view> tokens;
   bool inModel = false;
@@ -253,22 +237,22 @@ void vtkParticlePDBReader::ReadFrame(LineReader& reader, const Frame& frame, vtk
       resName = LineReader::Trim(reader.Columns(18, 21));
       chainId = line.size() >= 22 ? line[21] : ' ';
       resSeq = LenientInteger(reader.Columns(23, 26));
-      occupancy->InsertNextValue(LenientDouble(reader.Columns(55, 60)));
-      bfactor->InsertNextValue(LenientDouble(reader.Columns(61, 66)));
+      atoms.Occupancy->InsertNextValue(LenientDouble(reader.Columns(55, 60)));
+      atoms.BFactor->InsertNextValue(LenientDouble(reader.Columns(61, 66)));
       const std::string_view symbol = LineReader::Trim(reader.Columns(77, 78));
       z = symbol.empty() ? particleao::ElementFromPDBAtomName(nameField, resName)
                          : particleao::ElementFromSymbol(symbol);
       r = particleao::VdWRadius(z);
     }
     points->InsertNextPoint(x);
-    radius->InsertNextValue(r);
-    element->InsertNextValue(z);
-    id->InsertNextValue(serial);
-    residue->InsertNextValue(resSeq);
-    chain->InsertNextValue(static_cast<unsigned char>(chainId));
-    hetatm->InsertNextValue(record == "HETATM" ? 1 : 0);
-    atomName->InsertNextValue(name);
-    residueName->InsertNextValue(resName);
+    atoms.Radius->InsertNextValue(r);
+    atoms.Element->InsertNextValue(z);
+    atoms.Id->InsertNextValue(serial);
+    atoms.Residue->InsertNextValue(resSeq);
+    atoms.Chain->InsertNextValue(static_cast<unsigned char>(chainId));
+    atoms.HetAtm->InsertNextValue(record == "HETATM" ? 1 : 0);
+    atoms.AtomName->InsertNextValue(name);
+    atoms.ResidueName->InsertNextValue(resName);
   }
 
   if (points->GetNumberOfPoints() == 0)
@@ -292,22 +276,10 @@ void vtkParticlePDBReader::ReadFrame(LineReader& reader, const Frame& frame, vtk
   }
   output->SetPoints(points);
   auto* pd = output->GetPointData();
-  pd->AddArray(radius);
-  pd->AddArray(element);
-  pd->AddArray(id);
-  pd->AddArray(residue);
-  pd->AddArray(chain);
-  pd->AddArray(hetatm);
-  pd->AddArray(atomName);
-  pd->AddArray(residueName);
+  atoms.AddTo(pd, !this->PQR);
   if (this->PQR)
   {
     pd->AddArray(charge);
-  }
-  else
-  {
-    pd->AddArray(occupancy);
-    pd->AddArray(bfactor);
   }
 }
 

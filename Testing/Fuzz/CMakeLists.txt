@@ -35,7 +35,15 @@ vtk_module_scan(
   REQUEST_MODULES  ParticleAO::FiltersIO
   PROVIDES_MODULES particleao_modules
   ENABLE_TESTS     OFF)
-vtk_module_build(MODULES ${particleao_modules} INSTALL_HEADERS OFF)
+vtk_module_build(
+  MODULES             ${particleao_modules}
+  INSTALL_HEADERS     OFF
+  ARCHIVE_DESTINATION lib
+  LIBRARY_DESTINATION lib
+  RUNTIME_DESTINATION bin
+  HEADERS_DESTINATION include
+  CMAKE_DESTINATION   lib/cmake/particleao-fuzz
+  LICENSE_DESTINATION share/licenses/particleao-fuzz) # nothing here is installed
 
 # format:reader class:file extension
 set(formats
