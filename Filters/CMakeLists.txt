@@ -29,6 +29,7 @@ set(private_sources
   Private/ParticleAOPyramid.cxx
   Private/ParticleAORadiusSplit.cxx
   Private/ParticleAOSceneGPU.cxx
+  Private/ParticleAOSoftwareGL.cxx
   Private/ParticleAOTimer.cxx
   Private/ParticleAOVoxelGrid.cxx
   Private/ParticleAOVoxelizeCPU.cxx
@@ -41,6 +42,7 @@ set(private_headers
   Private/ParticleAOHashGridLayout.h
   Private/ParticleAOOctantVolume.h
   Private/ParticleAORadiusSplit.h
+  Private/ParticleAOSoftwareGL.h
   Private/ParticleAOVoxelizerKernels.h)
 
 set(shaders

@@ -4,6 +4,7 @@
 #include "ParticleAOOctantVolume.h"
 #include "ParticleAOParticles.h"
 #include "ParticleAORadiusSplit.h"
+#include "ParticleAOSoftwareGL.h"
 #include "ParticleAOTimer.h"
 #include "ParticleAOVoxelizerKernels.h"
 #include "vtkParticleGLContext.h"
@@ -53,6 +54,11 @@ struct vtkParticleVoxelizer::Internals
     this->GPU.reset();
   }
 
+  std::string BackendReason; // why the last build's backend, for field data backend_reason
+
+  // The hash grid's backend for the voxelizer's Backend (Auto: see the class description), its
+  // reason in BackendReason.
+  int ChooseBackend(vtkParticleVoxelizer& self);
   // VoxelizeBox's steps, in order (defined below it). Each reports its errors as `self`'s and
   // returns false after one.
   bool BuildHashGrid(vtkParticleVoxelizer& self, vtkPointSet* input, vtkDataArray* radii,
@@ -386,6 +392,7 @@ bool vtkParticleVoxelizer::VoxelizeBox(vtkPointSet* input, const double gridBoun
   {
     return false;
   }
+  result.BackendReason = impl.BackendReason;
   this->UpdateProgress(0.3);
   vtkParticleHashGrid* grid = impl.Grid;
   const bool gpu = std::string(grid->GetBackendUsed()) == "GPU";
@@ -440,6 +447,33 @@ bool vtkParticleVoxelizer::VoxelizeBox(vtkPointSet* input, const double gridBoun
   return done;
 }
 
+int vtkParticleVoxelizer::Internals::ChooseBackend(vtkParticleVoxelizer& self)
+{
+  if (self.Backend != BACKEND_AUTO)
+  {
+    this->BackendReason = "requested";
+    return self.Backend == BACKEND_GPU ? vtkParticleHashGrid::GPU : vtkParticleHashGrid::CPU;
+  }
+  // Auto: the GPU only where it is known faster. A GL that runs on the CPU (llvmpipe...) runs
+  // the same work as compute shaders several times slower than the CPU kernels on every core.
+  vtkParticleGLContext* context = this->Grid->GetContext();
+  if (!context->Initialize())
+  {
+    // The hash grid's Auto falls back to the CPU, with its warning.
+    this->BackendReason = "Auto: CPU (no OpenGL 4.3 context)";
+    return vtkParticleHashGrid::AUTO;
+  }
+  const std::string renderer = context->GetRendererString();
+  if (particleao::IsSoftwareGL(renderer))
+  {
+    this->BackendReason = "Auto: CPU (GL_RENDERER \"" + renderer +
+      "\" runs on the CPU, where the CPU kernels are faster; Backend GPU uses it anyway)";
+    return vtkParticleHashGrid::CPU;
+  }
+  this->BackendReason = "Auto: GPU (GL_RENDERER \"" + renderer + "\")";
+  return vtkParticleHashGrid::GPU;
+}
+
 bool vtkParticleVoxelizer::Internals::BuildHashGrid(
   vtkParticleVoxelizer& self, vtkPointSet* input, vtkDataArray* radii, const WholeSet* whole)
 {
@@ -447,9 +481,7 @@ bool vtkParticleVoxelizer::Internals::BuildHashGrid(
   grid->SetDataSet(input);
   grid->SetRadiusArrayName(radii && radii->GetName() ? radii->GetName() : "");
   grid->SetRadius(self.Radius);
-  grid->SetBackend(self.Backend == BACKEND_GPU ? vtkParticleHashGrid::GPU
-      : self.Backend == BACKEND_CPU           ? vtkParticleHashGrid::CPU
-                                              : vtkParticleHashGrid::AUTO);
+  grid->SetBackend(this->ChooseBackend(self));
   if (whole)
   {
     grid->SetLayoutHint(whole->SphereBounds, whole->MaxRadius, whole->Count);
@@ -730,6 +762,8 @@ void vtkParticleVoxelizer::AddFieldData(vtkDataObject* output, const Result& res
   AddValue(fd, "time_total_ms", totalMs);
   AddString(fd, "method_used", result.Method.c_str());
   AddString(fd, "backend_used", result.GPU ? "GPU" : "CPU");
+  AddString(fd, "backend_reason",
+    result.BackendReason.empty() ? "none (no voxels computed here)" : result.BackendReason.c_str());
   AddString(fd, "coverage_used", this->Coverage == SAMPLED ? "Sampled" : "Exact");
   AddString(fd, "method_reason", result.MethodReason.empty() ? "requested" : result.MethodReason.c_str());
   if (!result.GPU)

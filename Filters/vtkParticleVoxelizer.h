@@ -33,7 +33,7 @@
  * as a vtkMultiBlockDataSet (block i = level i). Field data on both: per-stage wall times in ms
  * (`time_hash_ms` (includes preparing and uploading particles), `time_scan_ms`, `time_sort_ms`,
  * `time_voxelize_ms`, `time_pyramid_ms`, `time_readback_ms`, `time_total_ms`), `method_used`,
- * `backend_used`, `gpu_bytes`.
+ * `backend_used`, `backend_reason`, `gpu_bytes`.
  *
  * @warning Empty input (no points) gives a 1×1×1 all-zero grid, not an error. Invalid particles
  * (non-finite coordinates or radii, negative radii) are rejected with an error.
@@ -161,8 +161,11 @@ public:
 
   ///@{
   /**
-   * Where to compute: Auto = GPU when a GL 4.3 context can be made (else CPU, with a warning),
-   * GPU (error when impossible), CPU (the reference). Default is Auto.
+   * Where to compute: Auto = the GPU where it is known faster: a GL 4.3 context that is not a
+   * GL running on the CPU itself (GL_RENDERER llvmpipe, softpipe, swrast, SwiftShader: there
+   * the CPU kernels on every core are faster); else the CPU (without any context, with a
+   * warning). GPU (error when impossible; on a software GL too), CPU (the reference). Field data
+   * backend_reason says why. Default is Auto.
    */
   vtkSetClampMacro(Backend, int, BACKEND_AUTO, BACKEND_CPU);
   vtkGetMacro(Backend, int);
@@ -265,6 +268,7 @@ protected:
     std::vector<std::array<int, 3>> Dims;     ///< their dimensions
     std::string Method, Atomics;
     std::string MethodReason; ///< why this method (and kernel), for field data method_reason
+    std::string BackendReason; ///< why this backend, for field data backend_reason
     std::string CPUPositions; ///< the CPU Exact kernel's positions: "float" or "double"
     double CPUThreads = 0, MergedDuplicates = 0, SaturatedSkips = 0; ///< the CPU Exact kernel's
     bool GPU = false;

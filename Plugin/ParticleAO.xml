@@ -235,8 +235,10 @@
           <Entry value="1" text="GPU"/>
           <Entry value="2" text="CPU (reference)"/>
         </EnumerationDomain>
-        <Documentation>Auto uses the GPU (headless OpenGL 4.3) when it can, else the CPU with a
-          warning.</Documentation>
+        <Documentation>Auto uses the GPU (headless OpenGL 4.3) where it is known faster: not on
+          a GL that runs on the CPU (llvmpipe, softpipe, swrast, SwiftShader), where the CPU
+          kernels are; without any GL, the CPU with a warning. Field data backend_reason says
+          why.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SplitLargeParticles" command="SetSplitLargeParticles"
         number_of_elements="1" default_values="1" panel_visibility="advanced">

@@ -6,6 +6,7 @@
 #include "ParticleAOHashGridKernels.h"
 #include "ParticleAOHeadlessGL.h"
 #include "ParticleAOParticles.h"
+#include "ParticleAOSoftwareGL.h"
 #include "ParticleAOTimer.h"
 #include "ParticleAOVoxelizerKernels.h"
 
@@ -89,16 +90,7 @@ bool VoxelizeOnCPU(const std::string& renderer)
       return std::strcmp(choice, "cpu") == 0;
     }
   }
-  std::string r = renderer;
-  std::transform(r.begin(), r.end(), r.begin(), [](unsigned char c) { return std::tolower(c); });
-  for (const char* software : { "llvmpipe", "softpipe", "swrast", "swiftshader" })
-  {
-    if (r.find(software) != std::string::npos)
-    {
-      return true;
-    }
-  }
-  return false;
+  return IsSoftwareGL(renderer);
 }
 }
 

@@ -20,6 +20,11 @@ set_tests_properties(Python.VoxelizerCAS PROPERTIES ENVIRONMENT "${python_env}"
   SKIP_RETURN_CODE 125 FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 add_test(NAME Python.VoxelizerErrors
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelizerErrors.py")
+# Backend Auto: the CPU on a GL that runs on the CPU (llvmpipe...), with backend_reason.
+add_test(NAME Python.VoxelizerBackendAuto
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelizerBackendAuto.py")
+set_tests_properties(Python.VoxelizerBackendAuto PROPERTIES ENVIRONMENT "${python_env}"
+  SKIP_RETURN_CODE 125 FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 # `overlap` is PyPI-only: the venv made by Utilities/setup.sh (it sees Debian's vtk).
 add_test(NAME Python.CoverageExactVsOverlap
   COMMAND "${PARTICLEAO_VENV_PYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCoverageExact.py")

@@ -470,7 +470,7 @@ def main(argv=None):
         p.add_argument("--method", choices=("auto", "gather", "scatter", "scatter-sorted"),
                        default="auto", help="how voxels are filled on the GPU (default auto)")
         p.add_argument("--backend", choices=("auto", "gpu", "cpu"), default="auto",
-                       help="auto: the GPU when a GL 4.3 context can be made (default)")
+                       help="auto: the GPU where it is faster (not on a GL that runs on the CPU, e.g. llvmpipe) (default)")
         p.add_argument("--samples", type=int, default=0, metavar="K",
                        help="Sampled coverage with K^3 sub-samples (default: Exact)")
         p.add_argument("--time", type=float, default=None, metavar="T",
