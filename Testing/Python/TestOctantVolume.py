@@ -1,5 +1,5 @@
 """The octant volume W(x, y, z) = |ball(0, r) ∩ {X < x, Y < y, Z < z}| behind the CPU backend's
-Exact coverage (Filters/ParticleAOOctantVolume.cxx), against the PyPI package `overlap` (Strobl
+Exact coverage (Filters/Private/ParticleAOOctantVolume.cxx), against the PyPI package `overlap` (Strobl
 et al.) with the box = the octant clipped to the ball's bounding box: random points (r from 0.01
 to 1000), and the degenerate ones: planes through the centre, tangent planes, points outside the
 ball's box, on the sphere. Then the voxelizer's CPU Exact on spheres of r/h = 300 and 1000 (where

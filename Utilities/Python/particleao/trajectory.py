@@ -12,7 +12,7 @@ a box.
 Elements: the topology's own where it has them (PDB element column, ...), else MDAnalysis's
 guess from the atom name (MDAnalysis.topology.guessers.guess_types: "OW" O, "HW1" H, "NA" in
 residue "NA+" sodium). Radii: Bondi's van der Waals radii by element, the same table as the C++
-readers (Filters/ParticleAOElementRadii.h, mirrored below as BONDI_RADII and checked against the
+readers (Filters/IO/Private/ParticleAOElementRadii.h, mirrored below as BONDI_RADII and checked against the
 C++ table by the tests), 1.70 Å where Bondi gives none or the element is unknown; 0 for what
 MDAnalysis guesses as "DUMMY", a massless virtual site (TIP4P water's "MW", 0.15 Å from its
 oxygen: vtkParticleGROReader, which has no such rule, gives it 1.70 Å).
@@ -47,7 +47,7 @@ from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkDataObject, vtkPolyDa
 from vtkmodules.vtkCommonExecutionModel import vtkAlgorithm, vtkStreamingDemandDrivenPipeline
 from vtkmodules.vtkCommonMisc import vtkErrorCode
 
-# Filters/ParticleAOElementRadii.cxx: symbols by atomic number (index) and Bondi (1964) radii (Å).
+# Filters/IO/Private/ParticleAOElementRadii.cxx: symbols by atomic number (index) and Bondi (1964) radii (Å).
 ELEMENT_SYMBOLS = (
     "", "H", "He", "Li", "Be", "B", "C", "N", "O", "F", "Ne", "Na", "Mg", "Al", "Si", "P", "S",
     "Cl", "Ar", "K", "Ca", "Sc", "Ti", "V", "Cr", "Mn", "Fe", "Co", "Ni", "Cu", "Zn", "Ga", "Ge",
