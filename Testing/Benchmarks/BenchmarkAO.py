@@ -34,15 +34,11 @@ from vtkmodules.util.numpy_support import vtk_to_numpy
 import particleao
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(HERE, "..", "Reference"))
+sys.path.insert(0, HERE)
+from benchlib.scenes import ReadPolyData  # noqa: E402  (through the project's readers)
 from reference_ao import camera_of, reference_image  # noqa: E402
-
-
-def read(path):
-    reader = particleao.vtkParticlePDBReader()
-    reader.SetFileName(path)
-    reader.Update()
-    return reader.GetOutput()
 
 
 class Scene:
@@ -136,7 +132,7 @@ def main():
     if not os.access(args.reference, os.X_OK):
         sys.exit(f"BenchmarkAO: no Embree reference at {args.reference}: build the project "
                  "(Utilities/setup.sh) or give --reference")
-    poly = read(args.data)
+    poly = ReadPolyData(args.data)
     size = args.size
     view = tuple(float(v) for v in args.view.split(","))
 

@@ -4,8 +4,9 @@
 A program run by hand (not a test). It times the hash-grid build on the GPU backend (the shared
 headless GL context: llvmpipe on a machine without a GPU) and on the CPU reference, and
 vtkStaticPointLocator::BuildLocator on the same points with the same divisions, for
-(a) real data: Data/bigbox.gro.bz2 (132,303 water atoms, nm) tiled 2x2x2 with its box vector
-    (1,058,424 atoms); smaller N are spatially compact subsets (see SubsetCube), and
+(a) real data: Data/bigbox.gro.bz2 (132,303 water atoms, nm, read by vtkParticleGROReader through
+    benchlib/scenes.py) tiled 2x2x2 with its box vector (1,058,424 atoms); smaller N are spatially
+    compact subsets (benchlib.scenes.SubsetCube), and
 (b) uniform random spheres in a cube with the water box's density, radii uniform in [0.1, 0.17].
 
 Every configuration is warmed up once (context creation and shader compilation excluded), then
@@ -21,10 +22,7 @@ Run (from the repository root, after building into build/):
 """
 
 import argparse
-import bz2
-import datetime
 import os
-import platform
 import statistics
 import sys
 import time
@@ -36,70 +34,10 @@ from vtkmodules.util import numpy_support
 
 import particleao
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-DEFAULT_GRO = os.path.join(HERE, "..", "..", "Data", "bigbox.gro.bz2")
-
-# Bondi van der Waals radii in nm, by the atom name's first letter.
-BONDI_NM = {"H": 0.120, "O": 0.152, "C": 0.170, "N": 0.155, "S": 0.180}
-OTHER_NM = 0.170
-
-
-def ReadGRO(path):
-    """Coordinates (n, 3) float64 nm, radii (n,) float64 nm and the box vector of a GRO file."""
-    opener = bz2.open if path.endswith(".bz2") else open
-    with opener(path, "rt") as f:
-        lines = f.read().splitlines()
-    count = int(lines[1].split()[0])
-    atoms = lines[2 : 2 + count]
-    xyz = np.empty((count, 3))
-    radii = np.empty(count)
-    for i, line in enumerate(atoms):
-        xyz[i, 0] = float(line[20:28])
-        xyz[i, 1] = float(line[28:36])
-        xyz[i, 2] = float(line[36:44])
-        name = line[10:15].strip()
-        radii[i] = BONDI_NM.get(name[:1].upper(), OTHER_NM)
-    box = np.array([float(v) for v in lines[2 + count].split()[:3]])
-    return xyz, radii, box
-
-
-def Tile(xyz, radii, box, reps=(2, 2, 2)):
-    """Periodic images: tile by tile, each in the file's order."""
-    parts, rparts = [], []
-    for k in range(reps[2]):
-        for j in range(reps[1]):
-            for i in range(reps[0]):
-                parts.append(xyz + box * np.array([i, j, k]))
-                rparts.append(radii)
-    return np.concatenate(parts), np.concatenate(rparts)
-
-
-def SubsetCube(xyz, radii, n):
-    """The n atoms nearest to the box's lower corner in the max-norm (a cube with the real
-    density), kept in their original (tiled file) order."""
-    if n >= len(xyz):
-        return xyz, radii
-    corner = xyz.min(axis=0)
-    key = np.max(xyz - corner, axis=1)
-    keep = np.sort(np.argpartition(key, n - 1)[:n])
-    return xyz[keep], radii[keep]
-
-
-def RandomSpheres(n, density, rng):
-    side = (n / density) ** (1.0 / 3.0)
-    return rng.uniform(0.0, side, size=(n, 3)), rng.uniform(0.10, 0.17, size=n)
-
-
-def MakePolyData(xyz, radii):
-    """vtkPolyData (points only, float32 as VTK's default) with a float32 'radius' point array."""
-    points = vtk.vtkPoints()
-    points.SetData(numpy_support.numpy_to_vtk(np.ascontiguousarray(xyz, dtype=np.float32), deep=1))
-    r = numpy_support.numpy_to_vtk(np.ascontiguousarray(radii, dtype=np.float32), deep=1)
-    r.SetName("radius")
-    poly = vtk.vtkPolyData()
-    poly.SetPoints(points)
-    poly.GetPointData().AddArray(r)
-    return poly
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+from benchlib.report import Report  # noqa: E402
+from benchlib.scenes import DEFAULT_GRO, MakePolyData, RandomSpheres, SubsetCube, WaterScenes  # noqa: E402
 
 
 def Check(poly, gpu, cpu):
@@ -226,17 +164,6 @@ def FormatTable(rows):
     return "\n".join(out)
 
 
-def CPUModel():
-    try:
-        with open("/proc/cpuinfo") as f:
-            for line in f:
-                if line.startswith("model name"):
-                    return line.split(":", 1)[1].strip()
-    except OSError:
-        pass
-    return platform.processor() or "unknown"
-
-
 def main():
     parser = argparse.ArgumentParser(description=__doc__,
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
@@ -257,8 +184,7 @@ def main():
     if not context.Initialize():
         sys.exit("no headless GL 4.3 context: " + context.GetFailureReason())
 
-    xyz0, radii0, box = ReadGRO(args.gro)
-    tiled, tiledR = Tile(xyz0, radii0, box)
+    xyz0, box, tiled, tiledR = WaterScenes(args.gro)
     density = len(xyz0) / float(np.prod(box))
     sizes = []
     for s in args.sizes.split(","):
@@ -273,19 +199,9 @@ def main():
         xyz, r = RandomSpheres(n, density, rng)
         datasets.append(("random", MakePolyData(xyz, r)))
 
-    lines = []
-
-    def Emit(text=""):
-        print(text)
-        sys.stdout.flush()
-        lines.append(text)
-
-    Emit("- Date: %s" % datetime.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z"))
-    Emit("- Machine: %s, nproc %d (%s)" % (CPUModel(), os.cpu_count(), platform.platform()))
-    Emit("- GL: %s via %s (LP_NUM_THREADS=%s)" % (context.GetRendererString(), context.GetAPIName(),
-                                                    os.environ.get("LP_NUM_THREADS", "unset")))
-    Emit("- VTK %s (Debian's ParaView 5.11 build: **compiled with assertions on, no NDEBUG**; "
-         "vtkStaticPointLocator runs in that build)" % vtk.vtkVersion.GetVTKVersion())
+    report = Report()
+    Emit = report.Emit
+    report.Header(context, vtkNote="vtkStaticPointLocator runs in that build")
     Emit("- Water: %s, %s atoms, box %s nm, density %.1f atoms/nm^3, tiled 2x2x2 = %s atoms; "
          "smaller N = the N atoms nearest a corner in the max-norm (a compact cube), in file order"
          % (os.path.basename(args.gro), format(len(xyz0), ","), " x ".join("%g" % b for b in box),
@@ -332,9 +248,7 @@ def main():
          + ("not checked" if args.no_check else
             "all agree" if not allProblems else "PROBLEMS:\n" + "\n".join("- " + p for p in allProblems)))
 
-    if args.markdown:
-        with open(args.markdown, "w") as f:
-            f.write("\n".join(lines) + "\n")
+    report.Write(args.markdown)
     return 1 if allProblems else 0
 
 

@@ -15,16 +15,18 @@ joins the runs. The stages are the voxelizer's field data (time_*_ms). On a mach
 cores than ranks x llvmpipe threads the ranks share the cores: read the ratios, not a speed-up.
 """
 import argparse
-import bz2
 import json
 import os
 import shutil
 import statistics
 import subprocess
+import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DATA = os.path.join(HERE, "..", "..", "Data")
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
+sys.path.insert(0, HERE)
+from benchlib.files import DEFAULT_GRO, PlainFile  # noqa: E402
 STAGES = ["time_reduce_ms", "time_exchange_ms", "time_hash_ms", "time_scan_ms", "time_sort_ms",
           "time_voxelize_ms", "time_pyramid_ms", "time_readback_ms", "time_gather_ms", "time_total_ms"]
 
@@ -131,9 +133,7 @@ def main():
         worker(args)
         return
     tmp = tempfile.mkdtemp()
-    gro = os.path.join(tmp, "bigbox.gro")
-    with bz2.open(os.path.join(DATA, "bigbox.gro.bz2")) as src, open(gro, "wb") as dst:
-        shutil.copyfileobj(src, dst)
+    gro = PlainFile(DEFAULT_GRO)
     runs = []
     for n in [int(v) for v in args.ranks.split(",")]:
         out = os.path.join(tmp, "ranks-%d.json" % n)

@@ -38,9 +38,10 @@ from vtkmodules.util import numpy_support
 import particleao
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-DATA = os.path.join(HERE, "..", "..", "Data")
+sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, HERE)
-import BenchmarkHashGrid  # noqa: E402  (ReadGRO, MakePolyData, CPUModel)
+from benchlib.report import CPUModel  # noqa: E402
+from benchlib.scenes import DATA, DEFAULT_GRO, ReadPolyData  # noqa: E402
 
 try:
     import pyopenvdb
@@ -67,18 +68,17 @@ def OpenVDBWriterClass():
 
 
 def LoadDatasets(names):
+    """[(label, particles)] through the project's readers: water = Data/bigbox.gro.bz2, any other
+    name = Data/NAME.pdb."""
     out = []
     for name in names:
         if name == "water":
-            xyz, radii, _ = BenchmarkHashGrid.ReadGRO(os.path.join(DATA, "bigbox.gro.bz2"))
-            out.append(("water (bigbox.gro, 132,303 atoms)", BenchmarkHashGrid.MakePolyData(xyz, radii)))
+            poly = ReadPolyData(DEFAULT_GRO)
+            label = "water (bigbox.gro"
         else:
-            reader = vtk.vtkPDBReader()
-            reader.SetFileName(os.path.join(DATA, name + ".pdb"))
-            reader.Update()
+            poly = ReadPolyData(os.path.join(DATA, name + ".pdb"))
             label = {"1tii": "protein (1tii.pdb", "rho": "membrane + water (rho.pdb"}.get(name, name + " (" + name)
-            out.append(("%s, %s atoms)" % (label, format(reader.GetOutput().GetNumberOfPoints(), ",")),
-                        reader.GetOutput()))
+        out.append(("%s, %s atoms)" % (label, format(poly.GetNumberOfPoints(), ",")), poly))
     return out
 
 
@@ -162,7 +162,7 @@ def main():
     st = os.statvfs(folder)
     Emit("- Date: %s" % datetime.datetime.now().astimezone().strftime("%Y-%m-%d %H:%M %Z"))
     Emit("- Machine: %s, nproc %d (%s); files written to %s (%.0f GiB free)"
-         % (BenchmarkHashGrid.CPUModel(), os.cpu_count(), platform.platform(), folder,
+         % (CPUModel(), os.cpu_count(), platform.platform(), folder,
             st.f_bavail * st.f_frsize / 2.0 ** 30))
     Emit("- OpenVDB %s (libopenvdb, Debian; pyopenvdb for reading back and as a peer), VTK %s "
          "(Debian's ParaView 5.11 build, **compiled with assertions on, no NDEBUG**; "

@@ -4,9 +4,11 @@
 #   PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 \
 #       Testing/Benchmarks/BenchmarkHashGrid.py --runs 9 --markdown /tmp/hashgrid.md
 
-# The OpenVDB peer of BenchmarkVoxelizer.py, only where OpenVDB is found, and only on request:
+# The OpenVDB peer of BenchmarkVoxelizer.py and BenchmarkTimeVsError.py, only where OpenVDB is
+# found, and only on request:
 #   cmake --build build --target OpenVDBRasterize
-# (BenchmarkVoxelizer.py builds it itself). Without OpenVDB nothing changes for the project.
+# (the benchmarks build it when it is missing, benchlib/peers.py). Without OpenVDB nothing changes
+# for the project.
 if (NOT OpenVDB_FOUND)
   list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
   find_package(OpenVDB QUIET)

@@ -1,5 +1,6 @@
 """What the benchmarks in Testing/Benchmarks share, one concern a module:
 
+files      Data/ and plain copies of .bz2 files (stdlib only)
 scenes     particle data through the project's readers (a .bz2 is decompressed once into a cache),
            tiling, compact subsets, random spheres, vtkPolyData from arrays and back
 grid       the voxelizer's grid of DESIGN.md (origin, h, dims) and the voxels sphere boxes touch

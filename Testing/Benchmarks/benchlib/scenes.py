@@ -2,14 +2,11 @@
 
 ReadParticles(path) returns (xyz, radii, box) as float64 arrays in the file's units (GRO: nm,
 PDB/PQR/XYZ: Angstrom; radii from the reader's element table, ParticleAOElementRadii.h), box =
-the field data "box" (3 values) or None. A .bz2 file (Data/bigbox.gro.bz2) is decompressed once
-into CACHE, since the readers read plain text only.
+the field data "box" (3 values) or None. A .bz2 file (Data/bigbox.gro.bz2) is read from its
+plain copy (files.PlainFile).
 """
 
-import bz2
 import os
-import shutil
-import tempfile
 
 import numpy as np
 
@@ -18,28 +15,11 @@ from vtkmodules.util import numpy_support
 
 import particleao
 
-DATA = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "..",
-                                     "Data"))
-DEFAULT_GRO = os.path.join(DATA, "bigbox.gro.bz2")
-CACHE = os.path.join(tempfile.gettempdir(), "particleao-benchmarks")
+from .files import DATA, DEFAULT_GRO, PlainFile  # noqa: F401  (DATA, DEFAULT_GRO: for the benchmarks)
 
 READERS = {".gro": "vtkParticleGROReader", ".pdb": "vtkParticlePDBReader",
            ".pqr": "vtkParticlePQRReader", ".xyz": "vtkParticleXYZReader",
            ".cif": "vtkParticleMMCIFReader", ".pdbx": "vtkParticleMMCIFReader"}
-
-
-def PlainFile(path):
-    """path itself, or for a .bz2 its decompressed copy in CACHE (made when missing or older)."""
-    if not path.endswith(".bz2"):
-        return path
-    plain = os.path.join(CACHE, os.path.basename(path)[:-4])
-    if not os.path.exists(plain) or os.path.getmtime(plain) < os.path.getmtime(path):
-        os.makedirs(CACHE, exist_ok=True)
-        partial = plain + ".part%d" % os.getpid()
-        with bz2.open(path, "rb") as src, open(partial, "wb") as dst:
-            shutil.copyfileobj(src, dst)
-        os.replace(partial, plain)
-    return plain
 
 
 def ReadPolyData(path):

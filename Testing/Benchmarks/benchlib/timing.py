@@ -5,7 +5,9 @@ import statistics
 
 def Medians(samples):
     """Per-key medians of a list of run records (dicts); keys whose values are not floats (the
-    method used, ...) are taken from the first record."""
+    method used, ...) are taken from the first record. None for no records."""
+    if not samples:
+        return None
     keys = [k for k in samples[0] if isinstance(samples[0][k], float)]
     m = {k: statistics.median(s[k] for s in samples) for k in keys}
     for k in samples[0]:
@@ -25,7 +27,8 @@ def TimeRuns(run, thing, runs, warmup):
 def TimeInterleaved(items, run):
     """items: [(key, thing, runs, warmup)]; run(thing) times one run and returns a record with at
     least 'wall'. Warm-ups first, then the timed runs in turns (one run of each in every round),
-    so that a load change on the machine hits all of them alike. Returns {key: (medians, samples)}."""
+    so that a load change on the machine hits all of them alike. Returns {key: (medians, samples)}
+    (None, [] for an item of 0 runs)."""
     for _, thing, _, warmup in items:
         if warmup:
             run(thing)
