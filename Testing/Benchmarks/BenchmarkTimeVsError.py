@@ -49,6 +49,7 @@ import particleao
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 from benchlib import peers, scenes, timing  # noqa: E402
+from benchlib.plots import Dress, Figure, Save  # noqa: E402
 from benchlib.report import Fmt, LoadAverage, Report, Table  # noqa: E402
 from benchlib.voxelizer import Density, Errors, FieldValue, MakeVoxelizer, RunVoxelizer, WarmUp  # noqa: E402
 
@@ -148,7 +149,7 @@ def TimeScene(report, args, vdb, label, xyz, r, res):
     fog = [p["ms"] for p in points if p["key"] == "OpenVDB fog"]
     table = [[p["key"], "%d%s" % (len(p["samples"]), "*" if p["key"] in capped else ""),
               ", ".join(Fmt(t, 0) for t in p["samples"]), Fmt(p["ms"]),
-              Fmt(p["ms"] / fog[0], 2) if fog else "-", "%.2e" % p["rmse"], "%.3f" % p["max"],
+              Fmt(p["ms"] / fog[0], 2) if fog else "-", "%.2e" % p["rmse"], "%.2e" % p["max"],
               "%+.2f%%" % (100 * p["mass"])] for p in points]
     dims = image.GetDimensions()
     report.Emit("\n#### %s, %dx%dx%d (resolution %d), h = %.4g\n" % (label, *dims, res,
@@ -161,13 +162,10 @@ def TimeScene(report, args, vdb, label, xyz, r, res):
 
 
 def Plot(path, results):
-    import matplotlib
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    fig, axes = plt.subplots(1, len(results), figsize=(6 * len(results), 5), squeeze=False)
+    _, fig, axes = Figure(len(results), (6 * len(results), 5))
     floor = 1e-8  # the reference's own RMSE (0) is drawn here
     styles = {"CPU": ("C0", "o"), "GPU": ("C1", "s")}
-    for ax, (label, points) in zip(axes[0], results):
+    for ax, (label, points) in zip(axes, results):
         byKey = {p["key"]: p for p in points}
         for backend, (color, marker) in styles.items():
             curve = [byKey["Sampled(%d) %s" % (k, backend)] for k in SAMPLES]
@@ -186,16 +184,9 @@ def Plot(path, results):
                 p = byKey[key]
                 ax.plot([p["ms"] / 1e3], [p["rmse"]], color=color, marker=marker, markersize=9,
                         linestyle="none", label=key)
-        ax.set_xscale("log")
-        ax.set_yscale("log")
-        ax.set_xlabel("time, s (median)")
-        ax.set_ylabel("RMSE against our Exact (Exact CPU drawn at %g)" % floor)
-        ax.set_title(label, fontsize=10)
-        ax.grid(True, which="both", alpha=0.3)
-        ax.legend(fontsize=7, loc="best")
-    fig.suptitle("Voxelizing spheres: time against error, side by side (2-core CPU, llvmpipe)")
-    fig.tight_layout()
-    fig.savefig(path, dpi=100)
+        Dress(ax, "time, s (median)", "RMSE against our Exact (Exact CPU drawn at %g)" % floor, label,
+              titlesize=10)
+    Save(fig, path, "Voxelizing spheres: time against error, side by side (2-core CPU, llvmpipe)")
 
 
 def main():
@@ -203,7 +194,7 @@ def main():
                                      formatter_class=argparse.RawDescriptionHelpFormatter)
     parser.add_argument("--runs", type=int, default=3, help="timed rounds (medians)")
     parser.add_argument("--scenes", default="protein,membrane,tiled")
-    parser.add_argument("--cap-s", type=float, default=60.0,
+    parser.add_argument("--cap-s", type=float, default=120.0,
                         help="a configuration whose warm-up takes longer is not run again")
     parser.add_argument("--quick", action="store_true", help="resolution 48 (a smoke run)")
     parser.add_argument("--markdown", metavar="FILE", help="also write the report to FILE")
