@@ -34,6 +34,12 @@ set(private_sources
   Private/ParticleAOVoxelGrid.cxx
   Private/ParticleAOVoxelizeCPU.cxx
   Private/ParticleAOVoxelizeGPU.cxx)
+# The octant volume's loops vectorize only without errno (sqrt) and FP traps (selects of
+# divisions), which they do not use; no contraction keeps a voxel's bits the same in every lane.
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(Private/ParticleAOOctantVolume.cxx PROPERTIES
+    COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math;-ffp-contract=off")
+endif ()
 set(private_headers
   Private/ParticleAOAutoChoice.h
   Private/ParticleAOGLSLShim.h

@@ -25,11 +25,26 @@
 //    Checks: V(0, 0, 0) = (π/4) P(r) = π r³/6; Testing/Python/TestOctantVolume.py compares W with
 //    `overlap` at random and degenerate points.
 // Precision (double): the terms are O(r³) and V near the surface is small, so a voxel's coverage
-// carries about 1e-16 r³ of rounding: 2e-7 at r/h = 1000 against a 40-digit evaluation.
+// carries about 1e-16 r³ of rounding: 2e-7 at r/h = 1000 against a 40-digit evaluation. Every
+// atan is OctantAtan2 (first quadrant, within 2.3e-16; libm's atan2 cost 3x as much and does not
+// vectorize).
+// Speed: the loops over pair lists and lines are written without branches (selects only) and
+// compiled without trapping math, errno or contraction, with clones for AVX-512 and AVX2 chosen at
+// load time: the same operations in every lane and clone's epilogue, so the bits of a voxel do
+// not depend on where in a loop it falls (they may differ between machines by the clone's ISA).
+// Filters/CMakeLists.txt builds this file with -fno-math-errno -fno-trapping-math
+// -ffp-contract=off (the loops below vectorize only so; see above for the bits).
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+#define PARTICLEAO_OCTANT_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define PARTICLEAO_OCTANT_CLONES
+#endif
+
 #include "ParticleAOOctantVolume.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace particleao
 {
@@ -37,50 +52,139 @@ namespace
 {
 constexpr double Pi = 3.14159265358979323846;
 
+// atan2(y, x), y, x >= 0. With lo = min, hi = max: t = lo / hi in [0, 1]; above tan(pi/8),
+// atan(t) = pi/4 + atan((lo - hi) / (lo + hi)), so the polynomial sees |t| <= tan(pi/8), where
+// atan(t) = t + t z p(z), z = t², p the degree-10 Chebyshev interpolant of (atan(t) - t) / (t z)
+// on [0, tan²(pi/8)] (fitted at 50 digits: 2e-18 from atan); y > x: pi/2 - atan(x / y).
+inline double AtanQ1(double y, double x)
+{
+  const bool swap = y > x;
+  const double lo = swap ? x : y, hi = swap ? y : x;
+  const bool mid = lo > 0.41421356237309503 * hi;
+  const double num = mid ? lo - hi : lo, den = mid ? lo + hi : hi;
+  const double t = num / (den > 0.0 ? den : 1.0); // 0 / 1 for (0, 0)
+  const double z = t * t;
+  double p = -0.019176887119062258989;
+  p = p * z + 0.039231658295587191303;
+  p = p * z - 0.050854497379402598613;
+  p = p * z + 0.058581489128022098816;
+  p = p * z - 0.066645114473819480001;
+  p = p * z + 0.076921831908260865637;
+  p = p * z - 0.090909045781239018905;
+  p = p * z + 0.11111111015256361727;
+  p = p * z - 0.14285714284666542922;
+  p = p * z + 0.19999999999995520678;
+  p = p * z - 0.3333333333333333016;
+  double a = t + t * z * p;
+  a = mid ? 0.78539816339744830962 + a : a;
+  return swap ? 1.5707963267948966192 - a : a;
+}
+
 double P(double z, double r)
 {
   return r * r * z - z * z * z / 3.0;
 }
 
-// J(a, Z, w) of the derivation; atanZW = atan2(Z, w).
-double J(double a, double z, double w, double r, double atanZW)
+// H(a, b) of the derivation.
+inline double PairH(double a, double b, double r)
 {
-  const double sa2 = (r - a) * (r + a);
-  return (a * (0.5 * sa2 - 2.0 * r * r) * atanZW - 0.5 * a * z * w +
-           2.0 * r * r * r * std::atan2(a * z, r * w)) / 3.0;
-}
-}
-
-double OctantPairH(double a, double b, double r)
-{
-  a += 0.0; // -0 -> +0: atan2 must see w >= 0
+  a += 0.0; // -0 -> +0
   b += 0.0;
-  const double zm = std::sqrt(std::max((r - a) * (r + a) - b * b, 0.0));
   const double sa2 = (r - a) * (r + a), sb2 = (r - b) * (r + b);
+  const double zm = std::sqrt(std::max(sa2 - b * b, 0.0));
   const double pz = P(zm, r);
-  const double tb = std::atan2(zm, b), ta = std::atan2(zm, a); // shared with J(a, zm, b), J(b, zm, a)
+  const double tb = AtanQ1(zm, b), ta = AtanQ1(zm, a); // shared with J(a, zm, b), J(b, zm, a)
+  const bool origin = (a == 0.0) & (b == 0.0);
   double h = 0.5 * a * b * zm - 0.25 * (a * sa2 * tb + b * sb2 * ta);
-  h += (a == 0.0 && b == 0.0) ? 0.25 * Pi * pz : 0.0; // (π/4) P - (P/2)(π/2) otherwise
+  h += origin ? 0.25 * Pi * pz : 0.0; // (π/4) P - (P/2)(π/2) otherwise
   // J(a, zm, b) + J(b, zm, a); their atan terms share the factor 2r³/3 and add up by
   // tan(α + β) = (x + y)/(1 - xy), x = a zm/(r b), y = b zm/(r a), 1 - xy = (a² + b²)/r²:
   // atan2(a zm, r b) + atan2(b zm, r a) = atan2(r zm, a b) (both 0 when a = b = 0).
-  const double pairAtan = (a == 0.0 && b == 0.0) ? 0.0 : std::atan2(r * zm, a * b);
+  const double pairAtan = origin ? 0.0 : AtanQ1(r * zm, a * b);
   const double js = (a * (0.5 * sa2 - 2.0 * r * r) * tb - 0.5 * a * zm * b +
                       b * (0.5 * sb2 - 2.0 * r * r) * ta - 0.5 * b * zm * a +
                       2.0 * r * r * r * pairAtan) / 3.0;
   return h + 0.5 * js;
 }
 
-double OctantPairG(double a, double c, double r)
+// G(a, c) of the derivation, with J(a, c, w) written out (atan2(c, w) shared).
+inline double PairG(double a, double c, double r)
 {
   a += 0.0;
   c += 0.0;
   const double sa2 = (r - a) * (r + a);
   const double w = std::sqrt(std::max(sa2 - c * c, 0.0));
-  const double tc = std::atan2(c, w);
-  return 0.25 * a * (c * w + sa2 * tc) + 0.5 * P(c, r) * std::atan2(a, w) - 0.5 * J(a, c, w, r, tc);
+  const double tc = AtanQ1(c, w);
+  const double j = (a * (0.5 * sa2 - 2.0 * r * r) * tc - 0.5 * a * c * w +
+                     2.0 * r * r * r * AtanQ1(a * c, r * w)) / 3.0;
+  return 0.25 * a * (c * w + sa2 * tc) + 0.5 * P(c, r) * AtanQ1(a, w) - 0.5 * j;
 }
 
+PARTICLEAO_OCTANT_CLONES
+void FillPairH(const double* a, const double* b, std::size_t n, double r, double* out)
+{
+  for (std::size_t m = 0; m < n; ++m)
+  {
+    out[m] = PairH(a[m], b[m], r);
+  }
+}
+
+PARTICLEAO_OCTANT_CLONES
+void FillPairG(const double* a, const double* c, std::size_t n, double r, double* out)
+{
+  for (std::size_t m = 0; m < n; ++m)
+  {
+    out[m] = PairG(a[m], c[m], r);
+  }
+}
+
+// plane[i + nx j] = sum_t wz[t] V(ux[i], uy[j], uz[iz[t]]) for `terms` z terms; V from the
+// tables (0 outside the ball).
+PARTICLEAO_OCTANT_CLONES
+void FillPlane(int terms, const int* iz, const double* wz, const double* ux, int nx, const double* uy,
+  int ny, const double* uz, const double* hxy, const double* gxz, const double* gyz, const double* kz,
+  double r2, double* plane)
+{
+  for (int j = 0; j < ny; ++j)
+  {
+    const double b = uy[j];
+    double* row = plane + std::size_t(nx) * j;
+    for (int i = 0; i < nx; ++i)
+    {
+      row[i] = 0.0;
+    }
+    for (int t = 0; t < terms; ++t)
+    {
+      const int k = iz[t];
+      const double c = uz[k], w = wz[t], gbc = gyz[j + std::size_t(ny) * k], kc = kz[k];
+      const double bc2 = b * b + c * c, bc = b * c;
+      const double* h = hxy + std::size_t(nx) * j;
+      const double* g = gxz + std::size_t(nx) * k;
+      for (int i = 0; i < nx; ++i)
+      {
+        const double a = ux[i];
+        const double v = (h[i] + g[i]) + (gbc + kc) - a * bc;
+        row[i] += w * (a * a + bc2 < r2 ? v : 0.0);
+      }
+    }
+  }
+}
+}
+
+double OctantAtan2(double y, double x)
+{
+  return AtanQ1(y, x);
+}
+
+double OctantPairH(double a, double b, double r)
+{
+  return PairH(a, b, r);
+}
+
+double OctantPairG(double a, double c, double r)
+{
+  return PairG(a, c, r);
+}
 double OctantK(double c, double r)
 {
   return -0.25 * Pi * P(c, r);
@@ -135,5 +239,148 @@ double BallBoxVolume(const double lo[3], const double hi[3], double r)
     sum += sign * OctantVolumeBeyond(arg[0], arg[1], arg[2], r);
   }
   return sum;
+}
+}
+
+namespace particleao
+{
+void OctantBoxCoverage::Set(double r, const double* const lines[3], const int voxels[3])
+{
+  this->R = r;
+  for (int a = 0; a < 3; ++a)
+  {
+    Axis& axis = this->Axes[a];
+    const int n = voxels[a];
+    const double* t = lines[a];
+    axis.Voxels = n;
+    axis.U.resize(std::size_t(n) + 2);
+    axis.V.resize(std::size_t(n));
+    for (int k = 0; k < n; ++k)
+    {
+      const double t0 = t[k], t1 = t[k + 1];
+      AxisVoxel& v = axis.V[k];
+      if (t0 >= 0.0)
+      {
+        v = { { k, k + 1, 0 }, { 1.0, -1.0, 0.0 }, t0, t1 };
+      }
+      else if (t1 <= 0.0)
+      {
+        v = { { k + 1, k, 0 }, { 1.0, -1.0, 0.0 }, -t1, -t0 };
+      }
+      else
+      {
+        v = { { n + 1, k, k + 1 }, { 2.0, -1.0, -1.0 }, 0.0, std::max(-t0, t1) };
+      }
+    }
+    for (int k = 0; k <= n; ++k)
+    {
+      axis.U[k] = std::abs(t[k]);
+    }
+    axis.U[n + 1] = 0.0;
+  }
+  const std::vector<double>&ux = this->Axes[0].U, &uy = this->Axes[1].U, &uz = this->Axes[2].U;
+  const std::size_t lx = ux.size(), ly = uy.size(), lz = uz.size();
+  // H over (x line, y line); G over (x line, z line), then (y line, z line): one list each of
+  // the pairs inside the disc a² + b² < r² (only corners inside the ball read the tables; about
+  // 40% of the pairs for r = 1.3), computed in one vectorized call, then put in place.
+  const std::size_t nh = lx * ly, ng = (lx + ly) * lz;
+  const double r2 = r * r;
+  this->PairA.resize(std::max(nh, ng));
+  this->PairB.resize(std::max(nh, ng));
+  this->PairValue.resize(std::max(nh, ng));
+  this->PairSlot.resize(std::max(nh, ng));
+  std::size_t count = 0;
+  auto add = [&](double p, double q, std::size_t slot) {
+    this->PairA[count] = p;
+    this->PairB[count] = q;
+    this->PairSlot[count] = std::uint32_t(slot);
+    count += p * p + q * q < r2 ? 1 : 0;
+  };
+  for (std::size_t j = 0; j < ly; ++j)
+  {
+    for (std::size_t i = 0; i < lx; ++i)
+    {
+      add(ux[i], uy[j], i + lx * j);
+    }
+  }
+  this->Hxy.assign(nh, 0.0);
+  FillPairH(this->PairA.data(), this->PairB.data(), count, r, this->PairValue.data());
+  for (std::size_t m = 0; m < count; ++m)
+  {
+    this->Hxy[this->PairSlot[m]] = this->PairValue[m];
+  }
+  count = 0;
+  for (std::size_t k = 0; k < lz; ++k)
+  {
+    for (std::size_t i = 0; i < lx; ++i)
+    {
+      add(ux[i], uz[k], i + lx * k);
+    }
+    for (std::size_t j = 0; j < ly; ++j)
+    {
+      add(uy[j], uz[k], lx * lz + j + ly * k);
+    }
+  }
+  this->Gxz.assign(ng, 0.0);
+  FillPairG(this->PairA.data(), this->PairB.data(), count, r, this->PairValue.data());
+  for (std::size_t m = 0; m < count; ++m)
+  {
+    this->Gxz[this->PairSlot[m]] = this->PairValue[m];
+  }
+  this->Kz.resize(lz);
+  for (std::size_t k = 0; k < lz; ++k)
+  {
+    this->Kz[k] = OctantK(uz[k], r);
+  }
+  this->Plane.resize(nh);
+  this->Line.resize(lx);
+  this->Out.resize(std::size_t(voxels[0]));
+}
+
+void OctantBoxCoverage::Layer(int k)
+{
+  const AxisVoxel& vz = this->Axes[2].V[k];
+  const std::vector<double>&ux = this->Axes[0].U, &uy = this->Axes[1].U;
+  const int lx = int(ux.size()), ly = int(uy.size());
+  FillPlane(vz.W[2] != 0.0 ? 3 : 2, vz.Idx, vz.W, ux.data(), lx, uy.data(), ly,
+    this->Axes[2].U.data(), this->Hxy.data(), this->Gxz.data(), this->Gxz.data() + std::size_t(lx) * this->Kz.size(),
+    this->Kz.data(), this->R * this->R, this->Plane.data());
+}
+
+const double* OctantBoxCoverage::Row(int j)
+{
+  const AxisVoxel& vy = this->Axes[1].V[j];
+  const std::size_t lx = this->Line.size();
+  const double* p0 = &this->Plane[lx * vy.Idx[0]];
+  const double* p1 = &this->Plane[lx * vy.Idx[1]];
+  const double* p2 = &this->Plane[lx * vy.Idx[2]];
+  const double w0 = vy.W[0], w1 = vy.W[1], w2 = vy.W[2];
+  double* line = this->Line.data();
+  if (w2 != 0.0)
+  {
+    for (std::size_t i = 0; i < lx; ++i)
+    {
+      line[i] = w0 * p0[i] + w1 * p1[i] + w2 * p2[i];
+    }
+  }
+  else
+  {
+    for (std::size_t i = 0; i < lx; ++i)
+    {
+      line[i] = w0 * p0[i] + w1 * p1[i];
+    }
+  }
+  const int nx = this->Axes[0].Voxels;
+  for (int i = 0; i < nx; ++i)
+  {
+    const AxisVoxel& vx = this->Axes[0].V[i];
+    double v = vx.W[0] * line[vx.Idx[0]] + vx.W[1] * line[vx.Idx[1]];
+    if (vx.W[2] != 0.0)
+    {
+      v += vx.W[2] * line[vx.Idx[2]];
+    }
+    this->Out[i] = v;
+  }
+  return this->Out.data();
 }
 }

@@ -18,8 +18,15 @@
 
 #include "particleaoFiltersModule.h" // For export macro
 
+#include <cstdint>
+#include <vector>
+
 namespace particleao
 {
+/// atan2(y, x) for y, x >= 0 (0 for 0, 0), within 2.3e-16 of the exact value: a degree-10
+/// polynomial after two reductions, no libm call and no branch, so that loops of it vectorize.
+PARTICLEAOFILTERS_EXPORT double OctantAtan2(double y, double x);
+
 /// The pair terms of V for radius r (a, b, c >= 0, a² + b² < r² for H, a² + c² < r² for G).
 double OctantPairH(double a, double b, double r);
 double OctantPairG(double a, double c, double r);
@@ -34,6 +41,53 @@ PARTICLEAOFILTERS_EXPORT double OctantVolume(double x, double y, double z, doubl
 
 /// |ball(0, r) ∩ [lo, hi]| by inclusion–exclusion of V (lo <= hi componentwise).
 PARTICLEAOFILTERS_EXPORT double BallBoxVolume(const double lo[3], const double hi[3], double r);
+
+/**
+ * The coverage of a box of voxels by one ball (the CPU Exact kernel's inner part): the pair
+ * terms of V tabulated once over the box's corner lines (vectorized loops), then, layer by
+ * layer, the inclusion–exclusion of V as three one-axis differences (z, then y, then x) of the
+ * corner values, so that a voxel costs a few additions once its layer and row are done.
+ * Each voxel's value depends only on the ball and that voxel's own corner lines (every sum in a
+ * fixed order, no contraction), not on the box it is computed in.
+ */
+class PARTICLEAOFILTERS_EXPORT OctantBoxCoverage
+{
+public:
+  /// One voxel along one axis: its coverage as w[0] f(Idx[0]) + w[1] f(Idx[1]) + w[2] f(Idx[2])
+  /// of the corner values f along this axis (BallBoxVolume's terms; W[2] = 0 unless the voxel
+  /// straddles the centre, Idx into the axis' lines, the last being the centre plane), and its
+  /// nearest and farthest |coordinate| from the centre.
+  struct AxisVoxel
+  {
+    int Idx[3];
+    double W[3];
+    double Near, Far;
+  };
+
+  /// The ball of radius r (voxel units) and the box of voxels[a] voxels along axis a, whose
+  /// voxels[a] + 1 corner lines lie at lines[a][0..voxels[a]] (increasing, voxel units, relative
+  /// to the centre): the axis terms and the pair tables.
+  void Set(double r, const double* const lines[3], const int voxels[3]);
+  const AxisVoxel& Voxel(int axis, int v) const { return this->Axes[axis].V[v]; }
+  /// Layer k of the box (z voxel k): the z-difference of V over every (x line, y line).
+  void Layer(int k);
+  /// The unclamped coverages of voxels (0 .. voxels[0] - 1, j, k) of the current layer k.
+  const double* Row(int j);
+
+private:
+  struct Axis
+  {
+    int Voxels = 0;
+    std::vector<double> U; // |line| per corner line, then 0 (the centre plane)
+    std::vector<AxisVoxel> V;
+  };
+  double R = 0.0;
+  Axis Axes[3];
+  std::vector<double> Hxy, Gxz, Kz; // tables (Gxz: then the y-z pairs' G)
+  std::vector<double> PairA, PairB, PairValue; // the pairs inside the disc, their values
+  std::vector<std::uint32_t> PairSlot;          // and where they go in the tables
+  std::vector<double> Plane, Line, Out;                  // layer, row, voxels
+};
 }
 
 #endif

@@ -198,130 +198,6 @@ UniqueSpheres MergeDuplicates(const HashGridCPU& grid, const double* exact, int 
   return u;
 }
 
-// One axis of a sphere's box within a tile: the corner lines' distances |t| from the centre (in
-// voxel units; the last entry is 0, the centre plane) and, per voxel, its indicator as a sum of
-// half-space terms w * 1{±X > u[idx]} (see BallBoxVolume).
-struct AxisTerms
-{
-  int First = 0, Voxels = 0; // voxel indices First .. First + Voxels - 1 (tile-global)
-  std::vector<double> U;
-  struct Voxel
-  {
-    int N;
-    int Idx[3];
-    double W[3];
-    double Near, Far; // nearest and farthest |coordinate| of the voxel
-  };
-  std::vector<Voxel> V;
-
-  void Set(double offset, int indexOffset, double h, double centre, int first, int last)
-  {
-    this->First = first;
-    this->Voxels = last - first + 1;
-    const int n = this->Voxels;
-    this->U.resize(n + 2);
-    this->V.resize(n);
-    double t0 = (offset + double(indexOffset + first) * h - centre) / h;
-    for (int k = 0; k < n; ++k)
-    {
-      // Every line from the same expression, whatever the box: the bits of a (sphere, voxel)
-      // value do not depend on the tile.
-      const double t1 = (offset + double(indexOffset + first + k + 1) * h - centre) / h;
-      Voxel& v = this->V[k];
-      if (t0 >= 0.0)
-      {
-        v = { 2, { k, k + 1, 0 }, { 1.0, -1.0, 0.0 }, t0, t1 };
-      }
-      else if (t1 <= 0.0)
-      {
-        v = { 2, { k + 1, k, 0 }, { 1.0, -1.0, 0.0 }, -t1, -t0 };
-      }
-      else
-      {
-        v = { 3, { n + 1, k, k + 1 }, { 2.0, -1.0, -1.0 }, 0.0, std::max(-t0, t1) };
-      }
-      this->U[k] = std::abs(t0);
-      t0 = t1;
-    }
-    this->U[n] = std::abs(t0);
-    this->U[n + 1] = 0.0;
-  }
-};
-
-// The pair tables of one sphere in one tile, filled on first use.
-struct SphereTables
-{
-  double R = 0.0, R2 = 0.0;
-  const AxisTerms* Axis[3];
-  std::vector<double> Hxy, Gxz, Gyz, Kz;
-  int Nx = 0, Ny = 0, Nz = 0;
-
-  void Reset(double radius, const AxisTerms* axes)
-  {
-    this->R = radius;
-    this->R2 = radius * radius;
-    for (int a = 0; a < 3; ++a)
-    {
-      this->Axis[a] = &axes[a];
-    }
-    this->Nx = int(axes[0].U.size());
-    this->Ny = int(axes[1].U.size());
-    this->Nz = int(axes[2].U.size());
-    const double unset = std::numeric_limits<double>::quiet_NaN();
-    this->Hxy.assign(std::size_t(this->Nx) * this->Ny, unset);
-    this->Gxz.assign(std::size_t(this->Nx) * this->Nz, unset);
-    this->Gyz.assign(std::size_t(this->Ny) * this->Nz, unset);
-    this->Kz.assign(this->Nz, unset);
-  }
-
-  static double Lazy(double& slot, double value(double, double, double), double a, double b, double r)
-  {
-    if (std::isnan(slot))
-    {
-      slot = value(a, b, r);
-    }
-    return slot;
-  }
-
-  // V(u_x[i], u_y[j], u_z[k]) of the ball of radius R.
-  double Corner(int i, int j, int k)
-  {
-    const double a = this->Axis[0]->U[i], b = this->Axis[1]->U[j], c = this->Axis[2]->U[k];
-    if (a * a + b * b + c * c >= this->R2)
-    {
-      return 0.0;
-    }
-    double& kz = this->Kz[k];
-    if (std::isnan(kz))
-    {
-      kz = OctantK(c, this->R);
-    }
-    return Lazy(this->Hxy[i + std::size_t(this->Nx) * j], OctantPairH, a, b, this->R) +
-      Lazy(this->Gxz[i + std::size_t(this->Nx) * k], OctantPairG, a, c, this->R) +
-      Lazy(this->Gyz[j + std::size_t(this->Ny) * k], OctantPairG, b, c, this->R) + kz - a * b * c;
-  }
-};
-}
-
-namespace
-{
-// A voxel's coverage from V at its corners (up to 3 terms per axis), tables filled on demand.
-double BoxFromCorners(SphereTables& tables, const AxisTerms::Voxel& vx, const AxisTerms::Voxel& vy,
-  const AxisTerms::Voxel& vz)
-{
-  double volume = 0.0;
-  for (int c = 0; c < vz.N; ++c)
-  {
-    for (int b = 0; b < vy.N; ++b)
-    {
-      for (int a = 0; a < vx.N; ++a)
-      {
-        volume += vx.W[a] * vy.W[b] * vz.W[c] * tables.Corner(vx.Idx[a], vy.Idx[b], vz.Idx[c]);
-      }
-    }
-  }
-  return volume;
-}
 }
 
 std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame& frame,
@@ -376,9 +252,8 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
     }
     const int tx = hi[0] - lo[0] + 1, ty = hi[1] - lo[1] + 1, tz = hi[2] - lo[2] + 1;
     std::vector<std::uint32_t> sum(std::size_t(tx) * ty * tz, 0u);
-    AxisTerms axes[3];
-    SphereTables tables;
-    std::vector<double> corners;
+    OctantBoxCoverage box;
+    std::vector<double> lines[3];
     long long tileVisits = 0, tileSkips = 0;
     // The cells whose particles may touch the tile (same float products as GatherCPU).
     int c0[3], c1[3];
@@ -424,38 +299,31 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
             continue;
           }
           ++tileVisits;
+          // The box's corner lines relative to the centre, in voxels: line i of axis a from the
+          // same expression whatever the box, so that a (sphere, voxel) value has the same bits
+          // in every tile.
+          int n[3];
+          const double* lineData[3];
           for (int a = 0; a < 3; ++a)
           {
-            axes[a].Set(lineOrigin[a], frame.IndexOffset[a], h, q[a], v0[a], v1[a]);
-          }
-          tables.Reset(R, axes);
-          const double R2 = R * R;
-          // Small boxes: every corner's V once (a corner serves up to 8 voxels); large ones: per
-          // voxel, on demand (most corners of a large sphere's box are inside or outside).
-          const int lx = int(axes[0].U.size()), ly = int(axes[1].U.size()), lz = int(axes[2].U.size());
-          const bool cornerGrid = std::size_t(lx) * ly * lz <= 4096;
-          if (cornerGrid)
-          {
-            corners.resize(std::size_t(lx) * ly * lz);
-            for (int k = 0; k < lz; ++k)
+            n[a] = v1[a] - v0[a] + 1;
+            lines[a].resize(std::size_t(n[a]) + 1);
+            for (int l = 0; l <= n[a]; ++l)
             {
-              for (int j = 0; j < ly; ++j)
-              {
-                double* row = &corners[std::size_t(lx) * (j + std::size_t(ly) * k)];
-                for (int i = 0; i < lx; ++i)
-                {
-                  row[i] = tables.Corner(i, j, k);
-                }
-              }
+              lines[a][l] = (lineOrigin[a] + double(frame.IndexOffset[a] + v0[a] + l) * h - q[a]) / h;
             }
+            lineData[a] = lines[a].data();
           }
+          box.Set(R, lineData, n);
+          const double R2 = R * R;
           const std::uint64_t copies = spheres.Count[p];
-          for (int k = 0; k < axes[2].Voxels; ++k)
+          for (int k = 0; k < n[2]; ++k)
           {
-            const AxisTerms::Voxel& vz = axes[2].V[k];
-            for (int j = 0; j < axes[1].Voxels; ++j)
+            const OctantBoxCoverage::AxisVoxel& vz = box.Voxel(2, k);
+            bool layer = false; // box.Layer(k) done
+            for (int j = 0; j < n[1]; ++j)
             {
-              const AxisTerms::Voxel& vy = axes[1].V[j];
+              const OctantBoxCoverage::AxisVoxel& vy = box.Voxel(1, j);
               const double nearYZ = vy.Near * vy.Near + vz.Near * vz.Near;
               if (nearYZ >= R2)
               {
@@ -464,14 +332,15 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
               const double farYZ = vy.Far * vy.Far + vz.Far * vz.Far;
               std::uint32_t* out = &sum[(v0[0] - lo[0]) +
                 std::size_t(tx) * ((v0[1] + j - lo[1]) + std::size_t(ty) * (v0[2] + k - lo[2]))];
-              for (int i = 0; i < axes[0].Voxels; ++i)
+              const double* row = nullptr; // box.Row(j), on the row's first partial voxel
+              for (int i = 0; i < n[0]; ++i)
               {
                 if (out[i] >= FixedOne)
                 {
                   ++tileSkips; // saturated: min(1, sum) cannot change
                   continue;
                 }
-                const AxisTerms::Voxel& vx = axes[0].V[i];
+                const OctantBoxCoverage::AxisVoxel& vx = box.Voxel(0, i);
                 if (nearYZ + vx.Near * vx.Near >= R2)
                 {
                   continue;
@@ -479,29 +348,16 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
                 std::uint64_t value = FixedOne;
                 if (farYZ + vx.Far * vx.Far > R2)
                 {
-                  double volume = 0.0;
-                  if (cornerGrid)
+                  if (!row)
                   {
-                    for (int c = 0; c < vz.N; ++c)
+                    if (!layer)
                     {
-                      for (int b = 0; b < vy.N; ++b)
-                      {
-                        const double wyz = vy.W[b] * vz.W[c];
-                        const double* line = &corners[std::size_t(lx) * (vy.Idx[b] + std::size_t(ly) * vz.Idx[c])];
-                        double partial = vx.W[0] * line[vx.Idx[0]] + vx.W[1] * line[vx.Idx[1]];
-                        if (vx.N == 3)
-                        {
-                          partial += vx.W[2] * line[vx.Idx[2]];
-                        }
-                        volume += wyz * partial;
-                      }
+                      box.Layer(k);
+                      layer = true;
                     }
+                    row = box.Row(j);
                   }
-                  else
-                  {
-                    volume = BoxFromCorners(tables, vx, vy, vz);
-                  }
-                  value = std::uint64_t(std::nearbyint(std::min(std::max(volume, 0.0), 1.0) * FixedOne));
+                  value = std::uint64_t(std::nearbyint(std::min(std::max(row[i], 0.0), 1.0) * FixedOne));
                 }
                 out[i] = AddSaturated(out[i], value * copies);
               }
