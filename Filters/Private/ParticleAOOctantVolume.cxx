@@ -138,34 +138,77 @@ void FillPairG(const double* a, const double* c, std::size_t n, double r, double
   }
 }
 
-// plane[i + nx j] = sum_t wz[t] V(ux[i], uy[j], uz[iz[t]]) for `terms` z terms; V from the
-// tables (0 outside the ball).
+// corners[i + nx (j + ny k)] = V(ux[i], uy[j], uz[k]) from the tables, 0 outside the ball.
+// ux[i] = |tx0 + i| for i < nx - 1 (lines 1 apart, within rounding), ux[nx - 1] = 0: on long
+// rows the lines inside the ball for one (b, c) form one run about the centre, found from tx0
+// (one line more each side for rounding; the test per corner decides).
 PARTICLEAO_OCTANT_CLONES
-void FillPlane(int terms, const int* iz, const double* wz, const double* ux, int nx, const double* uy,
-  int ny, const double* uz, const double* hxy, const double* gxz, const double* gyz, const double* kz,
-  double r2, double* plane)
+void FillCorners(const double* ux, int nx, double tx0, const double* uy, int ny, const double* uz,
+  int nz, const double* hxy, const double* gxz, const double* gyz, const double* kz, double r2,
+  double* corners)
 {
-  for (int j = 0; j < ny; ++j)
+  for (int k = 0; k < nz; ++k)
   {
-    const double b = uy[j];
-    double* row = plane + std::size_t(nx) * j;
-    for (int i = 0; i < nx; ++i)
+    const double c = uz[k], kc = kz[k];
+    const double* g = gxz + std::size_t(nx) * k;
+    for (int j = 0; j < ny; ++j)
     {
-      row[i] = 0.0;
-    }
-    for (int t = 0; t < terms; ++t)
-    {
-      const int k = iz[t];
-      const double c = uz[k], w = wz[t], gbc = gyz[j + std::size_t(ny) * k], kc = kz[k];
+      const double b = uy[j], gbc = gyz[j + std::size_t(ny) * k];
       const double bc2 = b * b + c * c, bc = b * c;
       const double* h = hxy + std::size_t(nx) * j;
-      const double* g = gxz + std::size_t(nx) * k;
-      for (int i = 0; i < nx; ++i)
+      double* row = corners + std::size_t(nx) * (j + std::size_t(ny) * k);
+      if (!(bc2 < r2))
+      {
+        for (int i = 0; i < nx; ++i)
+        {
+          row[i] = 0.0; // no corner of this (b, c) inside
+        }
+        continue;
+      }
+      int i0 = 0, i1 = nx - 2;
+      if (nx > 16) // short rows: the search costs more than the corners it skips
+      {
+        const double reach = std::sqrt(r2 - bc2);
+        i0 = int(std::max(std::floor(-reach - tx0) - 1.0, 0.0));
+        i1 = int(std::min(std::ceil(reach - tx0) + 1.0, double(nx - 2)));
+        for (int i = 0; i < nx; ++i)
+        {
+          row[i] = 0.0;
+        }
+      }
+      for (int i = i0; i <= i1; ++i)
       {
         const double a = ux[i];
         const double v = (h[i] + g[i]) + (gbc + kc) - a * bc;
-        row[i] += w * (a * a + bc2 < r2 ? v : 0.0);
+        row[i] = a * a + bc2 < r2 ? v : 0.0;
       }
+      const int i = nx - 1; // the centre plane: a = 0, inside
+      row[i] = (h[i] + g[i]) + (gbc + kc);
+    }
+  }
+}
+
+// plane[m] = sum_t w[t] corners[m + n idx[t]] for m < n, `terms` terms.
+PARTICLEAO_OCTANT_CLONES
+void Difference(int terms, const int* idx, const double* w, const double* corners, std::size_t n,
+  double* plane)
+{
+  const double* c0 = corners + n * idx[0];
+  const double* c1 = corners + n * idx[1];
+  const double* c2 = corners + n * idx[2];
+  const double w0 = w[0], w1 = w[1], w2 = w[2];
+  if (terms == 3)
+  {
+    for (std::size_t m = 0; m < n; ++m)
+    {
+      plane[m] = w0 * c0[m] + w1 * c1[m] + w2 * c2[m];
+    }
+  }
+  else
+  {
+    for (std::size_t m = 0; m < n; ++m)
+    {
+      plane[m] = w0 * c0[m] + w1 * c1[m];
     }
   }
 }
@@ -303,7 +346,7 @@ void OctantBoxCoverage::Set(double r, const double* const lines[3], const int vo
       add(ux[i], uy[j], i + lx * j);
     }
   }
-  this->Hxy.assign(nh, 0.0);
+  this->Hxy.resize(nh); // entries outside the disc: stale, read only by a select that drops them
   FillPairH(this->PairA.data(), this->PairB.data(), count, r, this->PairValue.data());
   for (std::size_t m = 0; m < count; ++m)
   {
@@ -321,7 +364,7 @@ void OctantBoxCoverage::Set(double r, const double* const lines[3], const int vo
       add(uy[j], uz[k], lx * lz + j + ly * k);
     }
   }
-  this->Gxz.assign(ng, 0.0);
+  this->Gxz.resize(ng);
   FillPairG(this->PairA.data(), this->PairB.data(), count, r, this->PairValue.data());
   for (std::size_t m = 0; m < count; ++m)
   {
@@ -332,6 +375,9 @@ void OctantBoxCoverage::Set(double r, const double* const lines[3], const int vo
   {
     this->Kz[k] = OctantK(uz[k], r);
   }
+  this->Corners.resize(nh * lz);
+  FillCorners(ux.data(), int(lx), lines[0][0], uy.data(), int(ly), uz.data(), int(lz), this->Hxy.data(),
+    this->Gxz.data(), this->Gxz.data() + lx * lz, this->Kz.data(), r2, this->Corners.data());
   this->Plane.resize(nh);
   this->Line.resize(lx);
   this->Out.resize(std::size_t(voxels[0]));
@@ -340,36 +386,14 @@ void OctantBoxCoverage::Set(double r, const double* const lines[3], const int vo
 void OctantBoxCoverage::Layer(int k)
 {
   const AxisVoxel& vz = this->Axes[2].V[k];
-  const std::vector<double>&ux = this->Axes[0].U, &uy = this->Axes[1].U;
-  const int lx = int(ux.size()), ly = int(uy.size());
-  FillPlane(vz.W[2] != 0.0 ? 3 : 2, vz.Idx, vz.W, ux.data(), lx, uy.data(), ly,
-    this->Axes[2].U.data(), this->Hxy.data(), this->Gxz.data(), this->Gxz.data() + std::size_t(lx) * this->Kz.size(),
-    this->Kz.data(), this->R * this->R, this->Plane.data());
+  Difference(vz.W[2] != 0.0 ? 3 : 2, vz.Idx, vz.W, this->Corners.data(), this->Plane.size(), this->Plane.data());
 }
 
 const double* OctantBoxCoverage::Row(int j)
 {
   const AxisVoxel& vy = this->Axes[1].V[j];
-  const std::size_t lx = this->Line.size();
-  const double* p0 = &this->Plane[lx * vy.Idx[0]];
-  const double* p1 = &this->Plane[lx * vy.Idx[1]];
-  const double* p2 = &this->Plane[lx * vy.Idx[2]];
-  const double w0 = vy.W[0], w1 = vy.W[1], w2 = vy.W[2];
   double* line = this->Line.data();
-  if (w2 != 0.0)
-  {
-    for (std::size_t i = 0; i < lx; ++i)
-    {
-      line[i] = w0 * p0[i] + w1 * p1[i] + w2 * p2[i];
-    }
-  }
-  else
-  {
-    for (std::size_t i = 0; i < lx; ++i)
-    {
-      line[i] = w0 * p0[i] + w1 * p1[i];
-    }
-  }
+  Difference(vy.W[2] != 0.0 ? 3 : 2, vy.Idx, vy.W, this->Plane.data(), this->Line.size(), line);
   const int nx = this->Axes[0].Voxels;
   for (int i = 0; i < nx; ++i)
   {

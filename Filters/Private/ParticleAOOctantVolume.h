@@ -44,9 +44,10 @@ PARTICLEAOFILTERS_EXPORT double BallBoxVolume(const double lo[3], const double h
 
 /**
  * The coverage of a box of voxels by one ball (the CPU Exact kernel's inner part): the pair
- * terms of V tabulated once over the box's corner lines (vectorized loops), then, layer by
- * layer, the inclusion–exclusion of V as three one-axis differences (z, then y, then x) of the
- * corner values, so that a voxel costs a few additions once its layer and row are done.
+ * terms of V tabulated once over the box's corner lines, V at every corner from them (vectorized
+ * loops), then, layer by layer, the inclusion–exclusion of V as three one-axis differences (z,
+ * then y, then x) of the corner values, so that a voxel costs a few additions once its layer and
+ * row are done.
  * Each voxel's value depends only on the ball and that voxel's own corner lines (every sum in a
  * fixed order, no contraction), not on the box it is computed in.
  */
@@ -69,7 +70,7 @@ public:
   /// to the centre): the axis terms and the pair tables.
   void Set(double r, const double* const lines[3], const int voxels[3]);
   const AxisVoxel& Voxel(int axis, int v) const { return this->Axes[axis].V[v]; }
-  /// Layer k of the box (z voxel k): the z-difference of V over every (x line, y line).
+  /// Layer k of the box (z voxel k): the z-difference of the corners' V over every (x line, y line).
   void Layer(int k);
   /// The unclamped coverages of voxels (0 .. voxels[0] - 1, j, k) of the current layer k.
   const double* Row(int j);
@@ -86,7 +87,7 @@ private:
   std::vector<double> Hxy, Gxz, Kz; // tables (Gxz: then the y-z pairs' G)
   std::vector<double> PairA, PairB, PairValue; // the pairs inside the disc, their values
   std::vector<std::uint32_t> PairSlot;          // and where they go in the tables
-  std::vector<double> Plane, Line, Out;                  // layer, row, voxels
+  std::vector<double> Corners, Plane, Line, Out; // V at every corner, a layer, a row, its voxels
 };
 }
 

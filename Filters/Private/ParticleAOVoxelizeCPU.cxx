@@ -50,21 +50,28 @@ int CPUThreads()
 
 namespace
 {
-// Runs work(item) for item in [0, count) on `threads` threads, items handed out in order; the
-// first exception thrown by any item is rethrown here after all threads stopped.
+// The threads ParallelWorkers starts for `count` items.
+int WorkerCount(std::size_t count, int threads)
+{
+  return int(std::min<std::size_t>(std::size_t(std::max(threads, 1)), std::max<std::size_t>(count, 1)));
+}
+
+// Runs work(item, worker) for item in [0, count) on `threads` threads (worker: 0 .. threads - 1,
+// the thread's own index, for its scratch memory), items handed out in order; the first
+// exception thrown by any item is rethrown here after all threads stopped.
 template <typename Work>
-void ParallelItems(std::size_t count, int threads, Work&& work)
+void ParallelWorkers(std::size_t count, int threads, Work&& work)
 {
   std::atomic<std::size_t> next(0);
   std::atomic<bool> failed(false);
   std::exception_ptr error;
   std::mutex errorMutex;
-  auto run = [&] {
+  auto run = [&](int worker) {
     for (std::size_t item = next++; item < count && !failed; item = next++)
     {
       try
       {
-        work(item);
+        work(item, worker);
       }
       catch (...)
       {
@@ -77,13 +84,13 @@ void ParallelItems(std::size_t count, int threads, Work&& work)
       }
     }
   };
-  const int n = int(std::min<std::size_t>(std::size_t(std::max(threads, 1)), std::max<std::size_t>(count, 1)));
+  const int n = WorkerCount(count, threads);
   std::vector<std::thread> pool;
   for (int t = 1; t < n; ++t)
   {
-    pool.emplace_back(run);
+    pool.emplace_back(run, t);
   }
-  run();
+  run(0);
   for (std::thread& t : pool)
   {
     t.join();
@@ -92,6 +99,12 @@ void ParallelItems(std::size_t count, int threads, Work&& work)
   {
     std::rethrow_exception(error);
   }
+}
+
+template <typename Work>
+void ParallelItems(std::size_t count, int threads, Work&& work)
+{
+  ParallelWorkers(count, threads, [&](std::size_t item, int) { work(item); });
 }
 
 constexpr std::uint32_t FixedOne = 1u << 30; // density 1 in FixedPoint.glsl's counts
@@ -240,7 +253,16 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
   }
   std::atomic<long long> visits(0), saturatedSkips(0);
 
-  ParallelItems(tileCount, threads, [&](std::size_t tile) {
+  // Scratch per worker, reused from tile to tile (a tile's sums are megabytes: fresh ones cost
+  // page faults and the kernel's zeroing each time).
+  struct Scratch
+  {
+    std::vector<std::uint32_t> Sum;
+    OctantBoxCoverage Box;
+    std::vector<double> Lines[3];
+  };
+  std::vector<Scratch> scratch(std::size_t(WorkerCount(tileCount, threads)));
+  ParallelWorkers(tileCount, threads, [&](std::size_t tile, int worker) {
     int lo[3], hi[3]; // voxel indices of the tile, inclusive
     std::size_t rest = tile;
     for (int a = 0; a < 3; ++a)
@@ -251,9 +273,10 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
       hi[a] = std::min(vox.Dims[a], lo[a] + tileEdge) - 1;
     }
     const int tx = hi[0] - lo[0] + 1, ty = hi[1] - lo[1] + 1, tz = hi[2] - lo[2] + 1;
-    std::vector<std::uint32_t> sum(std::size_t(tx) * ty * tz, 0u);
-    OctantBoxCoverage box;
-    std::vector<double> lines[3];
+    std::vector<std::uint32_t>& sum = scratch[worker].Sum;
+    sum.assign(std::size_t(tx) * ty * tz, 0u);
+    OctantBoxCoverage& box = scratch[worker].Box;
+    std::vector<double>* lines = scratch[worker].Lines;
     long long tileVisits = 0, tileSkips = 0;
     // The cells whose particles may touch the tile (same float products as GatherCPU).
     int c0[3], c1[3];
