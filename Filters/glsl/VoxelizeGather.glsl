@@ -12,6 +12,11 @@
 // passes until no voxel has candidates left (usually one). uBudget 0 reads all in one pass.
 // Lanes in lockstep pay for the dearest lane at each candidate: the host divides the budget by
 // the lanes (VoxelizeSettings::SimdLanes).
+//
+// Work skipped (as the CPU's octant kernel, ParticleAOVoxelizeCPU.cxx): a voxel whose sum reached
+// 1 (2^30 in fixed point, with the earlier passes' sum) takes no more candidates, as min(1, sum)
+// cannot change: a voxel inside a sphere stops at it; a candidate identical to the one before
+// (duplicates share a cell and sit side by side in it) adds the value computed for it, at cost 1.
 layout(std430, binding = 0) readonly buffer CellStarts { uint cellStarts[]; };
 layout(std430, binding = 1) readonly buffer SortedParticles { vec4 sortedParticles[]; };
 layout(std430, binding = 2) buffer Sums { uint sums[]; }; // fixed point, see above
@@ -55,13 +60,18 @@ void main()
     }
   }
   uint sum = 0u;
+  uint before = uPass > 0u ? sums[v] : 0u; // the earlier passes' sum
   uint seen = 0u; // candidates before the current row
   uint used = 0u; // work units spent by this pass
   uint stop = 0u; // where this pass stopped, when full
   bool full = false;
-  for (int z = c0.z; z <= c1.z && !full; ++z)
+  bool saturated = before >= 1073741824u;
+  vec4 previous = vec4(0.0);
+  uint previousValue = 0u;
+  bool havePrevious = false;
+  for (int z = c0.z; z <= c1.z && !full && !saturated; ++z)
   {
-    for (int y = c0.y; y <= c1.y && !full; ++y)
+    for (int y = c0.y; y <= c1.y && !full && !saturated; ++y)
     {
       // Cells along x are contiguous, and so are their particles: one run per row.
       uint rowStart = ParticleAOCellIndex(ivec3(c0.x, y, z), uCellDims);
@@ -71,12 +81,13 @@ void main()
       for (; k < last; ++k)
       {
         vec4 particle = sortedParticles[k];
+        bool repeat = havePrevious && all(equal(particle, previous));
         vec3 c = (particle.xyz - lo) * invVoxelSize;
         float r = particle.w * invVoxelSize;
         vec3 nearest = clamp(c, vec3(0.0), vec3(1.0)) - c;
         bool misses = dot(nearest, nearest) >= r * r; // coverage 0: no formula, cost 1
         vec3 farthest = max(abs(c), abs(c - vec3(1.0)));
-        uint cost = (misses || dot(farthest, farthest) <= r * r) ? 1u : uPerCall;
+        uint cost = (repeat || misses || dot(farthest, farthest) <= r * r) ? 1u : uPerCall;
         if (uBudget != 0u && used + cost > uBudget)
         {
           full = true;
@@ -86,12 +97,23 @@ void main()
         used += cost;
         if (!misses)
         {
-          sum = paoAddFixed(sum, paoToFixed(paoVoxelCoverage(particle, lo, invVoxelSize, uSamplesPerAxis)));
+          uint value = repeat ? previousValue
+                              : paoToFixed(paoVoxelCoverage(particle, lo, invVoxelSize, uSamplesPerAxis));
+          previous = particle;
+          previousValue = value;
+          havePrevious = true;
+          sum = paoAddFixed(sum, value);
+          if (paoAddFixed(before, sum) >= 1073741824u)
+          {
+            saturated = true; // min(1, sum) is 1 whatever comes next
+            break;
+          }
         }
       }
       seen += last - first;
     }
   }
+  full = full && !saturated;
   if (uBudget != 0u)
   {
     progress[v] = full ? stop : 0xFFFFFFFFu;
