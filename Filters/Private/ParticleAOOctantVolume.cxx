@@ -287,6 +287,18 @@ double BallBoxVolume(const double lo[3], const double hi[3], double r)
 
 namespace particleao
 {
+std::size_t OctantBoxCoverage::Pad(std::size_t count)
+{
+  // Lists of a multiple of the widest vector (8 doubles): no scalar remainder, whose iterations
+  // each cost as much as a vector one. The padding pairs (0, 0) are computed, never put in place.
+  const std::size_t padded = (count + PadTo - 1) / PadTo * PadTo;
+  for (std::size_t m = count; m < padded; ++m)
+  {
+    this->PairA[m] = this->PairB[m] = 0.0;
+  }
+  return padded;
+}
+
 void OctantBoxCoverage::Set(double r, const double* const lines[3], const int voxels[3])
 {
   this->R = r;
@@ -328,10 +340,11 @@ void OctantBoxCoverage::Set(double r, const double* const lines[3], const int vo
   // 40% of the pairs for r = 1.3), computed in one vectorized call, then put in place.
   const std::size_t nh = lx * ly, ng = (lx + ly) * lz;
   const double r2 = r * r;
-  this->PairA.resize(std::max(nh, ng));
-  this->PairB.resize(std::max(nh, ng));
-  this->PairValue.resize(std::max(nh, ng));
-  this->PairSlot.resize(std::max(nh, ng));
+  const std::size_t most = std::max(nh, ng) + PadTo;
+  this->PairA.resize(most);
+  this->PairB.resize(most);
+  this->PairValue.resize(most);
+  this->PairSlot.resize(most);
   std::size_t count = 0;
   auto add = [&](double p, double q, std::size_t slot) {
     this->PairA[count] = p;
@@ -347,7 +360,7 @@ void OctantBoxCoverage::Set(double r, const double* const lines[3], const int vo
     }
   }
   this->Hxy.resize(nh); // entries outside the disc: stale, read only by a select that drops them
-  FillPairH(this->PairA.data(), this->PairB.data(), count, r, this->PairValue.data());
+  FillPairH(this->PairA.data(), this->PairB.data(), this->Pad(count), r, this->PairValue.data());
   for (std::size_t m = 0; m < count; ++m)
   {
     this->Hxy[this->PairSlot[m]] = this->PairValue[m];
@@ -365,7 +378,7 @@ void OctantBoxCoverage::Set(double r, const double* const lines[3], const int vo
     }
   }
   this->Gxz.resize(ng);
-  FillPairG(this->PairA.data(), this->PairB.data(), count, r, this->PairValue.data());
+  FillPairG(this->PairA.data(), this->PairB.data(), this->Pad(count), r, this->PairValue.data());
   for (std::size_t m = 0; m < count; ++m)
   {
     this->Gxz[this->PairSlot[m]] = this->PairValue[m];

@@ -76,6 +76,8 @@ public:
   const double* Row(int j);
 
 private:
+  static constexpr std::size_t PadTo = 8;
+  std::size_t Pad(std::size_t count);
   struct Axis
   {
     int Voxels = 0;

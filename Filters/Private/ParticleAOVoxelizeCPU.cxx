@@ -109,6 +109,14 @@ void ParallelItems(std::size_t count, int threads, Work&& work)
 
 constexpr std::uint32_t FixedOne = 1u << 30; // density 1 in FixedPoint.glsl's counts
 
+// A coverage in fixed point: clamp to [0, 1], times 2^30, rounded to nearest even (as nearbyint
+// in the default rounding mode: x + 2^52 - 2^52 for 0 <= x <= 2^30, without a libm call).
+std::uint64_t ToFixed(double coverage)
+{
+  const double x = std::min(std::max(coverage, 0.0), 1.0) * FixedOne;
+  return std::uint64_t((x + 4503599627370496.0) - 4503599627370496.0); // IEEE: not folded
+}
+
 std::uint32_t AddSaturated(std::uint32_t sum, std::uint64_t value)
 {
   const std::uint64_t total = std::uint64_t(sum) + value;
@@ -380,7 +388,7 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
                     }
                     row = box.Row(j);
                   }
-                  value = std::uint64_t(std::nearbyint(std::min(std::max(row[i], 0.0), 1.0) * FixedOne));
+                  value = ToFixed(row[i]);
                 }
                 out[i] = AddSaturated(out[i], value * copies);
               }
