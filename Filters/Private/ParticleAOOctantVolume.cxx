@@ -214,6 +214,33 @@ void Difference(int terms, const int* idx, const double* w, const double* corner
 }
 }
 
+namespace
+{
+// out[i] += copies x (voxel i's coverage in fixed point) for the voxels inside the ball, with
+// saturation (FixedPoint.glsl); a full voxel counts 1 exactly, the rest round value[i] clamped to
+// [0, 1] times 2^30 to nearest even ((x + 2^52) - 2^52). Returns how many of them were full
+// already (their density cannot change).
+PARTICLEAO_OCTANT_CLONES
+long long AccumulateRow(const double* value, const double* near2, const double* far2, int n,
+  double nearYZ, double farYZ, double r2, std::uint64_t copies, std::uint32_t* out)
+{
+  constexpr std::uint32_t one = 1u << 30;
+  long long saturated = 0;
+  for (int i = 0; i < n; ++i)
+  {
+    const bool inside = nearYZ + near2[i] < r2;
+    const bool full = farYZ + far2[i] <= r2;
+    const double x = std::min(std::max(value[i], 0.0), 1.0) * double(one);
+    const std::int32_t rounded = std::int32_t((x + 4503599627370496.0) - 4503599627370496.0);
+    const std::uint64_t fixed = full ? one : std::uint64_t(rounded);
+    const std::uint64_t total = std::uint64_t(out[i]) + (inside ? fixed * copies : 0u);
+    saturated += (inside & (out[i] >= one)) ? 1 : 0;
+    out[i] = total > 0xFFFFFFFFull ? 0xFFFFFFFFu : std::uint32_t(total);
+  }
+  return saturated;
+}
+}
+
 double OctantAtan2(double y, double x)
 {
   return AtanQ1(y, x);
@@ -302,6 +329,7 @@ std::size_t OctantBoxCoverage::Pad(std::size_t count)
 void OctantBoxCoverage::Set(double r, const double* const lines[3], const int voxels[3])
 {
   this->R = r;
+  this->LayerDone = -1;
   for (int a = 0; a < 3; ++a)
   {
     Axis& axis = this->Axes[a];
@@ -330,6 +358,13 @@ void OctantBoxCoverage::Set(double r, const double* const lines[3], const int vo
     for (int k = 0; k <= n; ++k)
     {
       axis.U[k] = std::abs(t[k]);
+    }
+    axis.Near2.resize(std::size_t(n));
+    axis.Far2.resize(std::size_t(n));
+    for (int k = 0; k < n; ++k)
+    {
+      axis.Near2[k] = axis.V[k].Near * axis.V[k].Near;
+      axis.Far2[k] = axis.V[k].Far * axis.V[k].Far;
     }
     axis.U[n + 1] = 0.0;
   }
@@ -398,6 +433,7 @@ void OctantBoxCoverage::Set(double r, const double* const lines[3], const int vo
 
 void OctantBoxCoverage::Layer(int k)
 {
+  this->LayerDone = k;
   const AxisVoxel& vz = this->Axes[2].V[k];
   Difference(vz.W[2] != 0.0 ? 3 : 2, vz.Idx, vz.W, this->Corners.data(), this->Plane.size(), this->Plane.data());
 }
@@ -419,5 +455,39 @@ const double* OctantBoxCoverage::Row(int j)
     this->Out[i] = v;
   }
   return this->Out.data();
+}
+}
+
+namespace particleao
+{
+long long OctantBoxCoverage::AddRow(int j, int k, std::uint64_t copies, std::uint32_t* sums)
+{
+  const double r2 = this->R * this->R;
+  const AxisVoxel &vy = this->Axes[1].V[j], &vz = this->Axes[2].V[k];
+  const double nearYZ = vy.Near * vy.Near + vz.Near * vz.Near;
+  if (nearYZ >= r2)
+  {
+    return 0; // the whole row lies outside the ball
+  }
+  const Axis& x = this->Axes[0];
+  // A row whose voxels inside the ball are all full already changes no density: not formed.
+  long long full = 0, inside = 0;
+  for (int i = 0; i < x.Voxels; ++i)
+  {
+    const bool in = nearYZ + x.Near2[i] < r2;
+    inside += in ? 1 : 0;
+    full += (in & (sums[i] >= (1u << 30))) ? 1 : 0;
+  }
+  if (full == inside)
+  {
+    return full;
+  }
+  if (this->LayerDone != k)
+  {
+    this->Layer(k);
+  }
+  const double farYZ = vy.Far * vy.Far + vz.Far * vz.Far;
+  return AccumulateRow(this->Row(j), x.Near2.data(), x.Far2.data(), x.Voxels, nearYZ, farYZ, r2,
+    copies, sums);
 }
 }

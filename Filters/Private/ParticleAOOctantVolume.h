@@ -74,6 +74,13 @@ public:
   void Layer(int k);
   /// The unclamped coverages of voxels (0 .. voxels[0] - 1, j, k) of the current layer k.
   const double* Row(int j);
+  /// Adds row (j, k)'s coverages, times `copies`, to sums[0 .. voxels[0] - 1] in the saturating
+  /// fixed point of glsl/FixedPoint.glsl (count 2^30 = 1; a voxel wholly inside counts 2^30
+  /// exactly, one outside nothing; the rest their coverage clamped to [0, 1], rounded to nearest
+  /// even): the order of additions does not change min(1, sum). Forms layer k first if it is
+  /// not the current one; a row whose voxels inside the ball are all full is not formed. Returns
+  /// how many voxels inside the ball were full already.
+  long long AddRow(int j, int k, std::uint64_t copies, std::uint32_t* sums);
 
 private:
   static constexpr std::size_t PadTo = 8;
@@ -83,8 +90,10 @@ private:
     int Voxels = 0;
     std::vector<double> U; // |line| per corner line, then 0 (the centre plane)
     std::vector<AxisVoxel> V;
+    std::vector<double> Near2, Far2; // per voxel: Near², Far²
   };
   double R = 0.0;
+  int LayerDone = -1; // the layer in Plane
   Axis Axes[3];
   std::vector<double> Hxy, Gxz, Kz; // tables (Gxz: then the y-z pairs' G)
   std::vector<double> PairA, PairB, PairValue; // the pairs inside the disc, their values

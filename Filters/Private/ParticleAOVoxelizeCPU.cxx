@@ -2,11 +2,13 @@
 //  * Exact coverage (GatherOctantCPU): tiles of voxels, one thread per tile (all cores), each tile
 //    visiting the spheres of the hash-grid cells its box reaches (grown by the largest radius). A
 //    sphere's coverage of the tile's voxels is the inclusion–exclusion of the octant volume at the
-//    voxel corners (ParticleAOOctantVolume.h), in double; the transcendental pair terms are
-//    tabulated per sphere and tile on first use, voxels wholly inside (1) or outside (0) skip
-//    the formula, rows outside the sphere are skipped whole. Coverages add in the saturating
-//    fixed point of glsl/FixedPoint.glsl: a voxel whose sum reached 1 takes no more spheres, and
-//    identical spheres (same four floats) are merged into one with a multiplicity (n copies of a
+//    voxel corners (ParticleAOOctantVolume.h), in double: OctantBoxCoverage tabulates the
+//    transcendental pair terms once per sphere and tile and V at its corners (vectorized), takes
+//    the differences layer by layer and row by row, and adds each row to the tile's sums in one
+//    vectorized loop; voxels wholly inside count 1 and outside 0 whatever the formula says, rows
+//    outside the sphere are skipped whole. Coverages add in the saturating fixed point of
+//    glsl/FixedPoint.glsl (a voxel whose sum reached 1 stays 1: min(1, sum)), and identical
+//    spheres (same four floats) are merged into one with a multiplicity (n copies of a
 //    count v add to min(2^32 - 1, n v) in any order). Each (sphere, voxel) value depends only on
 //    the sphere and the voxel's index, so the bits do not depend on tiles, threads or boxes.
 //  * Sampled(k) (GatherCPU): the shaders' coverage text (ParticleAOGLSLShim.h), per voxel, z-slabs
@@ -105,22 +107,6 @@ template <typename Work>
 void ParallelItems(std::size_t count, int threads, Work&& work)
 {
   ParallelWorkers(count, threads, [&](std::size_t item, int) { work(item); });
-}
-
-constexpr std::uint32_t FixedOne = 1u << 30; // density 1 in FixedPoint.glsl's counts
-
-// A coverage in fixed point: clamp to [0, 1], times 2^30, rounded to nearest even (as nearbyint
-// in the default rounding mode: x + 2^52 - 2^52 for 0 <= x <= 2^30, without a libm call).
-std::uint64_t ToFixed(double coverage)
-{
-  const double x = std::min(std::max(coverage, 0.0), 1.0) * FixedOne;
-  return std::uint64_t((x + 4503599627370496.0) - 4503599627370496.0); // IEEE: not folded
-}
-
-std::uint32_t AddSaturated(std::uint32_t sum, std::uint64_t value)
-{
-  const std::uint64_t total = std::uint64_t(sum) + value;
-  return total > 0xFFFFFFFFull ? 0xFFFFFFFFu : std::uint32_t(total);
 }
 
 // Identical spheres merged per cell (they share a cell): each unique sphere's index in the
@@ -346,52 +332,14 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
             lineData[a] = lines[a].data();
           }
           box.Set(R, lineData, n);
-          const double R2 = R * R;
           const std::uint64_t copies = spheres.Count[p];
           for (int k = 0; k < n[2]; ++k)
           {
-            const OctantBoxCoverage::AxisVoxel& vz = box.Voxel(2, k);
-            bool layer = false; // box.Layer(k) done
             for (int j = 0; j < n[1]; ++j)
             {
-              const OctantBoxCoverage::AxisVoxel& vy = box.Voxel(1, j);
-              const double nearYZ = vy.Near * vy.Near + vz.Near * vz.Near;
-              if (nearYZ >= R2)
-              {
-                continue; // the whole row lies outside the sphere
-              }
-              const double farYZ = vy.Far * vy.Far + vz.Far * vz.Far;
               std::uint32_t* out = &sum[(v0[0] - lo[0]) +
                 std::size_t(tx) * ((v0[1] + j - lo[1]) + std::size_t(ty) * (v0[2] + k - lo[2]))];
-              const double* row = nullptr; // box.Row(j), on the row's first partial voxel
-              for (int i = 0; i < n[0]; ++i)
-              {
-                if (out[i] >= FixedOne)
-                {
-                  ++tileSkips; // saturated: min(1, sum) cannot change
-                  continue;
-                }
-                const OctantBoxCoverage::AxisVoxel& vx = box.Voxel(0, i);
-                if (nearYZ + vx.Near * vx.Near >= R2)
-                {
-                  continue;
-                }
-                std::uint64_t value = FixedOne;
-                if (farYZ + vx.Far * vx.Far > R2)
-                {
-                  if (!row)
-                  {
-                    if (!layer)
-                    {
-                      box.Layer(k);
-                      layer = true;
-                    }
-                    row = box.Row(j);
-                  }
-                  value = ToFixed(row[i]);
-                }
-                out[i] = AddSaturated(out[i], value * copies);
-              }
+              tileSkips += box.AddRow(j, k, copies, out);
             }
           }
         }

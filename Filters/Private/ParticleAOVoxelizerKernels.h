@@ -89,7 +89,7 @@ struct OctantGatherStats
   long long UniqueSpheres = 0;    ///< spheres after merging identical ones
   long long MergedDuplicates = 0; ///< spheres merged into an identical one
   long long SphereTileVisits = 0; ///< (sphere, tile) pairs evaluated
-  long long SaturatedSkips = 0;   ///< (sphere, voxel) pairs skipped because the voxel was full
+  long long SaturatedSkips = 0;   ///< (sphere, voxel) pairs met with the voxel full already
 };
 
 /// Exact coverage on every core: tiles of voxels over the hash grid's spheres, the coverage as the
