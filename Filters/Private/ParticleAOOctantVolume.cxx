@@ -30,8 +30,8 @@
 // vectorize).
 // Speed: the loops over pair lists and lines are written without branches (selects only) and
 // compiled without trapping math, errno or contraction, with clones for AVX-512 and AVX2 chosen at
-// load time: the same operations in every lane and clone's epilogue, so the bits of a voxel do
-// not depend on where in a loop it falls (they may differ between machines by the clone's ISA).
+// load time: the same correctly rounded IEEE operations in every lane, epilogue and clone, so the
+// bits of a voxel depend neither on where in a loop it falls nor on the clone a machine runs.
 // Filters/CMakeLists.txt builds this file with -fno-math-errno -fno-trapping-math
 // -ffp-contract=off (the loops below vectorize only so; see above for the bits).
 #if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
@@ -217,20 +217,25 @@ void Difference(int terms, const int* idx, const double* w, const double* corner
 namespace
 {
 // out[i] += copies x (voxel i's coverage in fixed point) for the voxels inside the ball, with
-// saturation (FixedPoint.glsl); a full voxel counts 1 exactly, the rest round value[i] clamped to
-// [0, 1] times 2^30 to nearest even ((x + 2^52) - 2^52). Returns how many of them were full
-// already (their density cannot change).
+// saturation (FixedPoint.glsl); voxel i's coverage is its x difference of the row's corner
+// values `line` (AxisVoxel: w[0] line[idx[0]] + w[1] line[idx[1]] + w[2] line[idx[2]]); a full
+// voxel counts 1 exactly, the rest round the coverage clamped to [0, 1] times 2^30 to nearest
+// even ((x + 2^52) - 2^52). Returns how many of them were full already (their density cannot
+// change).
 PARTICLEAO_OCTANT_CLONES
-long long AccumulateRow(const double* value, const double* near2, const double* far2, int n,
-  double nearYZ, double farYZ, double r2, std::uint64_t copies, std::uint32_t* out)
+long long AccumulateRow(const double* line, const OctantBoxCoverage::AxisVoxel* voxels,
+  const double* near2, const double* far2, int n, double nearYZ, double farYZ, double r2,
+  std::uint64_t copies, std::uint32_t* out)
 {
   constexpr std::uint32_t one = 1u << 30;
   long long saturated = 0;
   for (int i = 0; i < n; ++i)
   {
+    const OctantBoxCoverage::AxisVoxel& vx = voxels[i];
+    const double value = (vx.W[0] * line[vx.Idx[0]] + vx.W[1] * line[vx.Idx[1]]) + vx.W[2] * line[vx.Idx[2]];
     const bool inside = nearYZ + near2[i] < r2;
     const bool full = farYZ + far2[i] <= r2;
-    const double x = std::min(std::max(value[i], 0.0), 1.0) * double(one);
+    const double x = std::min(std::max(value, 0.0), 1.0) * double(one);
     const std::int32_t rounded = std::int32_t((x + 4503599627370496.0) - 4503599627370496.0);
     const std::uint64_t fixed = full ? one : std::uint64_t(rounded);
     const std::uint64_t total = std::uint64_t(out[i]) + (inside ? fixed * copies : 0u);
@@ -428,7 +433,6 @@ void OctantBoxCoverage::Set(double r, const double* const lines[3], const int vo
     this->Gxz.data(), this->Gxz.data() + lx * lz, this->Kz.data(), r2, this->Corners.data());
   this->Plane.resize(nh);
   this->Line.resize(lx);
-  this->Out.resize(std::size_t(voxels[0]));
 }
 
 void OctantBoxCoverage::Layer(int k)
@@ -438,24 +442,6 @@ void OctantBoxCoverage::Layer(int k)
   Difference(vz.W[2] != 0.0 ? 3 : 2, vz.Idx, vz.W, this->Corners.data(), this->Plane.size(), this->Plane.data());
 }
 
-const double* OctantBoxCoverage::Row(int j)
-{
-  const AxisVoxel& vy = this->Axes[1].V[j];
-  double* line = this->Line.data();
-  Difference(vy.W[2] != 0.0 ? 3 : 2, vy.Idx, vy.W, this->Plane.data(), this->Line.size(), line);
-  const int nx = this->Axes[0].Voxels;
-  for (int i = 0; i < nx; ++i)
-  {
-    const AxisVoxel& vx = this->Axes[0].V[i];
-    double v = vx.W[0] * line[vx.Idx[0]] + vx.W[1] * line[vx.Idx[1]];
-    if (vx.W[2] != 0.0)
-    {
-      v += vx.W[2] * line[vx.Idx[2]];
-    }
-    this->Out[i] = v;
-  }
-  return this->Out.data();
-}
 }
 
 namespace particleao
@@ -487,7 +473,8 @@ long long OctantBoxCoverage::AddRow(int j, int k, std::uint64_t copies, std::uin
     this->Layer(k);
   }
   const double farYZ = vy.Far * vy.Far + vz.Far * vz.Far;
-  return AccumulateRow(this->Row(j), x.Near2.data(), x.Far2.data(), x.Voxels, nearYZ, farYZ, r2,
-    copies, sums);
+  Difference(vy.W[2] != 0.0 ? 3 : 2, vy.Idx, vy.W, this->Plane.data(), this->Line.size(), this->Line.data());
+  return AccumulateRow(this->Line.data(), x.V.data(), x.Near2.data(), x.Far2.data(), x.Voxels, nearYZ,
+    farYZ, r2, copies, sums);
 }
 }

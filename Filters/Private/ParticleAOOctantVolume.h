@@ -72,8 +72,6 @@ public:
   const AxisVoxel& Voxel(int axis, int v) const { return this->Axes[axis].V[v]; }
   /// Layer k of the box (z voxel k): the z-difference of the corners' V over every (x line, y line).
   void Layer(int k);
-  /// The unclamped coverages of voxels (0 .. voxels[0] - 1, j, k) of the current layer k.
-  const double* Row(int j);
   /// Adds row (j, k)'s coverages, times `copies`, to sums[0 .. voxels[0] - 1] in the saturating
   /// fixed point of glsl/FixedPoint.glsl (count 2^30 = 1; a voxel wholly inside counts 2^30
   /// exactly, one outside nothing; the rest their coverage clamped to [0, 1], rounded to nearest
@@ -98,7 +96,7 @@ private:
   std::vector<double> Hxy, Gxz, Kz; // tables (Gxz: then the y-z pairs' G)
   std::vector<double> PairA, PairB, PairValue; // the pairs inside the disc, their values
   std::vector<std::uint32_t> PairSlot;          // and where they go in the tables
-  std::vector<double> Corners, Plane, Line, Out; // V at every corner, a layer, a row, its voxels
+  std::vector<double> Corners, Plane, Line; // V at every corner, a layer's z difference, a row's
 };
 }
 
