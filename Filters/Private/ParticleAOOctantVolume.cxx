@@ -33,8 +33,9 @@
 // load time: the same correctly rounded IEEE operations in every lane, epilogue and clone, so the
 // bits of a voxel depend neither on where in a loop it falls nor on the clone a machine runs.
 // Filters/CMakeLists.txt builds this file with -fno-math-errno -fno-trapping-math
-// -ffp-contract=off (the loops below vectorize only so; see above for the bits).
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+// -ffp-contract=off (the loops below vectorize only so; see above for the bits). The clones
+// need GCC 11 (arch=x86-64-v3/v4) and ifunc (glibc); elsewhere one baseline build.
+#if defined(__GNUC__) && __GNUC__ >= 11 && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
 #define PARTICLEAO_OCTANT_CLONES __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define PARTICLEAO_OCTANT_CLONES
