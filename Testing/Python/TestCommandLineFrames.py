@@ -76,8 +76,9 @@ try:
         # Frame 5 of the sequence is frame 5 on its own (--time 500).
         run("voxelize", gro, xtc, "-o", tmp("alone5.vti"), "--time", "500", "--resolution", "16")
         alone = density(tmp("alone5.vti"))
-        # Auto picks a scatter here (atomic float adds: the sum's last bits depend on the
-        # order the GPU runs them in), so the same frame agrees to the scatters' 1e-5, not bits.
+        # On a GPU, Auto picks a scatter here (atomic float adds: the sum's last bits depend on
+        # the order the GPU runs them in), so the same frame agrees to the scatters' 1e-5, not
+        # bits (on a software GL Auto runs the CPU, whose bits agree).
         worst = float(abs(alone - b).max()) if alone.shape == b.shape else float("inf")
         check(worst <= 1e-5, f"adk_0005.vti = the --time 500 output within 1e-5 (max {worst:.1e})")
     # The trajectory alone (its topology beside it), a time between frames: the frame before.

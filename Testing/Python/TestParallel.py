@@ -160,6 +160,7 @@ def case_voxels():
     vox.SetInputData(data)
     vox.SetResolution(64)
     vox.SetMethodToGather()
+    vox.SetBackendToGPU()  # as the reference (Auto is the CPU on a software GL)
     vox.UpdatePiece(RANK, RANKS, 0)
     reference, _ = serial(os.path.join(DATA, "1tii.pdb"), 64, "Gather", "GPU")
     mb = vox.GetOutputDataObject(1)
@@ -193,6 +194,7 @@ def case_vdb():
     vox = ParticleVoxelizer(Input=reader)  # noqa: F821
     vox.Resolution = 64
     vox.Method = "Gather"
+    vox.Backend = "GPU"  # as the reference (Auto is the CPU on a software GL)
     SaveData(parallel_file, proxy=OutputPort(vox, 1))
     if RANK == 0:
         _, direct = serial(path, 64, "Gather", "GPU")
@@ -219,6 +221,7 @@ def case_pvti():
     vox = ParticleVoxelizer(Input=reader)  # noqa: F821
     vox.Resolution = 64
     vox.Method = "Gather"
+    vox.Backend = "GPU"  # as the reference (Auto is the CPU on a software GL)
     # Inline binary: Debian's VTK cannot read back the default appended data (its XML parser
     # stops at the raw bytes: "not well-formed (invalid token)"; shared/STACK.md).
     SaveData(out, proxy=OutputPort(vox, 0), DataMode="Binary")
