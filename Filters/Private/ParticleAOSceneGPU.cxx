@@ -146,6 +146,9 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
     const VoxelGridLayout voxels = ComputeVoxelGrid(gridBounds ? gridBounds : particles.Bounds, resolution);
     const VoxelizeFrame frame = MakeVoxelizeFrame(voxels, impl.Layout, particles.MaxRadius);
     impl.CPUDensity = VoxelizeOnCPU(impl.Renderer);
+    // The same limit whichever side voxelizes (the GPU voxelizer holds level 0 in one storage
+    // buffer): checked before the CPU fills gigabytes for a texture the context cannot take.
+    CheckDensityGridFits(4 * voxels.NumberOfVoxels(), maxBlock, voxels);
     std::vector<std::vector<float>> cpuLevels; // the CPU's pyramid, uploaded below
     std::vector<std::array<int, 3>> cpuDims;
     if (impl.CPUDensity)

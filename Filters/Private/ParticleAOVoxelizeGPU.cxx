@@ -54,7 +54,9 @@ void SetFrameUniforms(const ComputeProgram& program, const VoxelizeFrame& frame,
   glUniform1i(program.Uniform("uSamplesPerAxis"), samples);
 }
 
-void CheckBuffer(std::size_t bytes, long long maxBytes, const VoxelGridLayout& v)
+}
+
+void CheckDensityGridFits(std::size_t bytes, long long maxBytes, const VoxelGridLayout& v)
 {
   if (maxBytes > 0 && bytes > static_cast<std::size_t>(maxBytes))
   {
@@ -68,7 +70,6 @@ void CheckBuffer(std::size_t bytes, long long maxBytes, const VoxelGridLayout& v
       << "most " << int(longest * scale) << ".";
     throw std::runtime_error(s.str());
   }
-}
 }
 
 // The steps of a voxelization, each one dispatch on level 0 (impl.Levels[0]).
@@ -192,7 +193,7 @@ void ClampStep(VoxelizerGPU::Internals& impl, std::size_t voxels, bool fixedPoin
 void Begin(VoxelizerGPU::Internals& impl, const VoxelGridLayout& voxels, long long maxBytes)
 {
   const std::size_t count = voxels.NumberOfVoxels();
-  CheckBuffer(4 * count, maxBytes, voxels);
+  CheckDensityGridFits(4 * count, maxBytes, voxels);
   impl.MaxBufferBytes = maxBytes;
   impl.Levels.resize(1);
   impl.Dims = { { voxels.Dims[0], voxels.Dims[1], voxels.Dims[2] } };

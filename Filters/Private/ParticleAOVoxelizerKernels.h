@@ -115,6 +115,12 @@ std::vector<float> GatherCPU(
 std::vector<float> ScatterCPU(const float* particles, std::size_t count, const VoxelizeFrame& frame,
   const VoxelizeSettings& settings);
 
+/// Throws std::runtime_error naming the largest resolution that fits when a density grid of
+/// `bytes` (level 0, one buffer or texture) exceeds `maxBytes` (the GL context's
+/// GL_MAX_SHADER_STORAGE_BLOCK_SIZE; 0 = no limit). The GPU voxelizer checks its buffers with it,
+/// and the AO scene checks with it before voxelizing on the CPU for a texture of that size.
+void CheckDensityGridFits(std::size_t bytes, long long maxBytes, const VoxelGridLayout& voxels);
+
 /// The GPU voxelizer; call with the hash grid's GL context current. Throws std::runtime_error
 /// with the reason (GL error, a buffer beyond `maxBufferBytes`).
 class VoxelizerGPU

@@ -7,6 +7,7 @@ Tolerances are stated per case with the measured values in Testing/Benchmarks/RE
 """
 import math
 import os
+import re
 import sys
 
 import numpy as np
@@ -450,14 +451,16 @@ def case_stress_invalid():
         check("Cannot compute ambient occlusion" in errors and ("point 1" in errors or "point 2" in errors),
               f"{label}: error names the particle: {errors[:160]!r}")
     # A voxel grid beyond the GPU's limits (llvmpipe: 128 MiB per storage buffer): an error that
-    # names the resolution that fits, drawn without AO.
+    # names the resolution that fits, drawn without AO; on a software GL (density voxelized on the
+    # CPU, then uploaded) the limit is checked before the CPU fills the grid (it used to allocate
+    # 16 GB, then fail at the texture upload with a bare GL error).
     m.SetInputData(spheres([[0, 0, 0], [3, 0, 0], [0, 3, 0]], 1.0))
     m.SetVoxelResolution(2048)
     v.log["errors"].clear()
     v.window.Render()
     errors = " ".join(v.log["errors"])
-    check("Cannot compute ambient occlusion" in errors and ("at most" in errors or "GL_MAX" in errors),
-          f"resolution 2048: a clear error: {errors[-220:]!r}")
+    check("Cannot compute ambient occlusion" in errors and re.search(r"resolution of at most \d+", errors),
+          f"resolution 2048: a clear error naming the resolution that fits: {errors[-220:]!r}")
     m.SetVoxelResolution(64)
     v.log["errors"].clear()
     A = v.render_ao("ConeTraced")
