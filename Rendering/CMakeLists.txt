@@ -16,6 +16,8 @@ set(shaders
   glsl/AOCommon.glsl
   glsl/AOComposite.glsl
   glsl/AOConeTrace.glsl
+  glsl/AOHashGrid.glsl
+  glsl/AONearField.glsl
   glsl/AOPass.glsl
   glsl/AORayCast.glsl
   glsl/AOShadeDec.glsl

@@ -6,6 +6,8 @@
 
 #include "AOCommon.h"    // embedded glsl/AOCommon.glsl
 #include "AOConeTrace.h" // embedded glsl/AOConeTrace.glsl
+#include "AOHashGrid.h"  // embedded glsl/AOHashGrid.glsl
+#include "AONearField.h" // embedded glsl/AONearField.glsl
 #include "AOPass.h"      // embedded glsl/AOPass.glsl
 #include "AORayCast.h"   // embedded glsl/AORayCast.glsl
 
@@ -24,6 +26,9 @@
 #include "vtkTextureUnitManager.h"
 
 #include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
 
 namespace particleao
 {
@@ -94,11 +99,15 @@ bool EstimatePass::Draw(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActo
   bool& overBudget, std::string& error)
 {
   overBudget = false;
-  const int mode = settings.RayCast ? 1 : 0;
+  const int nearRays =
+    settings.RayCast || settings.NearLength <= 0.0 ? 0 : std::min(32, std::max(0, settings.NearRays));
+  const int mode = settings.RayCast ? 1 : 2 + nearRays;
   if (!this->Quad || this->Mode != mode)
   {
-    const std::string fs =
-      std::string(AOCommon) + (settings.RayCast ? AORayCast : AOConeTrace) + AOPass;
+    const std::string fs = std::string(AOCommon) + AOHashGrid +
+      (settings.RayCast ? std::string(AORayCast)
+        : "#define PARTICLEAO_NEAR_RAYS " + std::to_string(nearRays) + "\n" +
+            (nearRays > 0 ? AONearField : "") + AOConeTrace) + AOPass;
     this->Quad.reset(new vtkOpenGLQuadHelper(window,
       vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
     this->Mode = mode;
@@ -126,15 +135,19 @@ bool EstimatePass::Draw(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActo
 
   vtkTextureUnitManager* units = window->GetTextureUnitManager();
   int pyramidUnit = -1;
-  if (settings.RayCast)
-  {
+  { // The hash grid: the ray caster's scene, and the cones' near field.
     const int* d = scene.CellDims();
     glUniform3i(program->FindUniform("uCellDims"), d[0], d[1], d[2]);
     program->SetUniformf("uInvCellSize", static_cast<float>(1.0 / scene.CellSize()));
     program->SetUniformf("uMaxRadius", static_cast<float>(scene.MaxRadius()));
+    glUniform1ui(program->FindUniform("uBudget"), scene.LoopBudget());
+  }
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, scene.CellStartsBuffer());
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, scene.SortedParticlesBuffer());
+  if (settings.RayCast)
+  {
     program->SetUniformi("uRays", settings.Rays);
     glUniform1ui(program->FindUniform("uFrame"), settings.Frame);
-    glUniform1ui(program->FindUniform("uBudget"), scene.LoopBudget());
     const GLuint zero = 0;
     if (!this->OverBudget)
     {
@@ -143,8 +156,6 @@ bool EstimatePass::Draw(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActo
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->OverBudget);
     glBufferData(GL_SHADER_STORAGE_BUFFER, sizeof(zero), &zero, GL_DYNAMIC_READ);
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, scene.CellStartsBuffer());
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, scene.SortedParticlesBuffer());
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, this->OverBudget);
   }
   else
@@ -162,17 +173,38 @@ bool EstimatePass::Draw(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActo
     program->SetUniform1fv("uConeWeights", n, settings.Cones->Weights.data());
     program->SetUniformf("uTanHalfAperture", static_cast<float>(settings.TanHalfAperture));
     program->SetUniformf("uMaxLod", static_cast<float>(scene.NumberOfLevels() - 1));
+    const double h = scene.VoxelSize();
     program->SetUniformf("uStartOffset", 1.0f); // voxels
     program->SetUniformf("uStepFactor", 0.5f);  // measured: 1.0 is not better overall
     program->SetUniformf("uLodBias", static_cast<float>(settings.LevelBias));
+    if (nearRays > 0)
+    {
+      ConeSet cones = *settings.Cones;
+      AddNearRays(cones, nearRays);
+      program->SetUniform3fv("uNearDirs", nearRays, cones.NearDirections.data());
+      program->SetUniform1iv("uConeRays", n, cones.ConeRays.data());
+      program->SetUniformf("uNearLength", static_cast<float>(settings.NearLength));
+      // Thick rays half as wide as a ray's share of the hemisphere (a cone of solid angle
+      // 2 pi / rays): measured on the suite against 0 (binary rays), 0.35, 0.7 and 1.
+      program->SetUniformf(
+        "uNearTan", static_cast<float>(0.5 * std::tan(std::acos(1.0 - 1.0 / nearRays))));
+    }
+    program->SetUniformf(
+      "uFarStart", static_cast<float>(nearRays > 0 ? settings.NearLength / h : 0.0)); // voxels
+    program->SetUniformf("uVoxelSize", static_cast<float>(h));
+    const double* vo = scene.VoxelOrigin();
+    const double* go = scene.GridOrigin();
+    const float toGrid[3] = { static_cast<float>(vo[0] - go[0]), static_cast<float>(vo[1] - go[1]),
+      static_cast<float>(vo[2] - go[2]) };
+    program->SetUniform3f("uVoxelToGrid", toGrid);
   }
   buffers.DrawEstimate(window, this->Quad.get(), clear, settings.RayCast);
+  for (GLuint b = 0; b < (settings.RayCast ? 3u : 2u); ++b)
+  {
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, 0);
+  }
   if (settings.RayCast)
   {
-    for (GLuint b = 0; b < 3; ++b)
-    {
-      glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, 0);
-    }
     GLuint over = 0; // 4 bytes back: the only read of this pass
     glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->OverBudget);
     glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(over), &over);

@@ -393,6 +393,8 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     settings.Cones = &cones;
     settings.TanHalfAperture = tanHalf;
     settings.LevelBias = this->ConeLevelBias;
+    settings.NearRays = this->NearFieldRays;
+    settings.NearLength = std::min(this->AORadiusUsed, this->NearFieldLength * largest);
     bool clear = reset;
     for (int passRays = rays; clear || passRays > 0; clear = false)
     {
@@ -692,6 +694,8 @@ void vtkParticleAOMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfCones: " << this->NumberOfCones << "\n";
   os << indent << "ConeAperture: " << this->ConeAperture << "\n";
   os << indent << "ConeLevelBias: " << this->ConeLevelBias << "\n";
+  os << indent << "NearFieldRays: " << this->NearFieldRays << "\n";
+  os << indent << "NearFieldLength: " << this->NearFieldLength << "\n";
   os << indent << "VoxelResolution: " << this->VoxelResolution << "\n";
   os << indent << "RaysPerFrame: " << this->RaysPerFrame << "\n";
   os << indent << "TotalRays: " << this->TotalRays << "\n";

@@ -24,7 +24,8 @@
  *     (1 = white), so that images of the two modes can be compared pixel by pixel.
  * Two estimators compute the same A with the same R:
  *  - ConeTraced: voxel cone tracing on a density pyramid that is voxelized on the GPU from a GPU
- *    hash grid (vtkParticleVoxelizer's kernels, run in the render context; nothing is read back).
+ *    hash grid (vtkParticleVoxelizer's kernels, run in the render context; nothing is read back),
+ *    after an exact near field: fixed rays against the hash grid's spheres up to NearFieldLength.
  *    NumberOfCones cones tile the hemisphere (spherical Fibonacci directions, cosine weights
  *    that sum to 1); ConeAperture is each cone's full opening angle (0 = automatic: cones of
  *    equal solid angle, 2 pi / n each). VoxelResolution is the voxels along the longest edge of
@@ -122,10 +123,44 @@ public:
    * layer of spheres (a shell, a membrane) is diluted in coarse voxels and cones see through it
    * (measured: A = 0.70 instead of 0 inside a shell one sphere thick, 6 cones); 1 to 2 levels
    * finer fixes that (A <= 0.05 with 32 cones and 2) at the price of a slightly larger error on
-   * compact molecules (RMSE 0.062 -> 0.068 on il2.pdb, RESULTS.md).
+   * compact molecules (RMSE 0.062 -> 0.068 on il2.pdb, RESULTS.md). With a near field
+   * (NearFieldRays > 0) the cones beyond it read one level finer than this bias says.
    */
   vtkSetClampMacro(ConeLevelBias, double, 0.0, 4.0);
   vtkGetMacro(ConeLevelBias, double);
+  ///@}
+
+  ///@{
+  /**
+   * ConeTraced: the near field, traced exactly against the spheres. Within NearFieldLength
+   * (in units of the largest particle radius, at most AORadius; default 2.5) of the surface,
+   * A is not read from the pyramid but from NearFieldRays (0...32, default 16; 0 = none: cones
+   * from the surface, as before) fixed, cosine-weighted, stratified rays tested against the
+   * spheres of the hash grid; each ray is a thin cone (half as wide as its share of the
+   * hemisphere) that a sphere covers partly at its silhouette, so the estimate is smooth, not
+   * noisy. Each ray belongs to the closest cone, which continues it beyond NearFieldLength
+   * through the pyramid (one level finer than without a near field); A = mean over the rays of
+   * (near openness x far transmittance of its cone). The near field is where most of the
+   * occlusion of a packed sphere surface comes from, and where the mean-density pyramid is
+   * coarsest relative to the geometry (crevices too dark on proteins, granular heaps too bright).
+   * Measured on the AO accuracy suite (TestAOAccuracy.py: 14 views x il2, adk, drum x 2 radii,
+   * worst view RMSE against the Embree reference; frame at 1024^2 relative to
+   * vtkSSAOPass kernel 32 on 1tii.pdb, llvmpipe, 2 cores, side by side, medians):
+   *  | near field            | il2         | adk         | drum        | frame / SSAO-32 |
+   *  | none (cones only)     | 0.066 0.071 | 0.068 0.072 | 0.138 0.151 | 1.5-1.6         |
+   *  | 2 radii, 16 rays      | 0.035 0.064 | 0.030 0.060 | 0.036 0.098 | 2.9-3.2 (*)     |
+   *  | 2.5 radii, 16 rays    | 0.031 0.054 | 0.030 0.050 | 0.036 0.056 | 3.2-3.6         |
+   *  | 2.5 radii, 12 rays    |             |             |             | 3.2             |
+   * (the two numbers: AO radius 4 and 10 A on proteins, 2.5 and 6 mean radii on the drum; (*)
+   * with cones read at their own level). The default 2.5 radii, 16 rays is the cheapest setting
+   * measured that keeps every view within RMSE 0.06; it costs about twice the frame of cones
+   * alone on llvmpipe (the hash grid walk around each pixel), so it misses the 1.5 x SSAO-32
+   * frame of issue 18 there; NearFieldRays 0 is the fast, less exact choice.
+   */
+  vtkSetClampMacro(NearFieldRays, int, 0, 32);
+  vtkGetMacro(NearFieldRays, int);
+  vtkSetClampMacro(NearFieldLength, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(NearFieldLength, double);
   ///@}
 
   ///@{
@@ -275,6 +310,8 @@ protected:
   int NumberOfCones = 6;
   double ConeAperture = 0.0;
   double ConeLevelBias = 0.0;
+  int NearFieldRays = 16;
+  double NearFieldLength = 2.5;
   int VoxelResolution = 64;
   int RaysPerFrame = 4;
   int TotalRays = 256;

@@ -6,6 +6,10 @@
 // density rho (the covered fraction of a voxel of that level, edge 2^L) becomes the opacity of
 // the step length s as 1 - (1 - rho)^(s / 2^L); the march stops at R or at opacity 0.99.
 // A = sum_i w_i (1 - opacity_i), with cosine weights w_i that sum to 1.
+// With a near field (PARTICLEAO_NEAR_RAYS > 0, glsl/AONearField.glsl: the rays' openness within
+// uNearLength of the surface, exact against the spheres), cone i starts at uFarStart (that
+// length, in voxels) from the surface point itself, and w_i is the summed openness of its rays
+// over the number of rays: A = mean over rays of (open near) x (the far transmittance of its cone).
 
 uniform sampler3D uPyramid;
 uniform vec3 uInvPaddedDims; // 1 / texture level-0 dimensions
@@ -17,30 +21,68 @@ uniform float uMaxLod;       // the coarsest level built (only reachable levels 
 uniform float uStartOffset;  // voxels along the normal before the first sample
 uniform float uStepFactor;   // step length / cone diameter
 uniform float uLodBias;      // levels finer than the footprint's
+uniform float uVoxelSize;    // h in world units
+uniform vec3 uVoxelToGrid;   // the voxel grid's corner in the hash grid's frame (world units)
+uniform int uConeRays[32];   // bit mask of the near-field rays (glsl/AONearField.glsl) of cone i
+uniform float uFarStart;     // voxels along the cone before its first sample, with a near field
 
 vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
 {
   vec3 b1, b2;
   ParticleAOBasis(n, b1, b2);
   vec3 origin = p + n * uStartOffset;
+#if PARTICLEAO_NEAR_RAYS > 0
+  // Beyond the loop budget (a pile of coincident spheres), cones from the surface instead.
+  float open[PARTICLEAO_NEAR_RAYS];
+  bool nearDone =
+    ParticleAONearField(p * uVoxelSize + uVoxelToGrid + n * (1e-3 * uMaxRadius), n, b1, b2, open);
+  if (nearDone)
+  {
+    origin = p;
+  }
+#else
+  const bool nearDone = false;
+#endif
+  // Beyond a near field the cones read one level finer (measured on the accuracy suite, R = 6
+  // radii on the drum: worst RMSE 0.083 -> 0.056; proteins within 0.006; 0.5, 0.75 and 1.5
+  // levels, and opacity scaled by 0.8-0.9, trade the drum against the proteins).
+  float lodBias = uLodBias + (nearDone ? 1.0 : 0.0);
   float A = 0.0;
   for (int i = 0; i < uCones; ++i)
   {
+    float weight = uConeWeights[i];
+    float t = 0.0;
+#if PARTICLEAO_NEAR_RAYS > 0
+    if (nearDone)
+    {
+      // The cone's near rays: their openness summed, each ray weighing 1 / PARTICLEAO_NEAR_RAYS.
+      weight = 0.0;
+      for (int k = 0; k < PARTICLEAO_NEAR_RAYS; ++k)
+      {
+        weight += ((uConeRays[i] >> k) & 1) != 0 ? open[k] : 0.0;
+      }
+      weight /= float(PARTICLEAO_NEAR_RAYS);
+      t = uFarStart;
+    }
+#endif
+    if (weight <= 0.0)
+    {
+      continue;
+    }
     vec3 dir = normalize(b1 * uConeDirs[i].x + b2 * uConeDirs[i].y + n * uConeDirs[i].z);
     float opacity = 0.0;
-    float t = 0.0;
     while (t < uAORadius && opacity < 0.99)
     {
       float d = max(1.0, 2.0 * t * uTanHalfAperture);
       float step = min(d * uStepFactor, uAORadius - t);
-      float lod = clamp(log2(d) - uLodBias, 0.0, uMaxLod);
+      float lod = clamp(log2(d) - lodBias, 0.0, uMaxLod);
       vec3 q = origin + dir * (t + 0.5 * step);
       float rho = clamp(textureLod(uPyramid, q * uInvPaddedDims, lod).r, 0.0, 1.0);
       float alpha = 1.0 - pow(1.0 - rho, step / exp2(lod));
       opacity += (1.0 - opacity) * alpha;
       t += step;
     }
-    A += uConeWeights[i] * (1.0 - min(opacity, 1.0));
+    A += weight * (1.0 - min(opacity, 1.0));
   }
   return vec4(A, 1.0, 0.0, 0.0);
 }

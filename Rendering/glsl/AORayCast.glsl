@@ -7,16 +7,11 @@
 // A box row of cells (x0..x1, y, z) is one contiguous run of the sorted particles.
 // Output: (visible rays, rays traced); rays accumulate over frames by additive blending.
 
-layout(std430, binding = 0) readonly buffer ParticleAOCellStarts { uint cellStarts[]; };
-layout(std430, binding = 1) readonly buffer ParticleAOSortedParticles { vec4 sortedParticles[]; };
+// The grid's buffers and uniforms: glsl/AOHashGrid.glsl.
 layout(std430, binding = 2) buffer ParticleAOOverBudget { uint overBudget; };
 
-uniform ivec3 uCellDims;
-uniform float uInvCellSize;
-uniform float uMaxRadius;
 uniform int uRays;      // rays per pixel in this frame
 uniform uint uFrame;    // seeds the random numbers
-uniform uint uBudget;   // most loop iterations per pixel (llvmpipe stops loops at 65,535); 0 = none
 
 uint ParticleAOHash(uint v)
 {

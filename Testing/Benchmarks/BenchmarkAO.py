@@ -4,7 +4,8 @@ Embree reference (Testing/Reference), on one turned view of real data.
 
     PYTHONPATH=build/lib/python3/dist-packages Utilities/with-xvfb.sh /usr/bin/python3 \\
         Testing/Benchmarks/BenchmarkAO.py [--size 1024] [--ref-rays 1024] [--runs 5] \\
-        [--data Data/1tii.pdb] [--view 35,25,20] [--reference build/bin/ParticleAOReferenceAO] \\
+        [--data Data/1tii.pdb] [--view 35,25,20] [--near 16/2.5,0/0] \\
+        [--reference build/bin/ParticleAOReferenceAO] \\
         [--plots Testing/Benchmarks]
 
 The view is VTK's default camera turned by --view = azimuth, elevation, roll (degrees): not the
@@ -21,6 +22,7 @@ recompute the AO (the view is marked modified; the GPU scene is not rebuilt), en
 pixel read so that the GPU work is included. Pass times come from the mapper's MeasureTimes.
 """
 import argparse
+import itertools
 import math
 import os
 import statistics
@@ -123,6 +125,8 @@ def main():
     p.add_argument("--runs", type=int, default=5)
     p.add_argument("--cones", default="3,6,9,16")
     p.add_argument("--apertures", default="0,45,90", help="degrees, 0 = automatic")
+    p.add_argument("--near", default="16/2.5,0/0",
+                   help="near fields, rays/length in largest radii (0/0 = none; the first is pictured)")
     p.add_argument("--plots", default=None, help="folder for the plot and the pictures")
     p.add_argument("--view", default="35,25,20", help="azimuth,elevation,roll from VTK's default view")
     p.add_argument("--reference", default=os.environ.get(
@@ -192,7 +196,11 @@ def main():
     m.SetAOModeToConeTraced()
     ours.window.Render()
     build_ms = m.GetSceneBuildTime()
-    for cones in [int(c) for c in args.cones.split(",")]:
+    nears = [tuple(float(v) for v in n.split("/")) for n in args.near.split(",")]
+    for (near_rays, near_length), cones in itertools.product(nears, [int(c) for c in args.cones.split(",")]):
+        m.SetNearFieldRays(int(near_rays))
+        m.SetNearFieldLength(near_length)
+        near = f", near {int(near_rays)} rays {near_length:g} r" if near_rays > 0 else ", no near field"
         for aperture in [float(a) for a in args.apertures.split(",")]:
             m.SetNumberOfCones(cones)
             m.SetConeAperture(aperture)
@@ -204,10 +212,11 @@ def main():
             A = ao_image(m, size)
             rmse, rmse_c, worst, ex_rmse, ex_mean = errors(A, ref, mask, args.ref_rays, exact)
             split = [statistics.median(p[i] for p in passes) for i in range(3)]
-            label = f"ConeTraced {cones} cones, aperture {'auto' if aperture == 0 else f'{aperture:g} deg'}"
+            label = (f"ConeTraced {cones} cones, aperture {'auto' if aperture == 0 else f'{aperture:g} deg'}"
+                     + near)
             rows.append((label, statistics.median(times), split, rmse, rmse_c, worst, f"{cones}/{aperture:g}",
                          ex_rmse, ex_mean))
-            if args.plots and cones == default_cones and aperture == 0:
+            if args.plots and cones == default_cones and aperture == 0 and pictured is None:
                 ours.window.Render()
                 ours.png(os.path.join(args.plots, "ao-conetraced.png"))
                 pictured = label

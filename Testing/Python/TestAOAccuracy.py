@@ -7,10 +7,12 @@ Per view, over the pixels both images cover:
   RayCast, converged with 1024 rays:   RMSE <= 0.02 and |mean A - reference mean A| <= 0.01
   ConeTraced with the mapper defaults: RMSE and |mean error| within the bars of CONE below
 and the two images cover the same pixels (at most 0.5 % of them differ, silhouettes only).
-The ConeTraced bars are the present estimator's error with a margin (measured on every view,
-Testing/Benchmarks/RESULTS.md), a guard against regressions such as a wrong frame; they are not
-the accuracy the estimator should have (0.06, then 0.03: issues 13 and 18): the mean-density
-pyramid dilutes thin layers of grains (drum: A too bright by 0.09-0.12 on every view).
+The ConeTraced RMSE bar is issue 13's 0.06 on every view (issue 18's 0.03 is not met yet); the
+mean-error bars are the present estimator's with a margin. With the exact near field (the mapper's
+NearFieldRays, NearFieldLength) the error left is the far field's, beyond 2.5 radii, at the larger
+AO radius: the mean-density pyramid makes proteins too dark (mean error -0.02 to -0.035) and the
+granular drum too bright (up to +0.022); without the near field the RMSE is 0.064-0.072 on the
+proteins and 0.11-0.15 on the drum, and every data set fails the bar.
 The reference uses 32 x 32 stratified cosine-weighted rays per pixel (its own error is far below
 RayCast's 1024 random rays: 0.014 RMS at these radii). A failure names the view; every view's
 row is printed.
@@ -34,9 +36,9 @@ from reference_ao import camera_of, reference_image  # noqa: E402
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 SIZE = (128, 128)
 RAY_RMSE, RAY_MEAN, COVER = 0.02, 0.01, 0.005
-# Data set -> ConeTraced (RMSE, |mean error|) bars; measured at most (0.071, 0.007) on il2,
-# (0.072, 0.037) on adk and (0.151, 0.119) on the drum.
-CONE = {"il2": (0.085, 0.02), "adk": (0.085, 0.05), "drum": (0.17, 0.14)}
+# Data set -> ConeTraced (RMSE, |mean error|) bars; measured at most (0.054, 0.035) on il2,
+# (0.050, 0.034) on adk and (0.056, 0.022) on the drum (the worst views are at the larger radius).
+CONE = {"il2": (0.06, 0.04), "adk": (0.06, 0.04), "drum": (0.06, 0.03)}
 RAYS, RAYS_PER_FRAME, REFERENCE_RAYS_SQRT = 1024, 16, 32
 
 

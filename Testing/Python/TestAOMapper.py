@@ -80,7 +80,7 @@ def form_factor(p, centre, a):
 # Tolerances (|A - exact|), from the measurements in RESULTS.md with a margin.
 RAY_MC = 0.03  # 512 rays x 9 pixels: 4 sigma of the Monte Carlo estimate is below 0.03
 RAY_TOP = 0.01  # a pixel centre lies up to half a pixel from the top point: neighbours graze it
-CONE_OPEN = 0.11  # measured 0.042 (lone sphere), 0.089 (plane) with 6 cones (9: 0.028, 0.064)
+CONE_OPEN = 0.05  # measured 0.000 (lone sphere), 0.032 (plane) with the near field (cones only: 0.042, 0.089)
 CONE_ANALYTIC = 0.09  # measured at most 0.072 with 6 cones (9: 0.057)
 CONE_CLOSED = 0.05  # 32 cones, 2 levels finer (measured 0.007); defaults: see case_closed
 
@@ -130,11 +130,12 @@ def case_closed():
     check(centre == 0.0, f"RayCast: point inside the shell, A = {centre:.4f} (exact 0)")
     check(np.isfinite(A).all(), "RayCast: the shell fills the view")
     # Cone tracing on a mean-density pyramid sees through a shell one sphere thick at coarse
-    # levels (documented at SetConeLevelBias): with the defaults A is far from 0 (measured
-    # 0.70 with 6 cones), with 32 cones reading 2 levels finer it is within CONE_CLOSED.
+    # levels (documented at SetConeLevelBias): the shell is 4.2 radii away, beyond the exact near
+    # field (NearFieldLength 2.5), so with the defaults A is far from 0 (measured 0.51; cones
+    # only: 0.70), with 32 cones reading 2 levels finer it is within CONE_CLOSED.
     A = v.render_ao("ConeTraced")
     default = v.around(A, [0, 0, 1.0], 2)
-    check(default < 0.75, f"ConeTraced defaults: A = {default:.4f} inside the shell (known dilution, < 0.75)")
+    check(default < 0.6, f"ConeTraced defaults: A = {default:.4f} inside the shell (known dilution, < 0.6)")
     v.mapper.SetNumberOfCones(32)
     v.mapper.SetConeLevelBias(2.0)
     A = v.render_ao("ConeTraced")

@@ -39,8 +39,11 @@ VIEWS = [(30, 0, 0), (40, 50, 40), (100, -60, 75)]
 STEPS = 4
 # Measured on this machine (llvmpipe; the printed table has every stop's numbers):
 SERIAL_RMSE = 0.005  # Cone Traced, representation vs serial mapper: measured 0.0000
-CONE_MEAN = 0.02     # Cone Traced (defaults) |mean A - reference's|: measured 0.0002-0.0078
-CONE_RMSE = 0.08     # Cone Traced (defaults) vs reference: measured 0.061-0.067
+# Cone Traced (defaults, exact near field): measured RMSE 0.043-0.045 (cones only: 0.061-0.067)
+# and mean A 0.020-0.026 below the reference's (cones only: within 0.008, their errors of both
+# signs cancelled): the far field's pyramid makes compact molecules too dark (TestAOAccuracy.py).
+CONE_MEAN = 0.035    # Cone Traced (defaults) |mean A - reference's|
+CONE_RMSE = 0.06     # Cone Traced (defaults) vs reference
 RAY_MEAN = 0.01      # Ray Cast 1024 rays |mean A - reference's|: measured 0.0003
 RAY_RMSE = 0.02      # Ray Cast 1024 rays vs reference (1024 rays): measured 0.0136
 
