@@ -78,12 +78,23 @@ bool ParticleAONearField(vec3 p, vec3 n, vec3 b1, vec3 b2, out float open[PARTIC
         float oc2 = dot(oc, oc);
         float r2 = sphere.w * sphere.w;
         float far = uNearLength + sphere.w;
-        // Out of reach, below the tangent plane, or the pixel's own sphere (p on it).
-        if (oc2 <= r2 || oc2 > far * far || dot(oc, n) > sphere.w)
+        // Out of reach, or below the tangent plane (the pixel's own sphere too: p lies on it, a
+        // little outside, so oc is r along n).
+        if (oc2 > far * far || dot(oc, n) > sphere.w)
         {
           continue;
         }
         vec3 local = vec3(dot(oc, b1), dot(oc, b2), dot(oc, n));
+        if (oc2 <= r2)
+        {
+          // p inside another sphere (where two spheres meet, within the depth's rounding): a ray
+          // into it (towards its centre) is closed at once.
+          for (int k = 0; k < PARTICLEAO_NEAR_RAYS; ++k)
+          {
+            open[k] = dot(local, uNearDirs[k]) < 0.0 ? 0.0 : open[k];
+          }
+          continue;
+        }
         float invWidth = uNearTan > 0.0 ? 1.0 / (2.0 * sqrt(oc2) * uNearTan) : 1e30;
         for (int k = 0; k < PARTICLEAO_NEAR_RAYS; ++k)
         {

@@ -5,7 +5,8 @@ projections, an actor rotated, moved and scaled, and VTK's default view.
 
 Per view, over the pixels both images cover:
   RayCast, converged with 1024 rays:   RMSE <= 0.02 and |mean A - reference mean A| <= 0.01
-  ConeTraced with the mapper defaults: RMSE and |mean error| within the bars of CONE below
+  ConeTraced with the mapper defaults: RMSE and |mean error| within the bars of CONE below,
+                                       the largest pixel error within CONE_MAX
 and the two images cover the same pixels (at most 0.5 % of them differ, silhouettes only).
 The ConeTraced RMSE bar is issue 13's 0.06 on every view (issue 18's 0.03 is not met yet); the
 mean-error bars are the present estimator's with a margin. With the exact near field (the mapper's
@@ -39,6 +40,10 @@ RAY_RMSE, RAY_MEAN, COVER = 0.02, 0.01, 0.005
 # Data set -> ConeTraced (RMSE, |mean error|) bars; measured at most (0.054, 0.035) on il2,
 # (0.050, 0.034) on adk and (0.056, 0.022) on the drum (the worst views are at the larger radius).
 CONE = {"il2": (0.06, 0.04), "adk": (0.06, 0.04), "drum": (0.06, 0.03)}
+# Data set -> ConeTraced largest |A - reference| of a pixel: issue 18's 0.25 where it is met
+# (measured 0.156 / 0.206 on il2, 0.166 / 0.205 on adk); the drum's larger radius is the far
+# field's (measured 0.227 / 0.332).
+CONE_MAX = {"il2": 0.25, "adk": 0.25, "drum": 0.35}
 RAYS, RAYS_PER_FRAME, REFERENCE_RAYS_SQRT = 1024, 16, 32
 
 
@@ -183,7 +188,8 @@ def main():
                          (cr["rmse"] <= RAY_RMSE, f"RayCast RMSE {cr['rmse']:.4f} (<= {RAY_RMSE})"),
                          (abs(cr["mean"]) <= RAY_MEAN, f"RayCast mean error {cr['mean']:+.4f} (<= {RAY_MEAN})"),
                          (cc["rmse"] <= CONE[name][0], f"ConeTraced RMSE {cc['rmse']:.4f} (<= {CONE[name][0]})"),
-                         (abs(cc["mean"]) <= CONE[name][1], f"ConeTraced mean error {cc['mean']:+.4f} (<= {CONE[name][1]})")):
+                         (abs(cc["mean"]) <= CONE[name][1], f"ConeTraced mean error {cc['mean']:+.4f} (<= {CONE[name][1]})"),
+                         (cc["max"] <= CONE_MAX[name], f"ConeTraced max error {cc['max']:.3f} (<= {CONE_MAX[name]})")):
             if not ok:
                 failures.append(f"{name} R={R:.3g} view {view}: {what}")
     if scene.log["errors"] or scene.log["warnings"]:
