@@ -144,18 +144,27 @@ public:
    * occlusion of a packed sphere surface comes from, and where the mean-density pyramid is
    * coarsest relative to the geometry (crevices too dark on proteins, granular heaps too bright).
    * Measured on the AO accuracy suite (TestAOAccuracy.py: 14 views x il2, adk, drum x 2 radii,
-   * worst view RMSE against the Embree reference; frame at 1024^2 relative to
-   * vtkSSAOPass kernel 32 on 1tii.pdb, llvmpipe, 2 cores, side by side, medians):
-   *  | near field            | il2         | adk         | drum        | frame / SSAO-32 |
-   *  | none (cones only)     | 0.066 0.071 | 0.068 0.072 | 0.138 0.151 | 1.5-1.6         |
-   *  | 2 radii, 16 rays      | 0.035 0.064 | 0.030 0.060 | 0.036 0.098 | 2.9-3.2 (*)     |
-   *  | 2.5 radii, 16 rays    | 0.031 0.054 | 0.030 0.050 | 0.036 0.056 | 3.2-3.6         |
-   *  | 2.5 radii, 12 rays    |             |             |             | 3.2             |
-   * (the two numbers: AO radius 4 and 10 A on proteins, 2.5 and 6 mean radii on the drum; (*)
-   * with cones read at their own level). The default 2.5 radii, 16 rays is the cheapest setting
-   * measured that keeps every view within RMSE 0.06; it costs about twice the frame of cones
-   * alone on llvmpipe (the hash grid walk around each pixel), so it misses the 1.5 x SSAO-32
-   * frame of issue 18 there; NearFieldRays 0 is the fast, less exact choice.
+   * worst view's RMSE against the Embree reference; the two numbers: AO radius 4 and 10 A on the
+   * proteins, 2.5 and 6 mean radii on the drum) and the frame at 1024^2 on 1tii.pdb against
+   * vtkOpenGLSphereMapper + vtkSSAOPass kernel 32, timed as BenchmarkAO.py does, side by side in
+   * one run (llvmpipe on 2 cores under a load of 8: about +-20 %; medians of 5):
+   *  | rays, length | il2         | adk         | drum        | frame / SSAO-32 |
+   *  | none         | 0.066 0.071 | 0.068 0.072 | 0.138 0.151 | 1.7             |
+   *  | 8, 2.5       | 0.051 0.084 | 0.049 0.080 | 0.058 0.072 | 3.2             |
+   *  | 12, 2.5      | 0.039 0.056 | 0.037 0.055 | 0.044 0.062 | 3.4             |
+   *  | 16, 2        | 0.034 0.063 | 0.030 0.062 | 0.036 0.061 |                 |
+   *  | 16, 2.5      | 0.031 0.054 | 0.030 0.050 | 0.036 0.056 | 3.2             |
+   *  | 16, 3        | 0.031 0.045 | 0.030 0.042 | 0.036 0.054 | 3.7             |
+   *  | 24, 2.5      | 0.023 0.052 | 0.023 0.049 | 0.026 0.050 | 3.7             |
+   *  | 32, 2.5      | 0.019 0.048 | 0.021 0.044 | 0.021 0.048 | 4.8             |
+   *  | 32, 6 (= R)  | 0.019 0.021 | 0.021 0.020 | 0.021 0.032 | 7.7             |
+   * The default, 16 rays over 2.5 radii, is the cheapest measured that keeps every view within
+   * RMSE 0.06 (12 rays or 2 radii leave a data set at 0.061-0.063); more rays cost little more
+   * (the walk through the hash grid around each pixel dominates), a longer near field much more.
+   * The error left is the far field's at the larger radius (proteins too dark by 0.02-0.035 on
+   * average, the drum up to 0.022 too bright): the mean-density pyramid. The near field costs
+   * about twice the frame of cones alone on llvmpipe, so the frame misses issue 18's
+   * 1.5 x SSAO-32 there; NearFieldRays 0 is the fast, less exact choice.
    */
   vtkSetClampMacro(NearFieldRays, int, 0, 32);
   vtkGetMacro(NearFieldRays, int);
