@@ -70,6 +70,28 @@
         <Documentation>Cone Traced: each cone's full opening angle in degrees. 0 = automatic
           (cones of equal solid angle).</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="NearFieldRays" label="Near Field Rays" command="SetNearFieldRays"
+        number_of_elements="1" default_values="16" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="32"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AOMode"
+            value="1"/>
+        </Hints>
+        <Documentation>Cone Traced: rays traced exactly against the spheres near each surface
+          point, before the cones take over (0 = cones only: faster, less exact; see
+          vtkParticleAOMapper::SetNearFieldRays).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="NearFieldLength" label="Near Field Length"
+        command="SetNearFieldLength" number_of_elements="1" default_values="2.5"
+        panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AOMode"
+            value="1"/>
+        </Hints>
+        <Documentation>Cone Traced: how far the near field's rays reach, in units of the largest
+          particle radius (at most AO Radius).</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="ConeLevelBias" label="Cone Level Bias"
         command="SetConeLevelBias" number_of_elements="1" default_values="0"
         panel_visibility="advanced">
@@ -138,6 +160,8 @@
             <Property name="NumberOfCones"/>
             <Property name="ConeAperture" panel_visibility="advanced"/>
             <Property name="ConeLevelBias" panel_visibility="advanced"/>
+            <Property name="NearFieldRays" panel_visibility="advanced"/>
+            <Property name="NearFieldLength" panel_visibility="advanced"/>
             <Property name="VoxelResolution" panel_visibility="advanced"/>
             <Property name="RaysPerFrame" panel_visibility="advanced"/>
             <Property name="TotalRays"/>
@@ -170,6 +194,8 @@
             <Property name="NumberOfCones"/>
             <Property name="ConeAperture" panel_visibility="advanced"/>
             <Property name="ConeLevelBias" panel_visibility="advanced"/>
+            <Property name="NearFieldRays" panel_visibility="advanced"/>
+            <Property name="NearFieldLength" panel_visibility="advanced"/>
             <Property name="VoxelResolution" panel_visibility="advanced"/>
             <Property name="RaysPerFrame" panel_visibility="advanced"/>
             <Property name="TotalRays"/>

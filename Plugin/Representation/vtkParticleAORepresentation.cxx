@@ -293,6 +293,22 @@ void vtkParticleAORepresentation::SetConeLevelBias(double bias)
   }
 }
 
+void vtkParticleAORepresentation::SetNearFieldRays(int rays)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetNearFieldRays(rays);
+  }
+}
+
+void vtkParticleAORepresentation::SetNearFieldLength(double radii)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetNearFieldLength(radii);
+  }
+}
+
 void vtkParticleAORepresentation::SetVoxelResolution(int resolution)
 {
   for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))

@@ -66,6 +66,8 @@ public:
   void SetNumberOfCones(int cones);
   void SetConeAperture(double degrees);
   void SetConeLevelBias(double bias);
+  void SetNearFieldRays(int rays);
+  void SetNearFieldLength(double radii);
   void SetVoxelResolution(int resolution);
   void SetRaysPerFrame(int rays);
   void SetTotalRays(int rays);

@@ -98,6 +98,8 @@ defaults = {
     "NumberOfCones": (display.NumberOfCones, fresh.GetNumberOfCones()),
     "ConeAperture": (display.ConeAperture, fresh.GetConeAperture()),
     "ConeLevelBias": (display.ConeLevelBias, fresh.GetConeLevelBias()),
+    "NearFieldRays": (display.NearFieldRays, fresh.GetNearFieldRays()),
+    "NearFieldLength": (display.NearFieldLength, fresh.GetNearFieldLength()),
     "VoxelResolution": (display.VoxelResolution, fresh.GetVoxelResolution()),
     "RaysPerFrame": (display.RaysPerFrame, fresh.GetRaysPerFrame()),
     "TotalRays": (display.TotalRays, fresh.GetTotalRays()),
@@ -107,6 +109,12 @@ for name, (got, want) in defaults.items():
     check(got == want, f"{name} defaults to the mapper's {want!r} (got {got!r})")
 check(list(display.RadiusArray) == ["POINTS", "radius"], f"RadiusArray defaults to 'radius' ({list(display.RadiusArray)})")
 mapper = mapper_of(display, view)
+display.NearFieldRays = 4
+display.NearFieldLength = 3.0
+check(mapper.GetNearFieldRays() == 4 and mapper.GetNearFieldLength() == 3.0,
+      "NearFieldRays and NearFieldLength reach the mapper")
+display.NearFieldRays = fresh.GetNearFieldRays()
+display.NearFieldLength = fresh.GetNearFieldLength()
 
 # 1. AO mode None, shaded: as vtkOpenGLSphereMapper, nothing built.
 none_path, none_shaded = screenshot(view, "none_shaded")
