@@ -3,6 +3,7 @@
 #include "ParticleAOHashGridKernels.h"
 #include "ParticleAOParticles.h"
 #include "ParticleAOTimer.h"
+#include "ParticleAOVoxelizerKernels.h" // MergeDuplicates, CPUThreads
 #include "vtkParticleGLContext.h"
 
 #include "vtkFloatArray.h"
@@ -30,6 +31,10 @@ struct vtkParticleHashGrid::Internals
   vtkSmartPointer<vtkIdTypeArray> CellStarts;
   vtkSmartPointer<vtkIdTypeArray> SortedIds;
   vtkSmartPointer<vtkFloatArray> SortedParticles;
+  // MergeDuplicates: per particle of the GPU grid, its multiplicity and its input id (both empty
+  // when nothing was merged).
+  std::vector<std::uint32_t> Multiplicities;
+  std::vector<std::uint32_t> KeptIds;
 
   void ReleaseGPU()
   {
@@ -155,6 +160,8 @@ bool vtkParticleHashGrid::Build(BuildStatus& status)
   impl.CellStarts = nullptr;
   impl.SortedIds = nullptr;
   impl.SortedParticles = nullptr;
+  impl.Multiplicities.clear();
+  impl.KeptIds.clear();
   this->BackendUsed.clear();
   this->UploadTime = this->HashTime = this->ScanTime = this->SortTime = 0.0;
 
@@ -214,9 +221,37 @@ bool vtkParticleHashGrid::Build(BuildStatus& status)
   }
 
   particleao::HashGridTimes times;
+  double mergeMs = 0.0; // MergeDuplicates on the host, counted with the upload
   if (useGPU)
   {
     const long long maxBytes = impl.Context->GetMaxStorageBlockSize();
+    // Identical spheres merged on the host: the CPU counting sort, then the CPU Exact kernel's
+    // per-cell duplicate detection; the GPU grid is built from the kept spheres.
+    std::vector<float> kept;
+    const double m0 = particleao::NowMs();
+    if (this->MergeDuplicates && particles.Count > 1)
+    {
+      particleao::HashGridCPU cpu;
+      particleao::HashGridTimes cpuTimes;
+      cpu.Build(particles.XYZR.data(), particles.Count, impl.Layout, cpuTimes);
+      const particleao::UniqueSpheres unique =
+        particleao::MergeDuplicates(cpu, nullptr, particleao::CPUThreads());
+      if (unique.Index.size() < particles.Count)
+      {
+        kept.resize(4 * unique.Index.size());
+        impl.KeptIds.resize(unique.Index.size());
+        for (std::size_t u = 0; u < unique.Index.size(); ++u)
+        {
+          const std::uint32_t id = cpu.SortedIds[unique.Index[u]];
+          impl.KeptIds[u] = id;
+          std::copy_n(particles.XYZR.data() + 4 * std::size_t(id), 4, kept.data() + 4 * u);
+        }
+        impl.Multiplicities = unique.Count;
+      }
+    }
+    mergeMs = particleao::NowMs() - m0;
+    const float* upload = kept.empty() ? particles.XYZR.data() : kept.data();
+    const std::size_t uploadCount = kept.empty() ? particles.Count : kept.size() / 4;
     try
     {
       impl.Context->Run([&] {
@@ -224,7 +259,7 @@ bool vtkParticleHashGrid::Build(BuildStatus& status)
         {
           impl.GPU.reset(new particleao::HashGridGPU);
         }
-        impl.GPU->Build(particles.XYZR.data(), particles.Count, impl.Layout, maxBytes, times);
+        impl.GPU->Build(upload, uploadCount, impl.Layout, maxBytes, times);
       });
     }
     catch (const std::exception& e)
@@ -243,7 +278,7 @@ bool vtkParticleHashGrid::Build(BuildStatus& status)
     impl.CPU.Build(particles.XYZR.data(), particles.Count, impl.Layout, times);
     this->BackendUsed = "CPU";
   }
-  this->UploadTime = prepare + times.Upload;
+  this->UploadTime = prepare + mergeMs + times.Upload;
   this->HashTime = times.Hash;
   this->ScanTime = times.Scan;
   this->SortTime = times.Sort;
@@ -305,6 +340,10 @@ vtkIdTypeArray* vtkParticleHashGrid::GetSortedIds()
     {
       std::vector<std::uint32_t> ids;
       impl.Context->Run([&] { ids = impl.GPU->ReadSortedIds(); });
+      for (std::uint32_t& id : ids)
+      {
+        id = impl.KeptIds.empty() ? id : impl.KeptIds[id]; // the kept sphere's input id
+      }
       impl.SortedIds = ToIdArray(ids, "SortedIds");
     }
     else
@@ -332,7 +371,7 @@ vtkFloatArray* vtkParticleHashGrid::GetSortedParticles()
     impl.SortedParticles = vtkSmartPointer<vtkFloatArray>::New();
     impl.SortedParticles->SetName("SortedParticles");
     impl.SortedParticles->SetNumberOfComponents(4);
-    impl.SortedParticles->SetNumberOfTuples(static_cast<vtkIdType>(impl.Count));
+    impl.SortedParticles->SetNumberOfTuples(static_cast<vtkIdType>(values.size() / 4));
     std::copy(values.begin(), values.end(), impl.SortedParticles->GetPointer(0));
   }
   return impl.SortedParticles;
@@ -347,6 +386,16 @@ vtkIdType vtkParticleHashGrid::GetGPUBytes()
 particleao::HashGridGPU* vtkParticleHashGrid::GetGPUGrid()
 {
   return this->Impl->Built ? this->Impl->GPU.get() : nullptr;
+}
+
+const std::vector<std::uint32_t>& vtkParticleHashGrid::GetMultiplicities()
+{
+  return this->Impl->Multiplicities;
+}
+
+vtkIdType vtkParticleHashGrid::GetMergedDuplicates()
+{
+  return this->Impl->KeptIds.empty() ? 0 : vtkIdType(this->Impl->Count - this->Impl->KeptIds.size());
 }
 
 const particleao::HashGridCPU* vtkParticleHashGrid::GetCPUGrid()
@@ -376,6 +425,8 @@ void vtkParticleHashGrid::ReleaseResources()
   this->Impl->CellStarts = nullptr;
   this->Impl->SortedIds = nullptr;
   this->Impl->SortedParticles = nullptr;
+  this->Impl->Multiplicities.clear();
+  this->Impl->KeptIds.clear();
   this->Impl->Built = false;
 }
 

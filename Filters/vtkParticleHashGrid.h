@@ -42,6 +42,7 @@
 #include "vtkObject.h"
 #include "vtkSmartPointer.h" // For ivars
 
+#include <cstdint> // For GetMultiplicities
 #include <memory> // For the private implementation
 #include <string> // For ivars
 #include <vector> // For BuildStatus
@@ -144,6 +145,23 @@ public:
 
   ///@{
   /**
+   * Merge identical spheres (same four floats: centre relative to the origin, radius) before the
+   * GPU sees them, for kernels that weigh each sphere by its multiplicity (vtkParticleVoxelizer's
+   * GPU path): the GPU grid then holds one sphere per set of identical ones (the first in the
+   * CPU counting sort's order), GetMultiplicities() says how many each stands for, and
+   * GetCellStarts(), GetSortedIds() (input ids of the kept spheres) and GetSortedParticles() list
+   * the kept spheres only. Costs a CPU counting sort and a per-cell sort on the host. No effect
+   * on the CPU backend. Default off.
+   */
+  vtkSetMacro(MergeDuplicates, bool);
+  vtkGetMacro(MergeDuplicates, bool);
+  vtkBooleanMacro(MergeDuplicates, bool);
+  /// Spheres of the last Build() merged into an identical one (0 unless MergeDuplicates).
+  vtkIdType GetMergedDuplicates();
+  ///@}
+
+  ///@{
+  /**
    * The GL context the GPU backend runs in. Default is vtkParticleGLContext::GetGlobal().
    */
   void SetContext(vtkParticleGLContext* context);
@@ -221,6 +239,9 @@ public:
   const particleao::HashGridCPU* GetCPUGrid();
   /// The layout of the last Build().
   const particleao::HashGridLayout& GetLayout();
+  /// With MergeDuplicates, per particle of GetGPUGrid() in its input order, how many identical
+  /// spheres it stands for; empty when nothing was merged (each counts once).
+  const std::vector<std::uint32_t>& GetMultiplicities();
 
   /// What a Build(BuildStatus&) had to say: the error of a failed build, the warnings of any.
   struct BuildStatus
@@ -257,6 +278,7 @@ protected:
   vtkIdType MaxNumberOfCells = vtkIdType(1) << 24;
   int Backend = AUTO;
   bool UseLayoutHint = false;
+  bool MergeDuplicates = false;
   double HintBounds[6] = { 0, -1, 0, -1, 0, -1 };
   double HintMaxRadius = 0.0;
   vtkIdType HintCount = 0;

@@ -482,6 +482,7 @@ bool vtkParticleVoxelizer::Internals::BuildHashGrid(
   grid->SetRadiusArrayName(radii && radii->GetName() ? radii->GetName() : "");
   grid->SetRadius(self.Radius);
   grid->SetBackend(this->ChooseBackend(self));
+  grid->SetMergeDuplicates(true); // the GPU kernels weigh a kept sphere by its multiplicity
   if (whole)
   {
     grid->SetLayoutHint(whole->SphereBounds, whole->MaxRadius, whole->Count);
@@ -596,8 +597,9 @@ bool vtkParticleVoxelizer::Internals::VoxelizeOnGPU(vtkParticleVoxelizer& self,
       }
       else
       {
-        this->GPU->Voxelize(
-          *grid->GetGPUGrid(), frame, settings, m, atomicFloat, maxBytes, result.VoxelizeMs);
+        this->GPU->Voxelize(*grid->GetGPUGrid(), frame, settings, m, atomicFloat, maxBytes,
+          result.VoxelizeMs, grid->GetMultiplicities());
+        result.MergedDuplicates = double(grid->GetMergedDuplicates());
       }
       this->GPU->BuildPyramid(levels, result.PyramidMs);
       const double r0 = particleao::NowMs();
@@ -780,6 +782,10 @@ void vtkParticleVoxelizer::AddFieldData(vtkDataObject* output, const Result& res
   if (!result.Atomics.empty())
   {
     AddString(fd, "atomics_used", result.Atomics.c_str());
+  }
+  if (result.GPU && !result.Split)
+  {
+    AddValue(fd, "merged_duplicates", result.MergedDuplicates); // on the host, before the GPU
   }
   if (result.GPU && result.GatherPasses > 0)
   {

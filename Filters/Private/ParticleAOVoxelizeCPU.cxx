@@ -109,14 +109,7 @@ void ParallelItems(std::size_t count, int threads, Work&& work)
   ParallelWorkers(count, threads, [&](std::size_t item, int) { work(item); });
 }
 
-// Identical spheres merged per cell (they share a cell): each unique sphere's index in the
-// hash grid's order, its multiplicity, and the cells' starts in this list.
-struct UniqueSpheres
-{
-  std::vector<std::uint32_t> Index;
-  std::vector<std::uint32_t> Count;
-  std::vector<std::uint32_t> CellStarts;
-};
+}
 
 // `exact` (4 doubles per sorted particle) or else the grid's floats decide what is identical.
 UniqueSpheres MergeDuplicates(const HashGridCPU& grid, const double* exact, int threads)
@@ -203,8 +196,6 @@ UniqueSpheres MergeDuplicates(const HashGridCPU& grid, const double* exact, int 
     }
   });
   return u;
-}
-
 }
 
 std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame& frame,

@@ -29,6 +29,8 @@ struct VoxelizerGPU::Internals
   std::vector<std::array<int, 3>> Dims;
   GLBuffer More;          // gather: set when a voxel has candidates left for another pass
   GLBuffer Progress;      // gather: per voxel, where the next pass starts
+  GLBuffer Multiplicity;  // per particle in input order: the identical spheres it stands for
+  bool HaveMultiplicity = false; // Multiplicity holds this voxelization's values
   int GatherPasses = 0;
   long long MaxBufferBytes = 0;
 };
@@ -103,6 +105,7 @@ void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
   glUniform1f(impl.Gather.Uniform("uMaxRadius"), frame.MaxRadius);
   glUniform1ui(impl.Gather.Uniform("uBudget"), budget);
   glUniform1ui(impl.Gather.Uniform("uPerCall"), 1 + CoverageLoopIterations(settings.SamplesPerAxis));
+  glUniform1ui(impl.Gather.Uniform("uMultiplicity"), impl.HaveMultiplicity ? 1u : 0u);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, grid.CellStartsBuffer());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, grid.SortedParticlesBuffer());
   impl.Levels[0].Bind(2);
@@ -111,6 +114,8 @@ void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
     impl.More.Allocate(4);
   }
   impl.More.Bind(3);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, grid.SortedIdsBuffer());
+  (impl.HaveMultiplicity ? impl.Multiplicity : impl.More).Bind(6); // More: bound, never read
   if (budget > 0)
   {
     impl.Progress.Allocate(4 * voxels);
@@ -141,7 +146,8 @@ void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
 }
 
 // Scatter `particles` (a vec4 buffer of `count`) into level 0 with atomics.
-void ScatterStep(VoxelizerGPU::Internals& impl, GLuint particles, std::size_t count,
+// `ids` (sorted particles: the grid's SortedIds, else 0) maps them to the multiplicities.
+void ScatterStep(VoxelizerGPU::Internals& impl, GLuint particles, GLuint ids, std::size_t count,
   const VoxelizeFrame& frame, const VoxelizeSettings& settings, bool atomicFloat)
 {
   ComputeProgram& scatter = atomicFloat ? impl.ScatterFloat : impl.ScatterCAS;
@@ -173,6 +179,13 @@ void ScatterStep(VoxelizerGPU::Internals& impl, GLuint particles, std::size_t co
   glUniform1ui(scatter.Uniform("uTileSize"), tileSize);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, particles);
   impl.Levels[0].Bind(1);
+  if (!impl.More.Name())
+  {
+    impl.More.Allocate(4);
+  }
+  glUniform1ui(scatter.Uniform("uMultiplicity"), !impl.HaveMultiplicity ? 0u : ids ? 2u : 1u);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 2, ids ? ids : impl.More.Name()); // More: never read
+  (impl.HaveMultiplicity ? impl.Multiplicity : impl.More).Bind(3);
   scatter.DispatchLinear(count * tiles);
   glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT);
 }
@@ -204,10 +217,19 @@ void Begin(VoxelizerGPU::Internals& impl, const VoxelGridLayout& voxels, long lo
 
 void VoxelizerGPU::Voxelize(const HashGridGPU& grid, const VoxelizeFrame& frame,
   const VoxelizeSettings& settings, Method method, bool atomicFloat, long long maxBufferBytes,
-  double& voxelizeMs)
+  double& voxelizeMs, const std::vector<std::uint32_t>& multiplicities)
 {
   Internals& impl = *this->Impl;
   Begin(impl, frame.Voxels, maxBufferBytes);
+  if (!multiplicities.empty())
+  {
+    if (multiplicities.size() != grid.NumberOfParticles())
+    {
+      throw std::runtime_error("the multiplicities do not match the hash grid's particles");
+    }
+    impl.Multiplicity.Allocate(4 * multiplicities.size(), multiplicities.data());
+  }
+  impl.HaveMultiplicity = !multiplicities.empty();
   const double t0 = FinishAndNowMs();
   if (method == Method::Gather)
   {
@@ -216,13 +238,15 @@ void VoxelizerGPU::Voxelize(const HashGridGPU& grid, const VoxelizeFrame& frame,
   }
   else
   {
-    ScatterStep(impl,
-      method == Method::ScatterSorted ? grid.SortedParticlesBuffer() : grid.ParticlesBuffer(),
-      grid.NumberOfParticles(), frame, settings, atomicFloat);
+    const bool sorted = method == Method::ScatterSorted;
+    ScatterStep(impl, sorted ? grid.SortedParticlesBuffer() : grid.ParticlesBuffer(),
+      sorted ? grid.SortedIdsBuffer() : 0, grid.NumberOfParticles(), frame, settings, atomicFloat);
     ClampStep(impl, frame.Voxels.NumberOfVoxels(), false);
   }
   CheckGL("voxelizing");
   impl.Progress.Release();
+  impl.Multiplicity.Release();
+  impl.HaveMultiplicity = false;
   voxelizeMs += FinishAndNowMs() - t0;
 }
 
@@ -232,11 +256,12 @@ void VoxelizerGPU::VoxelizeSplit(const HashGridGPU& small, const VoxelizeFrame& 
 {
   Internals& impl = *this->Impl;
   Begin(impl, smallFrame.Voxels, maxBufferBytes);
+  impl.HaveMultiplicity = false;
   const double t0 = FinishAndNowMs();
   // min(1, min(1, G) + S) = min(1, G + S) for S >= 0: the gathered part is clamped first.
   GatherStep(impl, small, smallFrame, settings);
   ClampStep(impl, smallFrame.Voxels.NumberOfVoxels(), true);
-  ScatterStep(impl, large.SortedParticlesBuffer(), large.NumberOfParticles(),
+  ScatterStep(impl, large.SortedParticlesBuffer(), large.SortedIdsBuffer(), large.NumberOfParticles(),
     largeFrame, settings, atomicFloat);
   ClampStep(impl, smallFrame.Voxels.NumberOfVoxels(), false);
   CheckGL("voxelizing (split gather and scatter)");

@@ -80,6 +80,23 @@ VoxelizeFrame RestrictFrame(const VoxelizeFrame& frame, const int extent[6]);
 /// hardware thread (VTK's default SMP backend here is Sequential).
 PARTICLEAOFILTERS_EXPORT int CPUThreads();
 
+/// Identical spheres merged per hash-grid cell (identical spheres share a cell): each unique
+/// sphere's position in the grid's sorted order, its multiplicity (how many identical spheres it
+/// stands for), and the cells' starts in this list.
+struct UniqueSpheres
+{
+  std::vector<std::uint32_t> Index;
+  std::vector<std::uint32_t> Count;
+  std::vector<std::uint32_t> CellStarts;
+};
+
+/// The identical spheres of `grid`: same four doubles of `exact` (4 per sorted particle), or,
+/// when `exact` is null, the same four floats of the grid. Within a cell the first of a run in
+/// sorted position is kept, so the result does not depend on the sort. Used by the CPU Exact
+/// kernel and, before the GPU sees them, by vtkParticleHashGrid::SetMergeDuplicates.
+PARTICLEAOFILTERS_EXPORT UniqueSpheres MergeDuplicates(
+  const HashGridCPU& grid, const double* exact, int threads);
+
 /// What GatherOctantCPU did.
 struct OctantGatherStats
 {
@@ -140,10 +157,12 @@ public:
 
   /// Level 0 density by `method` (then clamped); `atomicFloat` picks the scatter's float
   /// atomics (GL_NV_shader_atomic_float) over its compare-and-swap fallback. Adds the time to
-  /// `voxelizeMs`.
+  /// `voxelizeMs`. `multiplicities` (empty: each particle counts once): per particle of `grid`
+  /// in its input order, how many identical spheres it stands for (merged duplicates); its
+  /// coverage counts that many times.
   void Voxelize(const HashGridGPU& grid, const VoxelizeFrame& frame,
     const VoxelizeSettings& settings, Method method, bool atomicFloat, long long maxBufferBytes,
-    double& voxelizeMs);
+    double& voxelizeMs, const std::vector<std::uint32_t>& multiplicities = {});
   /// Polydisperse input: gather the small particles through their own (fine) hash grid, scatter
   /// the few large ones from theirs, then clamp. Both frames share one voxel grid.
   void VoxelizeSplit(const HashGridGPU& small, const VoxelizeFrame& smallFrame,

@@ -16,6 +16,17 @@ uint paoAddFixed(uint sum, uint value)
   return sum > 0xFFFFFFFFu - value ? 0xFFFFFFFFu : sum + value;
 }
 
+// `copies` identical values added at once (a merged duplicate sphere): the same as adding
+// `value` `copies` times, min(2^32 - 1, sum + copies * value).
+uint paoAddFixedTimes(uint sum, uint value, uint copies)
+{
+  if (value == 0u)
+  {
+    return sum;
+  }
+  return copies > 0xFFFFFFFFu / value ? 0xFFFFFFFFu : paoAddFixed(sum, copies * value);
+}
+
 // min(1, sum * 2^-30) as a float.
 float paoFixedToDensity(uint sum)
 {

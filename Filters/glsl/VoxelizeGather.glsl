@@ -17,11 +17,16 @@
 // 1 (2^30 in fixed point, with the earlier passes' sum) takes no more candidates, as min(1, sum)
 // cannot change: a voxel inside a sphere stops at it; a candidate identical to the one before
 // (duplicates share a cell and sit side by side in it) adds the value computed for it, at cost 1.
+// Duplicates merged on the host (vtkParticleHashGrid::SetMergeDuplicates): with uMultiplicity 1
+// a sorted particle k stands for multiplicity[sortedIds[k]] identical spheres, whose value is
+// added that many times at once (paoAddFixedTimes: the same sum as the copies one by one).
 layout(std430, binding = 0) readonly buffer CellStarts { uint cellStarts[]; };
 layout(std430, binding = 1) readonly buffer SortedParticles { vec4 sortedParticles[]; };
 layout(std430, binding = 2) buffer Sums { uint sums[]; }; // fixed point, see above
 layout(std430, binding = 3) writeonly buffer More { uint more; };
 layout(std430, binding = 4) buffer Progress { uint progress[]; }; // next candidate, or ~0u: done
+layout(std430, binding = 5) readonly buffer SortedIds { uint sortedIds[]; };
+layout(std430, binding = 6) readonly buffer Multiplicity { uint multiplicity[]; };
 
 uniform uint uCount;          // voxels
 uniform ivec3 uVoxelDims;     // the voxels computed: a box of the grid
@@ -35,6 +40,7 @@ uniform int uSamplesPerAxis;  // 0 = exact
 uniform uint uPass;           // 0 for the first pass
 uniform uint uBudget;         // work units per voxel and pass, 0 = unlimited
 uniform uint uPerCall;        // units of a candidate that cuts the voxel
+uniform uint uMultiplicity;   // 1: read multiplicity[sortedIds[k]]; 0: every particle counts once
 
 void main()
 {
@@ -102,7 +108,8 @@ void main()
           previous = particle;
           previousValue = value;
           havePrevious = true;
-          sum = paoAddFixed(sum, value);
+          sum = uMultiplicity != 0u ? paoAddFixedTimes(sum, value, multiplicity[sortedIds[k]])
+                                    : paoAddFixed(sum, value);
           if (paoAddFixed(before, sum) >= 1073741824u)
           {
             saturated = true; // min(1, sum) is 1 whatever comes next

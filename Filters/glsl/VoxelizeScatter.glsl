@@ -9,6 +9,12 @@ layout(std430, binding = 1) buffer Accumulated { float accumulated[]; };
 layout(std430, binding = 1) buffer Accumulated { uint accumulated[]; };
 #endif
 layout(std430, binding = 0) readonly buffer Particles { vec4 particles[]; };
+// Duplicates merged on the host (vtkParticleHashGrid::SetMergeDuplicates): particle i stands for
+// multiplicity[i] (uMultiplicity 1: particles in input order) or multiplicity[ids[i]]
+// (uMultiplicity 2: sorted particles) identical spheres; uMultiplicity 0: each counts once.
+layout(std430, binding = 2) readonly buffer Ids { uint ids[]; };
+layout(std430, binding = 3) readonly buffer Multiplicity { uint multiplicity[]; };
+uniform uint uMultiplicity;
 
 uniform uint uCount;          // particles x uTiles invocations
 uniform uint uTiles;          // tiles per particle (1 when uTileSize is 0)
@@ -49,6 +55,7 @@ void main()
   uint i = invocation / uTiles;
   uint tile = invocation % uTiles;
   vec4 p = particles[i];
+  float copies = uMultiplicity == 0u ? 1.0 : float(multiplicity[uMultiplicity == 1u ? i : ids[i]]);
   float invVoxelSize = 1.0 / uVoxelSize;
   vec3 rel = (p.xyz - uVoxelOffset) * invVoxelSize - vec3(uIndexOffset); // in the box
   float r = p.w * invVoxelSize;
@@ -70,7 +77,7 @@ void main()
     float c = paoVoxelCoverage(p, lo, invVoxelSize, uSamplesPerAxis);
     if (c > 0.0)
     {
-      AddTo(uint(v.x) + uint(uVoxelDims.x) * (uint(v.y) + uint(uVoxelDims.y) * uint(v.z)), c);
+      AddTo(uint(v.x) + uint(uVoxelDims.x) * (uint(v.y) + uint(uVoxelDims.y) * uint(v.z)), c * copies);
     }
   }
 }
