@@ -19,9 +19,10 @@ add_test(NAME Python.VoxelizerCAS
 set_tests_properties(Python.VoxelizerCAS PROPERTIES ENVIRONMENT "${python_env}"
   SKIP_RETURN_CODE 125 FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 # The GPU gather's skips (issue 16): repeated candidates and full voxels, through its passes.
+# Not labelled "gl": the sanitizer build (Utilities/sanitize.sh runs -L gl) has no Python package.
 add_test(NAME Python.VoxelizerGPUSkips
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelizerGPUSkips.py" egl)
-set_tests_properties(Python.VoxelizerGPUSkips PROPERTIES ENVIRONMENT "${python_env}" LABELS "gl;voxel"
+set_tests_properties(Python.VoxelizerGPUSkips PROPERTIES ENVIRONMENT "${python_env}" LABELS "voxel"
   SKIP_RETURN_CODE 125 FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 add_test(NAME Python.VoxelizerErrors
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestVoxelizerErrors.py")
