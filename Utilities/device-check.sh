@@ -14,18 +14,16 @@
 #    in each report.
 set -uo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$top/Utilities/debian-packages.sh"
 out="${OUT:-$top/out/device-check}"
 mkdir -p "$out"
 build="$top/build-device"
 log() { echo "== $*" | tee -a "$out/summary.txt"; }
 
 log "$(date -u) on $(hostname); GPU: $(nvidia-smi --query-gpu=name,driver_version --format=csv,noheader 2>/dev/null || echo 'no nvidia-smi')"
-missing=()
-for p in cmake ninja-build paraview-dev libegl-dev libglm-dev libembree-dev; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  log "missing Debian packages (no network here to install them): ${missing[*]}"
+missing="$(missing_debian_packages cmake ninja-build paraview-dev libegl-dev libglm-dev libembree-dev)"
+if [ -n "$missing" ]; then
+  log "missing Debian packages (no network here to install them): $missing"
   exit 3
 fi
 python="$top/.venv/bin/python"

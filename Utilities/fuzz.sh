@@ -21,6 +21,7 @@
 # parallelism, default nproc). Fuzzing itself runs one process (one core) at a time.
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source "$top/Utilities/debian-packages.sh"
 build="${PARTICLEAO_FUZZ_BUILD_DIR:-$top/build-fuzz}"
 seconds="${1:-${PARTICLEAO_FUZZ_SECONDS:-60}}"
 [ $# -gt 0 ] && shift
@@ -34,18 +35,7 @@ done
 
 # clang 14 and its runtimes (libclang-rt-14-dev has libclang_rt.fuzzer); the rest (cmake, ninja,
 # paraview-dev) comes with Utilities/setup.sh.
-debian_packages=(clang-14 libclang-rt-14-dev cmake ninja-build paraview-dev python3)
-missing=()
-for p in "${debian_packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "== installing Debian packages: ${missing[*]}"
-  sudo_cmd=""
-  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+install_debian_packages clang-14 libclang-rt-14-dev cmake ninja-build paraview-dev python3
 
 if [ ! -f "$build/build.ninja" ]; then
   echo "== configuring $build"

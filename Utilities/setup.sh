@@ -4,6 +4,7 @@
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$top"
+source "$top/Utilities/debian-packages.sh"
 
 debian_packages=(
   build-essential cmake ninja-build git
@@ -22,17 +23,7 @@ debian_packages=(
   libgdal-dev libboost-dev libeigen3-dev libgl-dev libopengl-dev libglx-dev
   python3-numpy python3-venv python3-pip
 )
-missing=()
-for p in "${debian_packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
-done
-if [ ${#missing[@]} -gt 0 ]; then
-  echo "== installing Debian packages: ${missing[*]}"
-  sudo_cmd=""
-  [ "$(id -u)" -eq 0 ] || sudo_cmd="sudo"
-  $sudo_cmd apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq --no-install-recommends "${missing[@]}"
-fi
+install_debian_packages "${debian_packages[@]}"
 
 # PyPI-only tools, in a venv that still sees Debian's vtk/paraview: glad2 (GL loader generator),
 # overlap (exact sphere-box volumes, the tests' ground truth).
