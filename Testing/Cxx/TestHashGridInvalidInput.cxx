@@ -1,8 +1,6 @@
 // Invalid particles are rejected with a clear error (naming the point and the fix), on both
 // backends, without a crash; a later valid input builds again (no stale state).
-#include "ParticleAOTestUtilities.h"
-
-#include "vtkParticleHashGrid.h"
+#include "ParticleAOHashGridTestUtilities.h"
 
 #include <limits>
 
@@ -11,13 +9,11 @@ namespace
 int Expect(vtkPolyData* input, const char* what, const char* mustSay)
 {
   int failures = 0;
-  for (int backend : { vtkParticleHashGrid::GPU, vtkParticleHashGrid::CPU })
+  for (int backend : paotest::HashGridBackends)
   {
-    vtkNew<vtkParticleHashGrid> grid;
-    vtkNew<paotest::MessageCounter> messages;
-    messages->Observe(grid);
-    grid->SetDataSet(input);
-    grid->SetBackend(backend);
+    paotest::ObservedHashGrid observed(input, backend);
+    vtkParticleHashGrid* grid = observed.Grid;
+    paotest::MessageCounter* messages = observed.Messages;
     const bool built = grid->Build();
     failures += paotest::Check(!built && messages->Errors == 1, std::string(what) + ": one error");
     failures += paotest::Check(messages->Last.find(mustSay) != std::string::npos &&
@@ -61,10 +57,8 @@ int main()
   {
     // The same object recovers when the input is fixed.
     auto input = paotest::RandomParticles(1000, 10, 0.1, 0.5);
-    vtkNew<vtkParticleHashGrid> grid;
-    vtkNew<paotest::MessageCounter> messages;
-    messages->Observe(grid);
-    grid->SetDataSet(input);
+    paotest::ObservedHashGrid observed(input);
+    vtkParticleHashGrid* grid = observed.Grid;
     input->GetPoints()->SetPoint(0, nan, nan, nan);
     failures += paotest::Check(!grid->Build(), "bad input fails");
     input->GetPoints()->SetPoint(0, 1, 1, 1);
