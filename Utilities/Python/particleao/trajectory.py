@@ -118,20 +118,21 @@ class TrajectoryReader(VTKPythonAlgorithmBase):
         self._warnings = []         # MDAnalysis's warnings of the last open, reported once
 
     # --------------------------------------------------------------------------------- API
-    def SetFileName(self, name):
+    def _set_file_name(self, attribute, name):
+        """A file name setter's work: "" and None both mean none; Modified() only on a change."""
         name = name or None
-        if name != self._file_name:
-            self._file_name = name
+        if name != getattr(self, attribute):
+            setattr(self, attribute, name)
             self.Modified()
+
+    def SetFileName(self, name):
+        self._set_file_name("_file_name", name)
 
     def GetFileName(self):
         return self._file_name
 
     def SetTrajectoryFileName(self, name):
-        name = name or None
-        if name != self._trajectory_file_name:
-            self._trajectory_file_name = name
-            self.Modified()
+        self._set_file_name("_trajectory_file_name", name)
 
     def GetTrajectoryFileName(self):
         return self._trajectory_file_name
