@@ -8,6 +8,36 @@ set(python_env
   "PARTICLEAO_PLUGIN=$<TARGET_FILE:ParticleAO>")
 set(fail_on_vtk_messages "ERR\\|;WARN\\|;Traceback")
 
+# particleao_python_cases(<prefix> <script> CASES <case>... LABELS <label>... FAIL <regex>...):
+# one entry <prefix><case> a case, `/usr/bin/python3 <script> <case>` with python_env, its
+# labels, failed by any output line that matches a FAIL regular expression.
+function (particleao_python_cases prefix script)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "CASES;LABELS;FAIL")
+  foreach (case IN LISTS arg_CASES)
+    add_test(NAME ${prefix}${case}
+      COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/${script}" ${case})
+    set_tests_properties(${prefix}${case} PROPERTIES ENVIRONMENT "${python_env}"
+      LABELS "${arg_LABELS}" FAIL_REGULAR_EXPRESSION "${arg_FAIL}")
+  endforeach ()
+endfunction ()
+
+# particleao_paraview_script(<name> <script> [LABELS <label>...]): <script> under pvbatch and
+# under pvpython (entries <name>.pvbatch, <name>.pvpython), off screen, with python_env, failed by
+# any VTK error or warning.
+function (particleao_paraview_script name script)
+  cmake_parse_arguments(PARSE_ARGV 2 arg "" "" "LABELS")
+  foreach (exe IN ITEMS pvbatch pvpython)
+    string(TOUPPER "${exe}" exe_var)
+    add_test(NAME ${name}.${exe}
+      COMMAND "${${exe_var}}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
+    set_tests_properties(${name}.${exe} PROPERTIES ENVIRONMENT "${python_env}"
+      FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+    if (arg_LABELS)
+      set_tests_properties(${name}.${exe} PROPERTIES LABELS "${arg_LABELS}")
+    endif ()
+  endforeach ()
+endfunction ()
+
 add_test(NAME Python.HashGrid
   COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestHashGrid.py")
 add_test(NAME Python.VoxelizerDensity
@@ -65,49 +95,28 @@ set_tests_properties(Python.HashGrid Python.VoxelizerDensity Python.CoverageExac
 
 # Stress cases (ctest -L stress): each its own entry, checked against the CPU reference or an
 # exact value (TestStress.py lists them).
-foreach (case IN ITEMS offset flat line radii_span resolution_1 bounds_smaller boundaries
-                       coincident zero_radius repeated polydisperse)
-  add_test(NAME Stress.${case}
-    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestStress.py" ${case})
-  set_tests_properties(Stress.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "stress"
-    FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
-endforeach ()
+particleao_python_cases(Stress. TestStress.py
+  CASES offset flat line radii_span resolution_1 bounds_smaller boundaries coincident zero_radius
+        repeated polydisperse
+  LABELS stress FAIL ${fail_on_vtk_messages})
 
 # The plugin as a ParaView user walks it (pvbatch and pvpython).
-foreach (exe IN ITEMS pvbatch pvpython)
-  string(TOUPPER "${exe}" exe_var)
-  add_test(NAME ParaView.Voxelizer.${exe}
-    COMMAND "${${exe_var}}" --force-offscreen-rendering
-            "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginVoxelizer.py")
-  set_tests_properties(ParaView.Voxelizer.${exe} PROPERTIES ENVIRONMENT "${python_env}"
-    FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
-endforeach ()
+particleao_paraview_script(ParaView.Voxelizer TestPluginVoxelizer.py)
 
 # Particle readers (ctest -R Reader): each reader on the bundled real files, checked against the
 # files' own counts and columns, and on broken copies (each error, with its line number, caught
 # by an observer so nothing prints; a failed check or a Python exception fails the entry).
 # TestReaders.py lists the cases.
-foreach (case IN ITEMS pdb_il2 pdb_rho pdb_1tii pdb_models vtk_pdb_reader pqr_adk gro_bigbox
-                       gro_frames xyz xyz_frames lammps_dump lammps_dump_columns lammps_data crlf
-                       broken_pdb broken_pqr broken_gro broken_xyz broken_dump broken_data
-                       broken_files fuzz_findings voxelizer)
-  add_test(NAME Reader.${case}
-    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestReaders.py" ${case})
-  set_tests_properties(Reader.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "reader"
-    FAIL_REGULAR_EXPRESSION "Traceback")
-endforeach ()
+particleao_python_cases(Reader. TestReaders.py
+  CASES pdb_il2 pdb_rho pdb_1tii pdb_models vtk_pdb_reader pqr_adk gro_bigbox gro_frames xyz
+        xyz_frames lammps_dump lammps_dump_columns lammps_data crlf broken_pdb broken_pqr
+        broken_gro broken_xyz broken_dump broken_data broken_files fuzz_findings voxelizer
+  LABELS reader FAIL Traceback)
 
 # The "Particle AO" representation (pvbatch and pvpython): properties, screenshots checked
 # numerically against the mapper's AO image and against a baseline, composite and radius-less
 # input, Save Data as .vdb. Rendering: run under Xvfb.
-foreach (exe IN ITEMS pvbatch pvpython)
-  string(TOUPPER "${exe}" exe_var)
-  add_test(NAME ParaView.AORepresentation.${exe}
-    COMMAND "${${exe_var}}" --force-offscreen-rendering
-            "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginAORepresentation.py")
-  set_tests_properties(ParaView.AORepresentation.${exe} PROPERTIES ENVIRONMENT "${python_env}"
-    LABELS "x" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
-endforeach ()
+particleao_paraview_script(ParaView.AORepresentation TestPluginAORepresentation.py LABELS x)
 
 add_test(NAME ParaView.Readers.pvbatch
   COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginReaders.py")
@@ -122,22 +131,15 @@ set_tests_properties(Python.CommandLine PROPERTIES ENVIRONMENT "${python_env}" L
 # vtkParticleAOMapper (ctest -L ao): A of both modes on scenes with known values (open, closed
 # shell, sphere above a plane), against a CPU ray caster on real data, 1/sqrt(rays), rebuild
 # counts. Rendering: run under Xvfb (Utilities/test.sh does).
-foreach (case IN ITEMS open closed analytic cpu_reference convergence rebuilds scene_cpu_gpu cone_vs_ray
-                       compose)
-  add_test(NAME AO.${case}
-    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestAOMapper.py" ${case})
-  set_tests_properties(AO.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "ao;x"
-    FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
-endforeach ()
+particleao_python_cases(AO. TestAOMapper.py
+  CASES open closed analytic cpu_reference convergence rebuilds scene_cpu_gpu cone_vs_ray compose
+  LABELS ao x FAIL ${fail_on_vtk_messages})
 
 # The mapper under stress (label stress as well): repeated renders with changing data (no GPU or
 # memory growth), invalid and degenerate particles, coordinates offset by 1e7.
-foreach (case IN ITEMS stress_repeated stress_invalid stress_offset)
-  add_test(NAME Stress.ao_${case}
-    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestAOMapper.py" ${case})
-  set_tests_properties(Stress.ao_${case} PROPERTIES ENVIRONMENT "${python_env}"
-    LABELS "stress;ao;x" FAIL_REGULAR_EXPRESSION "Traceback")
-endforeach ()
+particleao_python_cases(Stress.ao_ TestAOMapper.py
+  CASES stress_repeated stress_invalid stress_offset
+  LABELS stress ao x FAIL Traceback)
 
 # The AO accuracy suite (ctest -L ao): the mapper's A, pixel by pixel, against the independent
 # Embree reference (Testing/Reference) from 14 views (random rotations with roll, perspective and
@@ -220,20 +222,14 @@ set_tests_properties(SavedImages.window_to_image SavedImages.cli SavedImages.scr
 
 # Formats through libraries (issue 17): PDBx/mmCIF through gemmi (vtkParticleMMCIFReader) and
 # models as time steps (mmCIF and PDB), checked against the file's text and python3-gemmi.
-foreach (case IN ITEMS 4x8u gzip_and_extensions models altloc_hetatm pdb_models errors)
-  add_test(NAME MMCIF.${case}
-    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestMMCIF.py" ${case})
-  set_tests_properties(MMCIF.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "reader"
-    FAIL_REGULAR_EXPRESSION "Traceback")
-endforeach ()
+particleao_python_cases(MMCIF. TestMMCIF.py
+  CASES 4x8u gzip_and_extensions models altloc_hetatm pdb_models errors
+  LABELS reader FAIL Traceback)
 # Trajectories through MDAnalysis (particleao.TrajectoryReader) on Data/adk_oplsaa.gro + .xtc,
 # against MDAnalysis's own Universe; ParaView: File > Open of .pdbx and .xtc, two animation steps.
-foreach (case IN ITEMS frames radii arrays_units errors sibling pieces)
-  add_test(NAME Trajectory.${case}
-    COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestTrajectory.py" ${case})
-  set_tests_properties(Trajectory.${case} PROPERTIES ENVIRONMENT "${python_env}" LABELS "reader"
-    FAIL_REGULAR_EXPRESSION "Traceback")
-endforeach ()
+particleao_python_cases(Trajectory. TestTrajectory.py
+  CASES frames radii arrays_units errors sibling pieces
+  LABELS reader FAIL Traceback)
 add_test(NAME ParaView.Trajectory.pvbatch
   COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginTrajectory.py")
 set_tests_properties(ParaView.Trajectory.pvbatch PROPERTIES ENVIRONMENT "${python_env}"
