@@ -52,19 +52,19 @@ set(private_headers
   Private/ParticleAOVoxelizerKernels.h)
 
 set(shaders
-  glsl/ComputeVersion.glsl
-  glsl/Coverage.glsl
-  glsl/CoverageExact.glsl
-  glsl/FixedPoint.glsl
-  glsl/HashGridHash.glsl
-  glsl/HashGridSort.glsl
+  glsl/ParticleAOComputeVersion.glsl
+  glsl/ParticleAOCoverage.glsl
+  glsl/ParticleAOCoverageExact.glsl
+  glsl/ParticleAOFixedPoint.glsl
+  glsl/ParticleAOHashGridHash.glsl
+  glsl/ParticleAOHashGridSort.glsl
   glsl/ParticleAOCommon.glsl
-  glsl/PrefixSumAddOffsets.glsl
-  glsl/PrefixSumBlocks.glsl
-  glsl/PyramidDownsample.glsl
-  glsl/VoxelizeClamp.glsl
-  glsl/VoxelizeGather.glsl
-  glsl/VoxelizeScatter.glsl)
+  glsl/ParticleAOPrefixSumAddOffsets.glsl
+  glsl/ParticleAOPrefixSumBlocks.glsl
+  glsl/ParticleAOPyramidDownsample.glsl
+  glsl/ParticleAOVoxelizeClamp.glsl
+  glsl/ParticleAOVoxelizeGather.glsl
+  glsl/ParticleAOVoxelizeScatter.glsl)
 particleao_embed_shaders(shader_files ${shaders})
 
 vtk_module_add_module(ParticleAO::Filters

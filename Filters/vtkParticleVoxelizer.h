@@ -8,7 +8,7 @@
  * particles in a vtkParticleHashGrid, then fills the voxels by one of:
  * - Gather: one GPU invocation per voxel; it reads only the hash-grid cells that its cube grown by
  *   the largest radius reaches. No atomics. The coverages are summed in fixed point (units of
- *   2^-30, saturating; glsl/FixedPoint.glsl), so the density has the same bits whatever the order
+ *   2^-30, saturating; glsl/ParticleAOFixedPoint.glsl), so the density has the same bits whatever the order
  *   of the particles: run to run, on either backend's hash grid, and over MPI ranks
  *   (vtkPParticleVoxelizer).
  * - Scatter: one invocation per particle, in input order, adding to the voxels its sphere touches

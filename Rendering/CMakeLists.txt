@@ -1,31 +1,35 @@
 set(classes
   vtkParticleAOMapper)
 
-# Private helpers: the cones of cone tracing, the estimate pass, the off-screen buffers. The GPU scene (hash grid,
-# pyramid texture) is Filters' ParticleAOSceneGPU, run in the render window's context.
+# Private helpers, in Private/ (on no other module's include path): the cones of cone tracing, the
+# estimate pass, the off-screen buffers. The GPU scene (hash grid, pyramid texture) is Filters'
+# ParticleAOSceneGPU, run in the render window's context.
 set(private_sources
-  ParticleAOConeSet.cxx
-  ParticleAOEstimatePass.cxx
-  ParticleAOFrameBuffers.cxx)
+  Private/ParticleAOConeSet.cxx
+  Private/ParticleAOEstimatePass.cxx
+  Private/ParticleAOFrameBuffers.cxx)
 set(private_headers
-  ParticleAOConeSet.h
-  ParticleAOEstimatePass.h
-  ParticleAOFrameBuffers.h)
+  Private/ParticleAOConeSet.h
+  Private/ParticleAOEstimatePass.h
+  Private/ParticleAOFrameBuffers.h)
 
+# Each named after the class that uses it (glsl/<Class><Stage>.glsl); embedded as the C string of
+# that name.
 set(shaders
-  glsl/AOCommon.glsl
-  glsl/AOComposite.glsl
-  glsl/AOConeTrace.glsl
-  glsl/AOHashGrid.glsl
-  glsl/AONearField.glsl
-  glsl/AOPass.glsl
-  glsl/AORayCast.glsl
-  glsl/AOShadeDec.glsl
-  glsl/AOShadeImpl.glsl)
+  glsl/ParticleAOConeTracedEstimatorFS.glsl
+  glsl/ParticleAOConeTracedEstimatorNearField.glsl
+  glsl/ParticleAOEstimatePassCommon.glsl
+  glsl/ParticleAOEstimatePassFS.glsl
+  glsl/ParticleAOFrameBuffersCompositeFS.glsl
+  glsl/ParticleAORayCastEstimatorFS.glsl
+  glsl/ParticleAOSceneGPUHashGrid.glsl
+  glsl/vtkParticleAOMapperShadeDec.glsl
+  glsl/vtkParticleAOMapperShadeImpl.glsl)
 particleao_embed_shaders(shader_files ${shaders})
 
 vtk_module_add_module(ParticleAO::Rendering
   CLASSES ${classes}
   SOURCES ${private_sources} ${shader_files}
   PRIVATE_HEADERS ${private_headers})
-vtk_module_include(ParticleAO::Rendering PRIVATE "${CMAKE_CURRENT_BINARY_DIR}")
+vtk_module_include(ParticleAO::Rendering
+  PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/Private" "${CMAKE_CURRENT_BINARY_DIR}")

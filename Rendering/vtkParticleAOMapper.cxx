@@ -1,6 +1,7 @@
 // vtkParticleAOMapper: a frame with AO is G-buffer -> AO estimate -> composite (see the
 // header). The GPU scene (hash grid, pyramid) is ParticleAOSceneGPU (Filters), the framebuffers
-// ParticleAOFrameBuffers, the estimators glsl/AOConeTrace.glsl and glsl/AORayCast.glsl.
+// ParticleAOFrameBuffers, the estimators glsl/ParticleAOConeTracedEstimatorFS.glsl and
+// glsl/ParticleAORayCastEstimatorFS.glsl (Private/).
 #include "vtkParticleAOMapper.h"
 
 #include "ParticleAOConeSet.h"
@@ -8,9 +9,10 @@
 #include "ParticleAOFrameBuffers.h"
 #include "ParticleAOSceneGPU.h"
 
-#include "AOComposite.h"
-#include "AOShadeDec.h"
-#include "AOShadeImpl.h"
+// The shaders, embedded from glsl/<name>.glsl.
+#include "ParticleAOFrameBuffersCompositeFS.h"
+#include "vtkParticleAOMapperShadeDec.h"
+#include "vtkParticleAOMapperShadeImpl.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -439,7 +441,7 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     if (!impl.CompositeQuad)
     {
       impl.CompositeQuad.reset(new vtkOpenGLQuadHelper(window,
-        vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), AOComposite, ""));
+        vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), ParticleAOFrameBuffersCompositeFS, ""));
     }
     else
     {
@@ -630,9 +632,9 @@ void vtkParticleAOMapper::ReplaceShaderValues(
     std::string fs = shaders[vtkShader::Fragment]->GetSource();
     // Keep VTK's tags after the additions: the sphere mapper and the render passes fill them.
     vtkShaderProgram::Substitute(
-      fs, "//VTK::Normal::Dec", std::string(AOShadeDec) + "//VTK::Normal::Dec");
+      fs, "//VTK::Normal::Dec", std::string(vtkParticleAOMapperShadeDec) + "//VTK::Normal::Dec");
     vtkShaderProgram::Substitute(
-      fs, "//VTK::DepthPeeling::Impl", std::string(AOShadeImpl) + "//VTK::DepthPeeling::Impl");
+      fs, "//VTK::DepthPeeling::Impl", std::string(vtkParticleAOMapperShadeImpl) + "//VTK::DepthPeeling::Impl");
     shaders[vtkShader::Fragment]->SetSource(fs);
   }
   this->Superclass::ReplaceShaderValues(shaders, ren, act);

@@ -20,7 +20,7 @@
  * where a share would be narrower than 2^K) the pieces are gathered on rank 0, which builds the
  * coarse levels; other ranks hold empty images there. Port 1's block i is level i's piece.
  *
- * Same result as one process: Gather sums in fixed point (glsl/FixedPoint.glsl), so every voxel
+ * Same result as one process: Gather sums in fixed point (glsl/ParticleAOFixedPoint.glsl), so every voxel
  * of the distributed output has the bits of the serial vtkParticleVoxelizer's voxel, on either
  * backend (tested with 2 and 3 ranks). Scatter adds floats with atomics in a varying order (it
  * does so in one process too) and agrees to float rounding. The polydisperse split

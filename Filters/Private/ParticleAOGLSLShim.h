@@ -1,6 +1,7 @@
 /**
  * @file ParticleAOGLSLShim.h
- * @brief Compiles the shared GLSL math files (Filters/glsl/CoverageExact.glsl, Coverage.glsl) as C++.
+ * @brief Compiles the shared GLSL math files (Filters/glsl/ParticleAOCoverageExact.glsl,
+ * ParticleAOCoverage.glsl) as C++.
  *
  * Formulas that both the GL compute kernels and the CPU reference need (the sphere/voxel coverage)
  * are written once, in the subset of GLSL 4.50 and C++ that both accept: float, int, bool, vec3/vec4,
@@ -28,9 +29,9 @@ using namespace glm;
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wunused-function"
 #endif
-#include "glsl/CoverageExact.glsl"
-#include "glsl/Coverage.glsl"
-#include "glsl/FixedPoint.glsl"
+#include "glsl/ParticleAOCoverageExact.glsl"
+#include "glsl/ParticleAOCoverage.glsl"
+#include "glsl/ParticleAOFixedPoint.glsl"
 #if defined(__GNUC__)
 #pragma GCC diagnostic pop
 #endif

@@ -1,7 +1,7 @@
 #include "ParticleAOGLUtilities.h"
 
-#include "ComputeVersion.h"   // embedded glsl/ComputeVersion.glsl
-#include "ParticleAOCommon.h" // embedded glsl/ParticleAOCommon.glsl
+#include "ParticleAOComputeVersion.h" // embedded glsl/ParticleAOComputeVersion.glsl
+#include "ParticleAOCommon.h"         // embedded glsl/ParticleAOCommon.glsl
 
 #include <chrono>
 #include <sstream>
@@ -98,7 +98,7 @@ void ComputeProgram::Build(const char* name, const std::vector<const char*>& sou
   std::vector<const char*> all;
   const std::string header =
     "#define PARTICLEAO_LOCAL_SIZE " + std::to_string(localSize) + "u\n" + defines;
-  all.push_back(ComputeVersion);
+  all.push_back(ParticleAOComputeVersion);
   all.push_back(header.c_str());
   all.push_back(ParticleAOCommon);
   all.insert(all.end(), sources.begin(), sources.end());

@@ -2,8 +2,8 @@
 #include "ParticleAOGLUtilities.h"
 #include "ParticleAOHashGridKernels.h"
 
-#include "HashGridHash.h" // embedded glsl/HashGridHash.glsl
-#include "HashGridSort.h" // embedded glsl/HashGridSort.glsl
+#include "ParticleAOHashGridHash.h" // embedded glsl/ParticleAOHashGridHash.glsl
+#include "ParticleAOHashGridSort.h" // embedded glsl/ParticleAOHashGridSort.glsl
 
 #include <sstream>
 #include <stdexcept>
@@ -58,8 +58,8 @@ void HashGridGPU::Build(const float* particles, std::size_t count, const HashGri
   {
     throw std::runtime_error("the GPU hash grid indexes particles and cells with 32 bits");
   }
-  impl.Hash.Build("HashGridHash", { HashGridHash }, 256);
-  impl.Sort.Build("HashGridSort", { HashGridSort }, 256);
+  impl.Hash.Build("HashGridHash", { ParticleAOHashGridHash }, 256);
+  impl.Sort.Build("HashGridSort", { ParticleAOHashGridSort }, 256);
   impl.Count = count;
   impl.Cells = cells;
 

@@ -218,7 +218,7 @@ void Difference(int terms, const int* idx, const double* w, const double* corner
 namespace
 {
 // out[i] += copies x (voxel i's coverage in fixed point) for the voxels inside the ball, with
-// saturation (FixedPoint.glsl); voxel i's coverage is its x difference of the row's corner
+// saturation (ParticleAOFixedPoint.glsl); voxel i's coverage is its x difference of the row's corner
 // values `line` (AxisVoxel: w[0] line[idx[0]] + w[1] line[idx[1]] + w[2] line[idx[2]]); a full
 // voxel counts 1 exactly, the rest round the coverage clamped to [0, 1] times 2^30 to nearest
 // even ((x + 2^52) - 2^52). Returns how many of them were full already (their density cannot

@@ -73,7 +73,7 @@ public:
   /// Layer k of the box (z voxel k): the z-difference of the corners' V over every (x line, y line).
   void Layer(int k);
   /// Adds row (j, k)'s coverages, times `copies`, to sums[0 .. voxels[0] - 1] in the saturating
-  /// fixed point of glsl/FixedPoint.glsl (count 2^30 = 1; a voxel wholly inside counts 2^30
+  /// fixed point of glsl/ParticleAOFixedPoint.glsl (count 2^30 = 1; a voxel wholly inside counts 2^30
   /// exactly, one outside nothing; the rest their coverage clamped to [0, 1], rounded to nearest
   /// even): the order of additions does not change min(1, sum). Forms layer k first if it is
   /// not the current one; a row whose voxels inside the ball are all full is not formed. Returns

@@ -2,8 +2,8 @@
 #include "ParticleAOGLUtilities.h"
 #include "ParticleAOHashGridKernels.h"
 
-#include "PrefixSumAddOffsets.h" // embedded glsl/PrefixSumAddOffsets.glsl
-#include "PrefixSumBlocks.h"     // embedded glsl/PrefixSumBlocks.glsl
+#include "ParticleAOPrefixSumAddOffsets.h" // embedded glsl/ParticleAOPrefixSumAddOffsets.glsl
+#include "ParticleAOPrefixSumBlocks.h"     // embedded glsl/ParticleAOPrefixSumBlocks.glsl
 
 #include "vtkSMPTools.h"
 
@@ -14,7 +14,7 @@ namespace particleao
 
 namespace
 {
-constexpr std::size_t BlockSize = 1024; // values per work group of PrefixSumBlocks.glsl
+constexpr std::size_t BlockSize = 1024; // values per work group of ParticleAOPrefixSumBlocks.glsl
 
 // Dispatch ceil(count / 1024) groups of the block scan (spilling into y like DispatchLinear).
 void DispatchBlocks(std::size_t blocks)
@@ -117,8 +117,8 @@ void PrefixSumGPU::ExclusiveScan(unsigned int buffer, std::size_t count)
   {
     throw std::runtime_error("prefix sum over 2^32 or more values");
   }
-  this->Impl->Blocks.Build("PrefixSumBlocks", { PrefixSumBlocks }, BlockSize / 2);
-  this->Impl->AddOffsets.Build("PrefixSumAddOffsets", { PrefixSumAddOffsets }, 256);
+  this->Impl->Blocks.Build("PrefixSumBlocks", { ParticleAOPrefixSumBlocks }, BlockSize / 2);
+  this->Impl->AddOffsets.Build("PrefixSumAddOffsets", { ParticleAOPrefixSumAddOffsets }, 256);
   if (count > 0)
   {
     this->Impl->Scan(buffer, count, 0);

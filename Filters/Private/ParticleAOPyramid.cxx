@@ -1,4 +1,4 @@
-// The density pyramid on the CPU (the GPU version is PyramidDownsample.glsl, driven by
+// The density pyramid on the CPU (the GPU version is ParticleAOPyramidDownsample.glsl, driven by
 // VoxelizerGPU::BuildPyramid).
 #include "ParticleAOVoxelizerKernels.h"
 

@@ -7,7 +7,7 @@
 //    the differences layer by layer and row by row, and adds each row to the tile's sums in one
 //    vectorized loop; voxels wholly inside count 1 and outside 0 whatever the formula says, rows
 //    outside the sphere are skipped whole. Coverages add in the saturating fixed point of
-//    glsl/FixedPoint.glsl (a voxel whose sum reached 1 stays 1: min(1, sum)), and identical
+//    glsl/ParticleAOFixedPoint.glsl (a voxel whose sum reached 1 stays 1: min(1, sum)), and identical
 //    spheres (same four floats) are merged into one with a multiplicity (n copies of a
 //    count v add to min(2^32 - 1, n v) in any order). Each (sphere, voxel) value depends only on
 //    the sphere and the voxel's index, so the bits do not depend on tiles, threads or boxes.
@@ -432,7 +432,7 @@ std::vector<float> ScatterCPU(const float* particles, std::size_t count, const V
   for (std::size_t p = 0; p < count; ++p)
   {
     const glm::vec4 q(particles[4 * p], particles[4 * p + 1], particles[4 * p + 2], particles[4 * p + 3]);
-    // The voxel box of the sphere, as VoxelizeScatter.glsl computes it.
+    // The voxel box of the sphere, as ParticleAOVoxelizeScatter.glsl computes it.
     const glm::vec3 rel = (glm::vec3(q) - offset) * invH -
       glm::vec3(float(frame.IndexOffset[0]), float(frame.IndexOffset[1]), float(frame.IndexOffset[2]));
     const float r = q.w * invH;

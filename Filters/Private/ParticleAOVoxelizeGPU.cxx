@@ -2,13 +2,13 @@
 #include "ParticleAOGLUtilities.h"
 #include "ParticleAOVoxelizerKernels.h"
 
-#include "Coverage.h"          // embedded glsl/Coverage.glsl
-#include "CoverageExact.h"     // embedded glsl/CoverageExact.glsl
-#include "FixedPoint.h"        // embedded glsl/FixedPoint.glsl
-#include "PyramidDownsample.h" // embedded glsl/PyramidDownsample.glsl
-#include "VoxelizeClamp.h"     // embedded glsl/VoxelizeClamp.glsl
-#include "VoxelizeGather.h"    // embedded glsl/VoxelizeGather.glsl
-#include "VoxelizeScatter.h"   // embedded glsl/VoxelizeScatter.glsl
+#include "ParticleAOCoverage.h"          // embedded glsl/ParticleAOCoverage.glsl
+#include "ParticleAOCoverageExact.h"     // embedded glsl/ParticleAOCoverageExact.glsl
+#include "ParticleAOFixedPoint.h"        // embedded glsl/ParticleAOFixedPoint.glsl
+#include "ParticleAOPyramidDownsample.h" // embedded glsl/ParticleAOPyramidDownsample.glsl
+#include "ParticleAOVoxelizeClamp.h"     // embedded glsl/ParticleAOVoxelizeClamp.glsl
+#include "ParticleAOVoxelizeGather.h"    // embedded glsl/ParticleAOVoxelizeGather.glsl
+#include "ParticleAOVoxelizeScatter.h"   // embedded glsl/ParticleAOVoxelizeScatter.glsl
 
 #include <algorithm>
 #include <cmath>
@@ -78,12 +78,14 @@ void CheckDensityGridFits(std::size_t bytes, long long maxBytes, const VoxelGrid
 namespace
 {
 
-// Gather into level 0 (fixed-point sums, see glsl/FixedPoint.glsl), in passes of bounded work;
+// Gather into level 0 (fixed-point sums, see glsl/ParticleAOFixedPoint.glsl), in passes of bounded work;
 // ClampStep(fixedPoint = true) turns the sums into densities.
 void GatherStep(VoxelizerGPU::Internals& impl, const HashGridGPU& grid,
   const VoxelizeFrame& frame, const VoxelizeSettings& settings)
 {
-  impl.Gather.Build("VoxelizeGather", { CoverageExact, Coverage, FixedPoint, VoxelizeGather }, 64);
+  impl.Gather.Build("VoxelizeGather",
+    { ParticleAOCoverageExact, ParticleAOCoverage, ParticleAOFixedPoint, ParticleAOVoxelizeGather },
+    64);
   const std::size_t voxels = frame.Voxels.NumberOfVoxels();
   // Work units per voxel and pass: the budget less the row loop's own iterations.
   GLuint budget = 0;
@@ -152,7 +154,7 @@ void ScatterStep(VoxelizerGPU::Internals& impl, GLuint particles, GLuint ids, st
 {
   ComputeProgram& scatter = atomicFloat ? impl.ScatterFloat : impl.ScatterCAS;
   scatter.Build(atomicFloat ? "VoxelizeScatter (atomic float)" : "VoxelizeScatter (CAS)",
-    { CoverageExact, Coverage, VoxelizeScatter }, 64,
+    { ParticleAOCoverageExact, ParticleAOCoverage, ParticleAOVoxelizeScatter }, 64,
     atomicFloat ? "#extension GL_NV_shader_atomic_float : require\n#define PARTICLEAO_ATOMIC_FLOAT 1\n"
                 : "#define PARTICLEAO_ATOMIC_FLOAT 0\n");
   // Tiles of each particle's voxel box, so that no invocation runs more loop iterations than the
@@ -193,7 +195,7 @@ void ScatterStep(VoxelizerGPU::Internals& impl, GLuint particles, GLuint ids, st
 // d = min(1, d) over level 0; fixedPoint: level 0 holds a gather's fixed-point sums.
 void ClampStep(VoxelizerGPU::Internals& impl, std::size_t voxels, bool fixedPoint)
 {
-  impl.Clamp.Build("VoxelizeClamp", { FixedPoint, VoxelizeClamp }, 256);
+  impl.Clamp.Build("VoxelizeClamp", { ParticleAOFixedPoint, ParticleAOVoxelizeClamp }, 256);
   impl.Clamp.Use();
   glUniform1ui(impl.Clamp.Uniform("uCount"), static_cast<GLuint>(voxels));
   glUniform1i(impl.Clamp.Uniform("uFixedPoint"), fixedPoint ? 1 : 0);
@@ -273,7 +275,7 @@ void VoxelizerGPU::BuildPyramid(int levels, double& pyramidMs)
 {
   Internals& impl = *this->Impl;
   const double t0 = FinishAndNowMs();
-  impl.Downsample.Build("PyramidDownsample", { PyramidDownsample }, 64);
+  impl.Downsample.Build("PyramidDownsample", { ParticleAOPyramidDownsample }, 64);
   const int dims0[3] = { impl.Dims[0][0], impl.Dims[0][1], impl.Dims[0][2] };
   impl.Dims = PyramidDims(dims0, levels);
   impl.Levels.resize(impl.Dims.size());

@@ -6,7 +6,7 @@
  * Definitions (DESIGN.md): voxel (i,j,k) is the cube [o + (i,j,k)h, o + (i+1,j+1,k+1)h];
  * c(p,v) = |sphere(p) ∩ cube(v)| / h³ (Exact) or the fraction of k³ sub-samples inside (Sampled);
  * d(v) = min(1, Σ_p c(p,v)); level L+1 = mean of the 2×2×2 children of level L, a child outside
- * an odd-sized level counting 0. The coverage formula is one text (glsl/Coverage*.glsl) compiled
+ * an odd-sized level counting 0. The coverage formula is one text (glsl/ParticleAOCoverage*.glsl) compiled
  * by both backends.
  */
 #ifndef ParticleAOVoxelizerKernels_h
@@ -41,7 +41,7 @@ struct VoxelizeSettings
 };
 
 /// Worst-case loop iterations of one coverage evaluation, each loop's exit test counted as one:
-/// Exact (CoverageExact.glsl: 6 faces x up to 4 chords x the thin-segment series' 6 x (16 + 1),
+/// Exact (ParticleAOCoverageExact.glsl: 6 faces x up to 4 chords x the thin-segment series' 6 x (16 + 1),
 /// plus the edge and axis loops) and Sampled(k) (k^3 + k^2 + k + 1 iterations, doubled).
 unsigned int CoverageLoopIterations(int samplesPerAxis);
 
@@ -111,7 +111,7 @@ struct OctantGatherStats
 
 /// Exact coverage on every core: tiles of voxels over the hash grid's spheres, the coverage as the
 /// 8-corner difference of the octant volume (ParticleAOOctantVolume.h) in double, summed in the
-/// fixed point of glsl/FixedPoint.glsl (bits independent of order, tiles and threads), saturated
+/// fixed point of glsl/ParticleAOFixedPoint.glsl (bits independent of order, tiles and threads), saturated
 /// voxels and duplicate spheres skipped. `exact` (may be null): the spheres in double, 4 per
 /// sorted particle (centre relative to the voxel grid's origin, radius), with the voxel edge
 /// `spacing`: then the corners are exact to double rounding, where the grid's float positions
@@ -121,7 +121,7 @@ std::vector<float> GatherOctantCPU(const HashGridCPU& grid, const VoxelizeFrame&
   const double* exact, double spacing, OctantGatherStats* stats = nullptr);
 
 /// CPU reference: gather through the CPU hash grid (z-slabs on CPUThreads() threads), summing in the
-/// shader's fixed point (glsl/FixedPoint.glsl), so the bits do not depend on particle order.
+/// shader's fixed point (glsl/ParticleAOFixedPoint.glsl), so the bits do not depend on particle order.
 /// Returns d(v).
 std::vector<float> GatherCPU(
   const HashGridCPU& grid, const VoxelizeFrame& frame, const VoxelizeSettings& settings);

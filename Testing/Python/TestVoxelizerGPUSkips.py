@@ -1,4 +1,4 @@
-"""The GPU gather's skipped work (issue 16, glsl/VoxelizeGather.glsl), seen through its passes of
+"""The GPU gather's skipped work (issue 16, glsl/ParticleAOVoxelizeGather.glsl), seen through its passes of
 bounded work (PARTICLEAO_LOOP_BUDGET=30000 here, whatever the GL: a pass ends where a voxel's
 candidates exceed the budget, so `gather_passes` counts the work of the dearest voxel):
 - 1,000 coincident spheres (r 0.5) at 16^3: a repeated candidate adds the value computed for the

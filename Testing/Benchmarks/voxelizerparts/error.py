@@ -103,7 +103,7 @@ def Run(bench):
     exact = curve[0]
     if exact["max"] > 1e-3:
         bench.Emit("\n**Exact's error is %.2e (max) against `overlap`: more than float rounding. "
-                   "CoverageExact.glsl was being finished when this ran; treat this as a problem "
+                   "ParticleAOCoverageExact.glsl was being finished when this ran; treat this as a problem "
                    "of that formula, not as the method's accuracy.**" % exact["max"])
     if a.plots:
         PlotError(bench, curve, (kind, len(bxyz), bres), res, len(xyz))

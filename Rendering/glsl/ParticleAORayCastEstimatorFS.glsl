@@ -7,7 +7,7 @@
 // A box row of cells (x0..x1, y, z) is one contiguous run of the sorted particles.
 // Output: (visible rays, rays traced); rays accumulate over frames by additive blending.
 
-// The grid's buffers and uniforms: glsl/AOHashGrid.glsl.
+// The grid's buffers and uniforms: glsl/ParticleAOSceneGPUHashGrid.glsl.
 layout(std430, binding = 2) buffer ParticleAOOverBudget { uint overBudget; };
 
 uniform int uRays;      // rays per pixel in this frame

@@ -1,7 +1,7 @@
 // The near field of cone tracing, from the spheres themselves: PARTICLEAO_NEAR_RAYS fixed thick rays
 // (cosine-weighted, in the (b1, b2, n) frame of the surface; glsl source gets the count as a
 // #define, so the loops unroll and the rays' openness stays in registers) against the spheres of
-// the hash grid (glsl/AOHashGrid.glsl) up to uNearLength. A thick ray is the axis of a small
+// the hash grid (glsl/ParticleAOSceneGPUHashGrid.glsl) up to uNearLength. A thick ray is the axis of a small
 // cone of half-width tan = uNearTan: a sphere whose centre passes at distance d_perp from the axis
 // covers it by clamp(1/2 + (r - d_perp) / (2 |oc| tan), 0, 1) (a linear ramp across the sphere's
 // silhouette), and the ray's openness is 1 - the largest cover of the spheres it meets within

@@ -6,7 +6,7 @@
 // density rho (the covered fraction of a voxel of that level, edge 2^L) becomes the opacity of
 // the step length s as 1 - (1 - rho)^(s / 2^L); the march stops at R or at opacity 0.99.
 // A = sum_i w_i (1 - opacity_i), with cosine weights w_i that sum to 1.
-// With a near field (PARTICLEAO_NEAR_RAYS > 0, glsl/AONearField.glsl: the rays' openness within
+// With a near field (PARTICLEAO_NEAR_RAYS > 0, glsl/ParticleAOConeTracedEstimatorNearField.glsl: the rays' openness within
 // uNearLength of the surface, exact against the spheres), cone i starts at uFarStart (that
 // length, in voxels) from the surface point itself, and w_i is the summed openness of its rays
 // over the number of rays: A = mean over rays of (open near) x (the far transmittance of its cone).
@@ -23,7 +23,7 @@ uniform float uStepFactor;   // step length / cone diameter
 uniform float uLodBias;      // levels finer than the footprint's
 uniform float uVoxelSize;    // h in world units
 uniform vec3 uVoxelToGrid;   // the voxel grid's corner in the hash grid's frame (world units)
-uniform int uConeRays[32];   // bit mask of the near-field rays (glsl/AONearField.glsl) of cone i
+uniform int uConeRays[32];   // bit mask of the near-field rays (glsl/ParticleAOConeTracedEstimatorNearField.glsl) of cone i
 uniform float uFarStart;     // voxels along the cone before its first sample, with a near field
 
 vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)

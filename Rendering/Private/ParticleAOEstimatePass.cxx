@@ -4,12 +4,13 @@
 #include "ParticleAOFrameBuffers.h"
 #include "ParticleAOSceneGPU.h"
 
-#include "AOCommon.h"    // embedded glsl/AOCommon.glsl
-#include "AOConeTrace.h" // embedded glsl/AOConeTrace.glsl
-#include "AOHashGrid.h"  // embedded glsl/AOHashGrid.glsl
-#include "AONearField.h" // embedded glsl/AONearField.glsl
-#include "AOPass.h"      // embedded glsl/AOPass.glsl
-#include "AORayCast.h"   // embedded glsl/AORayCast.glsl
+// The shaders, embedded from glsl/<name>.glsl.
+#include "ParticleAOConeTracedEstimatorFS.h"
+#include "ParticleAOConeTracedEstimatorNearField.h"
+#include "ParticleAOEstimatePassCommon.h"
+#include "ParticleAOEstimatePassFS.h"
+#include "ParticleAORayCastEstimatorFS.h"
+#include "ParticleAOSceneGPUHashGrid.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -104,10 +105,12 @@ bool EstimatePass::Draw(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActo
   const int mode = settings.RayCast ? 1 : 2 + nearRays;
   if (!this->Quad || this->Mode != mode)
   {
-    const std::string fs = std::string(AOCommon) + AOHashGrid +
-      (settings.RayCast ? std::string(AORayCast)
-        : "#define PARTICLEAO_NEAR_RAYS " + std::to_string(nearRays) + "\n" +
-            (nearRays > 0 ? AONearField : "") + AOConeTrace) + AOPass;
+    const std::string fs = std::string(ParticleAOEstimatePassCommon) + ParticleAOSceneGPUHashGrid +
+      (settings.RayCast ? std::string(ParticleAORayCastEstimatorFS)
+                        : "#define PARTICLEAO_NEAR_RAYS " + std::to_string(nearRays) + "\n" +
+            (nearRays > 0 ? ParticleAOConeTracedEstimatorNearField : "") +
+            ParticleAOConeTracedEstimatorFS) +
+      ParticleAOEstimatePassFS;
     this->Quad.reset(new vtkOpenGLQuadHelper(window,
       vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
     this->Mode = mode;

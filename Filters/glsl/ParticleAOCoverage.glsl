@@ -1,6 +1,6 @@
 // Coverage of a voxel by a sphere, written in the subset of GLSL and C++ (GLM) that both share:
 // the compute shaders and the CPU reference (through ParticleAOGLSLShim.h) compile this same text.
-// Needs paoCoverageExact (CoverageExact.glsl) before it. All quantities are in voxel units,
+// Needs paoCoverageExact (ParticleAOCoverageExact.glsl) before it. All quantities are in voxel units,
 // relative to the voxel's min corner: the voxel is the unit cube [0,1]^3.
 
 // Sampled(k): the fraction of the k^3 regular sub-samples (cell centres of a k x k x k split of

@@ -1,5 +1,5 @@
 // d(v) = min(1, accumulated coverage), in place. uFixedPoint 1: the buffer holds a gather's
-// fixed-point sums (FixedPoint.glsl); 0: a scatter's float sums (their bits).
+// fixed-point sums (ParticleAOFixedPoint.glsl); 0: a scatter's float sums (their bits).
 layout(std430, binding = 0) buffer Density { uint density[]; };
 
 uniform uint uCount;

@@ -1,13 +1,14 @@
 /**
  * @file ParticleAOEstimatePass.h
  * @brief vtkParticleAOMapper's second pass: A estimated for every covered pixel of the G-buffer,
- * by cone tracing (glsl/AOConeTrace.glsl, with its exact near field glsl/AONearField.glsl) or
- * ray casting (glsl/AORayCast.glsl).
+ * by cone tracing (glsl/ParticleAOConeTracedEstimatorFS.glsl, with its exact near field
+ * glsl/ParticleAOConeTracedEstimatorNearField.glsl) or ray casting
+ * (glsl/ParticleAORayCastEstimatorFS.glsl).
  *
  * One full-screen quad (VTK's vtkOpenGLQuadHelper) per frame, its program built once per mode
- * (and, for cones, per number of near-field rays, a #define): glsl/AOCommon.glsl +
- * glsl/AOHashGrid.glsl + the estimator + glsl/AOPass.glsl. The view-to-scene transform (view
- * coordinates to the estimator's frame: voxel units for cones, world units from the hash grid's
+ * (and, for cones, per number of near-field rays, a #define):
+ * glsl/ParticleAOEstimatePassCommon.glsl + glsl/ParticleAOSceneGPUHashGrid.glsl + the estimator +
+ * glsl/ParticleAOEstimatePassFS.glsl. The view-to-scene transform (view coordinates to the estimator's frame: voxel units for cones, world units from the hash grid's
  * origin for rays) and the inverse projection that rebuilds surface points from depth are
  * composed in double here and reach the shader as float.
  */
@@ -40,7 +41,8 @@ struct EstimateSettings
   const ConeSet* Cones = nullptr;
   double TanHalfAperture = 0.0;
   double LevelBias = 0.0;
-  int NearRays = 0;         ///< the near field's rays (0: none; glsl/AONearField.glsl)
+  /// The near field's rays (0: none; glsl/ParticleAOConeTracedEstimatorNearField.glsl).
+  int NearRays = 0;
   double NearLength = 0.0;  ///< the near field's length, in the input's units (<= AORadius)
   // RayCast
   int Rays = 1;            ///< rays per pixel in this frame

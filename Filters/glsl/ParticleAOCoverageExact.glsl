@@ -1,4 +1,4 @@
-// CoverageExact.glsl -- exact volume of sphere ∩ unit cube, written in the subset of GLSL 4.50 and C++
+// ParticleAOCoverageExact.glsl -- exact volume of sphere ∩ unit cube, written in the subset of GLSL 4.50 and C++
 // (GLM) that both accept: shaders include it verbatim, the C++ reference through ParticleAOGLSLShim.h.
 // No #version, no #include, no arrays, no out parameters.
 //

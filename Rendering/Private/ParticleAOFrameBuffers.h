@@ -45,9 +45,9 @@ public:
   /// added to what is there when `accumulate`, else replacing it.
   void DrawEstimate(
     vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad, bool clear, bool accumulate);
-  /// Draw `quad` (glsl/AOComposite.glsl) over the current framebuffer's viewport with the
-  /// G-buffer's colour, depth and the AO texture bound to its samplers; depth test and
-  /// depth writes on, no blending.
+  /// Draw `quad` (glsl/ParticleAOFrameBuffersCompositeFS.glsl) over the current framebuffer's
+  /// viewport with the G-buffer's colour, depth and the AO texture bound to its samplers; depth
+  /// test and depth writes on, no blending.
   void Composite(vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad, const int origin[2],
     bool aoOnly);
   ///@{

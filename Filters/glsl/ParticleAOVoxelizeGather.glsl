@@ -1,8 +1,8 @@
 // Gather: one invocation per voxel, no atomics. The voxel reads only the hash-grid cells that
 // its cube grown by the largest radius reaches, and sums the coverage of their particles in
-// fixed point (FixedPoint.glsl): the sum's bits do not depend on the order in which particles
+// fixed point (ParticleAOFixedPoint.glsl): the sum's bits do not depend on the order in which particles
 // are visited, so a gather is reproducible run to run and over any split of the particles
-// (passes, MPI ranks). VoxelizeClamp.glsl turns the sums into densities.
+// (passes, MPI ranks). ParticleAOVoxelizeClamp.glsl turns the sums into densities.
 //
 // Bounded work per invocation: some GL implementations cap the loop iterations of one shader
 // invocation (Mesa's llvmpipe: 65,535 for all loops together, after which loops silently stop).
