@@ -404,8 +404,11 @@ private:
   std::map<std::string, std::vector<std::string>> Values;
 };
 
-// Reads a file of float64 records of `width` values each; at least one record.
-std::vector<double> readRecords(const std::string& path, std::size_t width)
+// Reads a file of float64 records of `width` values each (at least one record, every value
+// finite); record k becomes make(a pointer to its values, k), which throws InputError for a bad
+// one.
+template <typename T, typename Make>
+std::vector<T> readRecords(const std::string& path, std::size_t width, Make make)
 {
   std::ifstream file(path, std::ios::binary | std::ios::ate);
   if (!file)
@@ -432,22 +435,26 @@ std::vector<double> readRecords(const std::string& path, std::size_t width)
       throw InputError(path + ": values must be finite");
     }
   }
-  return values;
+  std::vector<T> records;
+  records.reserve(values.size() / width);
+  for (std::size_t k = 0; k < values.size() / width; ++k)
+  {
+    records.push_back(make(values.data() + width * k, k));
+  }
+  return records;
 }
 
 std::vector<Sphere> readSpheres(const std::string& path)
 {
-  const std::vector<double> v = readRecords(path, 4);
-  std::vector<Sphere> spheres(v.size() / 4);
-  for (std::size_t k = 0; k < spheres.size(); ++k)
-  {
-    spheres[k] = { { v[4 * k], v[4 * k + 1], v[4 * k + 2] }, v[4 * k + 3] };
-    if (!(spheres[k].radius > 0))
+  std::vector<Sphere> spheres = readRecords<Sphere>(path, 4, [&](const double* v, std::size_t k) {
+    const Sphere sphere{ { v[0], v[1], v[2] }, v[3] };
+    if (!(sphere.radius > 0))
     {
       throw InputError(path + ": sphere " + std::to_string(k) + " has radius " +
-        std::to_string(spheres[k].radius) + " (must be > 0)");
+        std::to_string(sphere.radius) + " (must be > 0)");
     }
-  }
+    return sphere;
+  });
   if (spheres.size() > static_cast<std::size_t>(std::numeric_limits<int>::max()))
   {
     throw InputError(path + ": too many spheres");
@@ -457,18 +464,14 @@ std::vector<Sphere> readSpheres(const std::string& path)
 
 std::vector<SurfacePoint> readPoints(const std::string& path)
 {
-  const std::vector<double> v = readRecords(path, 6);
-  std::vector<SurfacePoint> points(v.size() / 6);
-  for (std::size_t k = 0; k < points.size(); ++k)
-  {
-    const Vec3 normal{ v[6 * k + 3], v[6 * k + 4], v[6 * k + 5] };
+  return readRecords<SurfacePoint>(path, 6, [&](const double* v, std::size_t k) {
+    const Vec3 normal{ v[3], v[4], v[5] };
     if (!(length(normal) > 0))
     {
       throw InputError(path + ": point " + std::to_string(k) + " has a zero normal");
     }
-    points[k] = { { v[6 * k], v[6 * k + 1], v[6 * k + 2] }, normalized(normal) };
-  }
-  return points;
+    return SurfacePoint{ { v[0], v[1], v[2] }, normalized(normal) };
+  });
 }
 
 template <typename T>
