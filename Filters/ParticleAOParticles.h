@@ -7,7 +7,8 @@
  * Coordinates are made relative to the origin in double before they are rounded to float, so data
  * far from the world origin keeps float32's relative precision around its own bounds.
  * A header of ParticleAO::Filters for other modules (installed): Filters/Parallel and the AO
- * representation read their particles through it.
+ * representation read their particles through it, and the AO mapper and representation take the
+ * largest radius from LargestRadius.
  */
 #ifndef ParticleAOParticles_h
 #define ParticleAOParticles_h
@@ -40,6 +41,16 @@ struct ParticleSet
  */
 PARTICLEAOFILTERS_EXPORT bool ExtractParticles(vtkPointSet* input, const char* radiusArray, double radius,
   const double* origin, ParticleSet& out, std::string& error);
+
+/**
+ * The largest radius of `input`'s particles, as ExtractParticles reads the radii: the maximum of
+ * the first component of point-data array `radiusArray` when `input` has that array with at least
+ * one tuple, else the constant `radius` (also for a null or empty `radiusArray`). Not validated
+ * (vtkDataArray::GetRange's maximum): the AO mapper's bounds and AO radius, the representation's
+ * bounds.
+ */
+PARTICLEAOFILTERS_EXPORT double LargestRadius(
+  vtkPointSet* input, const char* radiusArray, double radius);
 
 }
 

@@ -7,6 +7,7 @@
 #include "ParticleAOConeSet.h"
 #include "ParticleAOEstimatePass.h"
 #include "ParticleAOFrameBuffers.h"
+#include "ParticleAOParticles.h"
 #include "ParticleAOSceneGPU.h"
 
 // The shaders, embedded from glsl/<name>.glsl.
@@ -155,22 +156,6 @@ void vtkParticleAOMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
-namespace
-{
-// Largest radius of the input (the array's range, else the constant).
-double LargestRadius(vtkPolyData* input, const std::string& name, double radius)
-{
-  vtkDataArray* radii = input->GetPointData()->GetArray(name.c_str());
-  if (!radii || radii->GetNumberOfTuples() == 0)
-  {
-    return radius;
-  }
-  double range[2];
-  radii->GetRange(range, 0);
-  return range[1];
-}
-}
-
 int vtkParticleAOMapper::ConeLevels(const double gridBounds[6], double aoRadius) const
 {
   // The widest footprint a cone reaches at R, in voxels of level 0; its level is the last read.
@@ -263,8 +248,9 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
 
   // 1. The GPU scene, rebuilt only when the data or the voxel settings change.
   vtkPointSet* scene = impl.Occluders ? impl.Occluders.Get() : input;
-  const double largest = impl.Occluders ? impl.SceneMaxRadius
-                                        : LargestRadius(input, this->RadiusArrayName, this->Radius);
+  const double largest = impl.Occluders
+    ? impl.SceneMaxRadius
+    : particleao::LargestRadius(input, this->RadiusArrayName.c_str(), this->Radius);
   double gridBounds[6];
   if (impl.Occluders)
   {
@@ -559,9 +545,8 @@ void vtkParticleAOMapper::ComputeBounds()
   {
     return;
   }
-  const bool hasRadii = input->GetPointData()->GetArray(this->RadiusArrayName.c_str()) != nullptr;
-  const double r = std::max(0.0,
-    hasRadii ? LargestRadius(input, this->RadiusArrayName, this->Radius) : double(this->Radius));
+  const double r =
+    std::max(0.0, particleao::LargestRadius(input, this->RadiusArrayName.c_str(), this->Radius));
   for (int a = 0; a < 3; ++a)
   {
     this->Bounds[2 * a] -= r;

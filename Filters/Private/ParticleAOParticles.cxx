@@ -167,4 +167,18 @@ bool ExtractParticles(vtkPointSet* input, const char* radiusArray, double radius
   return true;
 }
 
+double LargestRadius(vtkPointSet* input, const char* radiusArray, double radius)
+{
+  vtkDataArray* radii = input && radiusArray && *radiusArray
+    ? input->GetPointData()->GetArray(radiusArray)
+    : nullptr;
+  if (!radii || radii->GetNumberOfTuples() == 0)
+  {
+    return radius;
+  }
+  double range[2];
+  radii->GetRange(range, 0);
+  return range[1];
+}
+
 }

@@ -95,21 +95,15 @@ bool Parallel()
   return c && c->GetNumberOfProcesses() > 1;
 }
 
-// Largest radius of the particles in `data`: the named array's range, else the constant.
+// Largest radius of the particles of all leaves of `data` (particleao::LargestRadius of each);
+// the constant when there are none.
 double LargestRadius(vtkDataObject* data, const std::string& name, double radius)
 {
   double largest = 0.0;
   bool any = false;
   for (vtkPolyData* poly : PolyDataLeaves(data))
   {
-    vtkDataArray* radii = name.empty() ? nullptr : poly->GetPointData()->GetArray(name.c_str());
-    double r = radius;
-    if (radii && radii->GetNumberOfTuples() > 0)
-    {
-      double range[2];
-      radii->GetRange(range, 0);
-      r = range[1];
-    }
+    const double r = particleao::LargestRadius(poly, name.c_str(), radius);
     largest = any ? std::max(largest, r) : r;
     any = true;
   }
