@@ -97,6 +97,8 @@ struct vtkParticleAOMapper::Internals
   vtkSmartPointer<vtkPointSet> Occluders; // SetAOScene: the scene, when it is not the input
   double SceneBounds[6] = { 0, -1, 0, -1, 0, -1 };
   double SceneMaxRadius = 0.0;
+  double LargestRadius = 0.0; // the current scene's (UpdateScene)
+  double LapStart = 0.0;      // Lap(): when the current pass started
   vtkWeakPointer<vtkOpenGLRenderWindow> Window;
 
   void Release(vtkWindow* window)
@@ -156,11 +158,20 @@ void vtkParticleAOMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
+namespace
+{
+// tan of half of the cones' full opening angle.
+double TanHalfAperture(const particleao::ConeSet& cones)
+{
+  return std::tan(0.5 * cones.ApertureDegrees * 3.14159265358979323846 / 180.0);
+}
+}
+
 int vtkParticleAOMapper::ConeLevels(const double gridBounds[6], double aoRadius) const
 {
   // The widest footprint a cone reaches at R, in voxels of level 0; its level is the last read.
-  const particleao::ConeSet cones = particleao::MakeConeSet(this->NumberOfCones, this->ConeAperture);
-  const double tanHalf = std::tan(0.5 * cones.ApertureDegrees * 3.14159265358979323846 / 180.0);
+  const double tanHalf =
+    TanHalfAperture(particleao::MakeConeSet(this->NumberOfCones, this->ConeAperture));
   const double* b = gridBounds;
   const double edge = std::max({ b[1] - b[0], b[3] - b[2], b[5] - b[4] });
   const double h = std::max(edge, 1e-30) / this->VoxelResolution;
@@ -206,7 +217,57 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   {
     return;
   }
-  Internals& impl = *this->Impl;
+  this->PrepareInput(input);
+  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!this->CanRenderAO(ren, act, window))
+  {
+    this->RenderWithoutAO(ren, act);
+    return;
+  }
+  this->StartAOFrame(window);
+  // 1. The GPU scene, rebuilt only when the data or the voxel settings change.
+  if (!this->UpdateScene(window, input))
+  {
+    this->RenderWithoutAO(ren, act);
+    return;
+  }
+  int size[2], origin[2];
+  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  this->Impl->Buffers.Resize(window, size[0], size[1]);
+  // 2. Has the view changed since the AO of the last frame? Then start again.
+  const bool reset = this->ViewChanged(ren, act, size);
+  const int rays = this->AOMode == RAY_CAST ? this->RaysStillMissing() : 0;
+  const bool estimate = reset || rays > 0;
+  this->Impl->WantAO = true;
+  // Render passes around this actor (vtkSSAOPass...) hook into its draws and their own
+  // framebuffers; the G-buffer draw is the mapper's own, so it goes without them, and the final
+  // colour is then a second draw of the impostors inside those passes (ShadeWithAO) rather than
+  // the composite of the G-buffer, so that the passes see the particles.
+  vtkInformation* keys = act->GetPropertyKeys();
+  const bool passes = keys && keys->Has(vtkOpenGLRenderPass::RenderPasses());
+  // 3. G-buffer: shaded colour, visible surface points and normals, depth.
+  if (estimate || !passes)
+  {
+    this->RenderGBuffer(window, ren, act);
+    this->Times[0] = this->Lap();
+  }
+  // 4. The AO estimate of each covered pixel.
+  if (estimate)
+  {
+    if (!this->EstimateAO(window, ren, act, reset, rays))
+    {
+      this->RenderWithoutAO(ren, act);
+      return;
+    }
+    this->Times[2] = this->Lap();
+  }
+  // 5. The shaded colour times A (or A alone).
+  this->ShadeWithAO(window, ren, act, origin, passes);
+  this->Times[3] = this->Lap();
+}
+
+void vtkParticleAOMapper::PrepareInput(vtkPolyData* input)
+{
   // Impostors colour per particle: colours interpolated through a texture (ParaView's
   // default) have no meaning here, and VTK 9.2's sphere mapper crashes on them.
   if (this->InterpolateScalarsBeforeMapping)
@@ -216,39 +277,57 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   // Radii: the named array when present, else the constant radius.
   const bool hasRadii = input->GetPointData()->GetArray(this->RadiusArrayName.c_str()) != nullptr;
   this->SetScaleArray(hasRadii ? this->RadiusArrayName.c_str() : nullptr);
+}
 
-  vtkOpenGLRenderWindow* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  const bool ao = this->AOMode != NONE && window && !ren->GetSelector() &&
+bool vtkParticleAOMapper::CanRenderAO(
+  vtkRenderer* ren, vtkActor* act, vtkOpenGLRenderWindow* window) const
+{
+  return this->AOMode != NONE && window && !ren->GetSelector() &&
     act->GetProperty()->GetOpacity() >= 1.0;
-  if (!ao)
-  {
-    impl.WantAO = false;
-    this->AccumulatedRays = 0;
-    this->Superclass::RenderPiece(ren, act);
-    return;
-  }
+}
+
+void vtkParticleAOMapper::StartAOFrame(vtkOpenGLRenderWindow* window)
+{
+  Internals& impl = *this->Impl;
   if (impl.Window != window)
   {
     impl.Release(nullptr);
     impl.Window = window;
   }
-  const double t0 = vtkTimerLog::GetUniversalTime();
-  auto lap = [this](double& since) {
-    if (this->MeasureTimes)
-    {
-      glFinish();
-    }
-    const double now = vtkTimerLog::GetUniversalTime();
-    const double ms = 1000.0 * (now - since);
-    since = now;
-    return ms;
-  };
-  double since = t0;
+  impl.LapStart = vtkTimerLog::GetUniversalTime();
   std::fill(this->Times, this->Times + 4, 0.0);
+}
 
-  // 1. The GPU scene, rebuilt only when the data or the voxel settings change.
+void vtkParticleAOMapper::RenderWithoutAO(vtkRenderer* ren, vtkActor* act)
+{
+  this->Impl->WantAO = false;
+  this->AccumulatedRays = 0;
+  this->Superclass::RenderPiece(ren, act);
+}
+
+double vtkParticleAOMapper::Lap()
+{
+  if (this->MeasureTimes)
+  {
+    glFinish();
+  }
+  const double now = vtkTimerLog::GetUniversalTime();
+  const double ms = 1000.0 * (now - this->Impl->LapStart);
+  this->Impl->LapStart = now;
+  return ms;
+}
+
+int vtkParticleAOMapper::RaysStillMissing() const
+{
+  return std::min(this->RaysPerFrame, this->TotalRays - this->AccumulatedRays);
+}
+
+bool vtkParticleAOMapper::UpdateScene(vtkOpenGLRenderWindow* window, vtkPolyData* input)
+{
+  Internals& impl = *this->Impl;
+  // The scene: the input, or the one SetAOScene gave, with its box and largest radius.
   vtkPointSet* scene = impl.Occluders ? impl.Occluders.Get() : input;
-  const double largest = impl.Occluders
+  impl.LargestRadius = impl.Occluders
     ? impl.SceneMaxRadius
     : particleao::LargestRadius(input, this->RadiusArrayName.c_str(), this->Radius);
   double gridBounds[6];
@@ -261,16 +340,16 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
     input->GetBounds(gridBounds);
     for (int a = 0; a < 6; ++a)
     {
-      gridBounds[a] += (a % 2 ? largest : -largest);
+      gridBounds[a] += (a % 2 ? impl.LargestRadius : -impl.LargestRadius);
     }
   }
-  this->AORadiusUsed = this->AORadius > 0.0 ? this->AORadius : 4.0 * largest;
-  const particleao::ConeSet cones = particleao::MakeConeSet(this->NumberOfCones, this->ConeAperture);
-  const double tanHalf = std::tan(0.5 * cones.ApertureDegrees * 3.14159265358979323846 / 180.0);
-  const int levels = this->AOMode == CONE_TRACED ? this->ConeLevels(gridBounds, this->AORadiusUsed) : 0;
-  const bool sceneRadii = impl.Occluders
-    ? impl.Occluders->GetPointData()->GetArray(this->RadiusArrayName.c_str()) != nullptr
-    : hasRadii;
+  this->AORadiusUsed = this->AORadius > 0.0 ? this->AORadius : 4.0 * impl.LargestRadius;
+  const int levels =
+    this->AOMode == CONE_TRACED ? this->ConeLevels(gridBounds, this->AORadiusUsed) : 0;
+  const bool sceneRadii =
+    scene->GetPointData()->GetArray(this->RadiusArrayName.c_str()) != nullptr;
+
+  // Rebuilt when any of these changed.
   std::ostringstream sceneKey;
   sceneKey.precision(17);
   sceneKey << scene->GetMTime() << ' ' << this->RadiusArrayName << ' ' << this->Radius << ' '
@@ -283,46 +362,40 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
       sceneKey << ' ' << v;
     }
   }
-  if (sceneKey.str() != impl.SceneKey)
+  if (sceneKey.str() == impl.SceneKey)
   {
-    impl.SceneKey = sceneKey.str();
-    impl.SceneBuilt = false;
-    try
-    {
-      impl.Scene.Build(scene, sceneRadii ? this->RadiusArrayName.c_str() : "", this->Radius,
-        this->VoxelResolution, levels, this->AOMode == CONE_TRACED,
-        impl.Occluders ? impl.SceneBounds : nullptr);
-      impl.SceneBuilt = true;
-      impl.SceneError.clear();
-      ++this->SceneBuilds;
-    }
-    catch (const std::exception& e)
-    {
-      impl.SceneError = e.what();
-      impl.Scene.Release();
-      vtkErrorMacro(<< "Cannot compute ambient occlusion, drawing without it: "
-                    << impl.SceneError);
-    }
-    window->GetShaderCache()->ReleaseCurrentShader(); // the kernels used their own programs
-    this->Times[1] = lap(since);
+    return impl.SceneBuilt;
   }
-  if (!impl.SceneBuilt)
+  impl.SceneKey = sceneKey.str();
+  impl.SceneBuilt = false;
+  try
   {
-    impl.WantAO = false;
-    this->AccumulatedRays = 0;
-    this->Superclass::RenderPiece(ren, act);
-    return;
+    impl.Scene.Build(scene, sceneRadii ? this->RadiusArrayName.c_str() : "", this->Radius,
+      this->VoxelResolution, levels, this->AOMode == CONE_TRACED,
+      impl.Occluders ? impl.SceneBounds : nullptr);
+    impl.SceneBuilt = true;
+    impl.SceneError.clear();
+    ++this->SceneBuilds;
   }
+  catch (const std::exception& e)
+  {
+    impl.SceneError = e.what();
+    impl.Scene.Release();
+    vtkErrorMacro(<< "Cannot compute ambient occlusion, drawing without it: " << impl.SceneError);
+  }
+  window->GetShaderCache()->ReleaseCurrentShader(); // the kernels used their own programs
+  this->Times[1] = this->Lap();
+  return impl.SceneBuilt;
+}
 
-  int size[2], origin[2];
-  ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
-  impl.Buffers.Resize(window, size[0], size[1]);
-
-  // 2. Has the view changed since the AO of the last frame? Then start again. The view is the
-  // model -> clip matrix (projection x camera x actor) and the viewport's size, compared by value
-  // to a relative 1e-6 (SameView): a screenshot (vtkWindowToImageFilter renders through a copy of the
-  // camera whose view angle went through asin(sin())) or ParaView's LOD actor (which copies, and
-  // so touches, its matrix at every render) must not restart a converged estimate.
+bool vtkParticleAOMapper::ViewChanged(vtkRenderer* ren, vtkActor* act, const int size[2])
+{
+  // The view is the model -> clip matrix (projection x camera x actor) and the viewport's size,
+  // compared by value to a relative 1e-6 (SameView): a screenshot (vtkWindowToImageFilter
+  // renders through a copy of the camera whose view angle went through asin(sin())) or
+  // ParaView's LOD actor (which copies, and so touches, its matrix at every render) must not
+  // restart a converged estimate.
+  Internals& impl = *this->Impl;
   vtkCamera* camera = ren->GetActiveCamera();
   std::ostringstream settingsKey;
   settingsKey << impl.SceneKey << ' ' << this->GetMTime() << ' ' << size[0] << ' ' << size[1]
@@ -331,125 +404,121 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   vtkMatrix4x4::Multiply4x4(
     camera->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1),
     act->GetMatrix(), modelToClip);
-  const bool reset = !impl.SameView(settingsKey.str(), modelToClip->GetData());
-  if (reset)
+  if (impl.SameView(settingsKey.str(), modelToClip->GetData()))
   {
-    this->AccumulatedRays = 0;
+    return false;
   }
-  const bool raycast = this->AOMode == RAY_CAST;
-  const int rays = raycast ? std::min(this->RaysPerFrame, this->TotalRays - this->AccumulatedRays) : 0;
-  const bool estimate = reset || rays > 0;
+  this->AccumulatedRays = 0;
+  return true;
+}
 
-  impl.WantAO = true;
-  // Render passes around this actor (vtkSSAOPass...) hook into its draws and their own
-  // framebuffers; the G-buffer draw is the mapper's own, so it goes without them, and the final
-  // colour is then a second draw of the impostors inside those passes (step 5b) rather than
-  // the composite of the G-buffer (5a), so that the passes see the particles.
+void vtkParticleAOMapper::RenderGBuffer(
+  vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act)
+{
+  Internals& impl = *this->Impl;
+  impl.GBufferPass = 1;
+  impl.Buffers.ActivateAOTexture(); // not sampled in this pass, but the sampler needs a unit
+  // The G-buffer draw is the mapper's own: without the actor's render passes (if any).
   vtkSmartPointer<vtkInformation> keys = act->GetPropertyKeys();
   const bool passes = keys && keys->Has(vtkOpenGLRenderPass::RenderPasses());
-  const bool composite = !passes;
-
-  // 3. G-buffer: shaded colour, visible surface points and normals, depth.
-  if (estimate || composite)
+  if (passes)
   {
-    impl.GBufferPass = 1;
-    impl.Buffers.ActivateAOTexture(); // not sampled in this pass, but the sampler needs a unit
-    if (passes)
-    {
-      vtkNew<vtkInformation> without;
-      without->Copy(keys);
-      without->Remove(vtkOpenGLRenderPass::RenderPasses());
-      act->SetPropertyKeys(without);
-    }
-    impl.Buffers.RenderGBuffer(window, [&] { this->Superclass::RenderPiece(ren, act); });
-    if (passes)
-    {
-      act->SetPropertyKeys(keys);
-    }
-    impl.Buffers.DeactivateAOTexture();
-    impl.GBufferPass = 0;
-    this->Times[0] = lap(since);
+    vtkNew<vtkInformation> without;
+    without->Copy(keys);
+    without->Remove(vtkOpenGLRenderPass::RenderPasses());
+    act->SetPropertyKeys(without);
   }
-
-  if (estimate)
+  impl.Buffers.RenderGBuffer(window, [&] { this->Superclass::RenderPiece(ren, act); });
+  if (passes)
   {
-    // 4. The AO estimate of each covered pixel: one pass, or with ConvergeInOneRender (RayCast)
-    // passes of RaysPerFrame rays, added up, until TotalRays.
-    particleao::EstimateSettings settings;
-    settings.RayCast = raycast;
-    settings.AORadius = this->AORadiusUsed;
-    settings.Cones = &cones;
-    settings.TanHalfAperture = tanHalf;
-    settings.LevelBias = this->ConeLevelBias;
-    settings.NearRays = this->NearFieldRays;
-    settings.NearLength = std::min(this->AORadiusUsed, this->NearFieldLength * largest);
-    bool clear = reset;
-    for (int passRays = rays; clear || passRays > 0; clear = false)
-    {
-      settings.Rays = passRays;
-      settings.Frame = impl.Frame++;
-      bool overBudget = false;
-      std::string error;
-      if (!impl.Estimate.Draw(window, ren, act, impl.Scene, impl.Buffers, settings, clear,
-            overBudget, error))
-      {
-        vtkErrorMacro(<< error);
-        impl.WantAO = false;
-        this->Superclass::RenderPiece(ren, act);
-        return;
-      }
-      if (!raycast)
-      {
-        break;
-      }
-      if (overBudget && !impl.OverBudgetReported)
-      {
-        impl.OverBudgetReported = true;
-        vtkWarningMacro(<< "RayCast: some pixels needed more than this GPU's per-pixel loop "
-                        << "budget (" << impl.Scene.LoopBudget() << " iterations, "
-                        << impl.Scene.Renderer() << ") for " << passRays
-                        << " rays; they keep the rays they finished (a pixel that finished none "
-                        << "shows A = 1). Use fewer RaysPerFrame (now " << this->RaysPerFrame
-                        << ") or a smaller AORadius.");
-      }
-      this->AccumulatedRays += passRays;
-      passRays = this->ConvergeInOneRender
-        ? std::min(this->RaysPerFrame, this->TotalRays - this->AccumulatedRays)
-        : 0;
-    }
-    impl.HaveImage = true;
-    this->Times[2] = lap(since);
+    act->SetPropertyKeys(keys);
   }
+  impl.Buffers.DeactivateAOTexture();
+  impl.GBufferPass = 0;
+}
 
-  if (composite)
+bool vtkParticleAOMapper::EstimateAO(
+  vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act, bool reset, int rays)
+{
+  // One pass, or with ConvergeInOneRender (RayCast) passes of RaysPerFrame rays, added up, until
+  // TotalRays.
+  Internals& impl = *this->Impl;
+  const bool raycast = this->AOMode == RAY_CAST;
+  const particleao::ConeSet cones =
+    particleao::MakeConeSet(this->NumberOfCones, this->ConeAperture);
+  particleao::EstimateSettings settings;
+  settings.RayCast = raycast;
+  settings.AORadius = this->AORadiusUsed;
+  settings.Cones = &cones;
+  settings.TanHalfAperture = TanHalfAperture(cones);
+  settings.LevelBias = this->ConeLevelBias;
+  settings.NearRays = this->NearFieldRays;
+  settings.NearLength = std::min(this->AORadiusUsed, this->NearFieldLength * impl.LargestRadius);
+  bool clear = reset;
+  for (int passRays = rays; clear || passRays > 0; clear = false)
   {
-    // 5a. The G-buffer's colour times A (or A alone), with its depth, over the viewport.
-    if (!impl.CompositeQuad)
+    settings.Rays = passRays;
+    settings.Frame = impl.Frame++;
+    bool overBudget = false;
+    std::string error;
+    if (!impl.Estimate.Draw(
+          window, ren, act, impl.Scene, impl.Buffers, settings, clear, overBudget, error))
     {
-      impl.CompositeQuad.reset(new vtkOpenGLQuadHelper(window,
-        vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), ParticleAOFrameBuffersCompositeFS, ""));
+      vtkErrorMacro(<< error);
+      return false;
     }
-    else
+    if (!raycast)
     {
-      window->GetShaderCache()->ReadyShaderProgram(impl.CompositeQuad->Program);
+      break;
     }
-    if (impl.CompositeQuad->Program && impl.CompositeQuad->Program->GetCompiled())
+    if (overBudget && !impl.OverBudgetReported)
     {
-      impl.Buffers.Composite(window, impl.CompositeQuad.get(), origin, this->AOOnly);
+      impl.OverBudgetReported = true;
+      vtkWarningMacro(<< "RayCast: some pixels needed more than this GPU's per-pixel loop "
+                      << "budget (" << impl.Scene.LoopBudget() << " iterations, "
+                      << impl.Scene.Renderer() << ") for " << passRays
+                      << " rays; they keep the rays they finished (a pixel that finished none "
+                      << "shows A = 1). Use fewer RaysPerFrame (now " << this->RaysPerFrame
+                      << ") or a smaller AORadius.");
     }
-    else
-    {
-      vtkErrorMacro(<< "Cannot compile the AO composite shader.");
-    }
+    this->AccumulatedRays += passRays;
+    passRays = this->ConvergeInOneRender ? this->RaysStillMissing() : 0;
   }
-  else
+  impl.HaveImage = true;
+  return true;
+}
+
+void vtkParticleAOMapper::ShadeWithAO(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
+  vtkActor* act, const int origin[2], bool insidePasses)
+{
+  Internals& impl = *this->Impl;
+  if (insidePasses)
   {
-    // 5b. The impostors again, shaded and multiplied by A (or A alone), inside the passes.
+    // The impostors again, shaded and multiplied by A (or A alone), inside the passes.
     impl.Buffers.ActivateAOTexture();
     this->Superclass::RenderPiece(ren, act);
     impl.Buffers.DeactivateAOTexture();
+    return;
   }
-  this->Times[3] = lap(since);
+  // The G-buffer's colour times A (or A alone), with its depth, over the viewport.
+  if (!impl.CompositeQuad)
+  {
+    impl.CompositeQuad.reset(new vtkOpenGLQuadHelper(window,
+      vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(),
+      ParticleAOFrameBuffersCompositeFS, ""));
+  }
+  else
+  {
+    window->GetShaderCache()->ReadyShaderProgram(impl.CompositeQuad->Program);
+  }
+  if (impl.CompositeQuad->Program && impl.CompositeQuad->Program->GetCompiled())
+  {
+    impl.Buffers.Composite(window, impl.CompositeQuad.get(), origin, this->AOOnly);
+  }
+  else
+  {
+    vtkErrorMacro(<< "Cannot compile the AO composite shader.");
+  }
 }
 
 void vtkParticleAOMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)

@@ -56,6 +56,7 @@
 #include <string> // For ivars
 
 class vtkFloatArray;
+class vtkOpenGLRenderWindow;
 class vtkPointSet;
 
 class PARTICLEAORENDERING_EXPORT vtkParticleAOMapper : public vtkOpenGLSphereMapper
@@ -334,6 +335,39 @@ protected:
 private:
   vtkParticleAOMapper(const vtkParticleAOMapper&) = delete;
   void operator=(const vtkParticleAOMapper&) = delete;
+
+  ///@{
+  /// The steps of RenderPiece, in order.
+  /// Before any draw: no interpolated scalars, the radius array as the scale array.
+  void PrepareInput(vtkPolyData* input);
+  /// Whether this draw can have AO: a mode, an OpenGL window, no selection, an opaque actor.
+  bool CanRenderAO(vtkRenderer* ren, vtkActor* act, vtkOpenGLRenderWindow* window) const;
+  /// A frame with AO begins: in this window (the GPU resources of another are dropped), the
+  /// pass times start.
+  void StartAOFrame(vtkOpenGLRenderWindow* window);
+  /// Draw as vtkOpenGLSphereMapper does, without AO (and no rays accumulated).
+  void RenderWithoutAO(vtkRenderer* ren, vtkActor* act);
+  /// The GPU scene (hash grid, and the pyramid for ConeTraced), rebuilt only when the scene, the
+  /// radii or the voxel settings changed; sets AORadiusUsed. False when there is none (error).
+  bool UpdateScene(vtkOpenGLRenderWindow* window, vtkPolyData* input);
+  /// Whether the view (or a setting, the scene, the viewport's size) changed since the estimate
+  /// started: then it starts again (the rays accumulated so far are dropped).
+  bool ViewChanged(vtkRenderer* ren, vtkActor* act, const int size[2]);
+  /// The impostors into the G-buffer (colour, normals, depth), without the actor's render passes.
+  void RenderGBuffer(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act);
+  /// A for every covered pixel: `rays` more rays (RayCast; all still missing with
+  /// ConvergeInOneRender), from scratch when `reset`. False when the estimator cannot run.
+  bool EstimateAO(
+    vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act, bool reset, int rays);
+  /// The final colour: the G-buffer's times A composited over the viewport, or, inside the
+  /// actor's render passes, the impostors drawn again and shaded with A.
+  void ShadeWithAO(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act,
+    const int origin[2], bool insidePasses);
+  ///@}
+  /// Milliseconds since the last lap (after glFinish with MeasureTimes).
+  double Lap();
+  /// RayCast: the rays the next pass adds (RaysPerFrame, at most what TotalRays still misses).
+  int RaysStillMissing() const;
 
   struct Internals;
   std::unique_ptr<Internals> Impl;
