@@ -47,24 +47,9 @@ class Scene:
     def __init__(self, poly, size, mapper, view=(0.0, 0.0, 0.0)):
         self.mapper = mapper
         mapper.SetInputData(poly)
-        self.actor = vtk.vtkActor()
-        self.actor.SetMapper(mapper)
-        self.renderer = vtk.vtkRenderer()
-        self.renderer.AddActor(self.actor)
-        self.renderer.SetBackground(0, 0, 0)
-        self.window = vtk.vtkRenderWindow()
-        self.window.SetOffScreenRendering(1)
-        self.window.SetMultiSamples(0)
-        self.window.AddRenderer(self.renderer)
-        self.window.SetSize(size, size)
-        self.renderer.ResetCamera()
-        camera = self.renderer.GetActiveCamera()
-        camera.Azimuth(view[0])
-        camera.Elevation(view[1])
-        camera.Roll(view[2])
-        camera.OrthogonalizeViewUp()
-        self.renderer.ResetCamera()
-        camera.Zoom(1.4)
+        shown = particleao.OffscreenView(mapper, (size, size), background=(0, 0, 0))
+        self.actor, self.renderer, self.window = shown.actor, shown.renderer, shown.window
+        shown.turn(*view, zoom=1.4)
         self.renderer.ResetCameraClippingRange()
         self.size = size
 

@@ -17,8 +17,6 @@ import sys
 import tempfile
 import time
 
-import vtk
-
 import particleao
 
 
@@ -46,16 +44,9 @@ def main():
         mapper.SetAOModeToConeTraced()
         mapper.SetMeasureTimes(True)
         mapper.ScalarVisibilityOff()
-        actor = vtk.vtkActor()
-        actor.SetMapper(mapper)
-        ren = vtk.vtkRenderer()
-        ren.AddActor(actor)
-        win = vtk.vtkRenderWindow()
-        win.SetOffScreenRendering(1)
-        win.SetMultiSamples(0)
-        win.AddRenderer(ren)
-        win.SetSize(args.size, args.size)
-        ren.ResetCamera()
+        view = particleao.OffscreenView(mapper, (args.size, args.size))
+        view.renderer.ResetCamera()
+        win = view.window
         t = time.perf_counter()
         win.Render()
         renderer = [l for l in win.ReportCapabilities().splitlines() if "renderer string" in l]

@@ -2,7 +2,8 @@
 set(python_files
   particleao/__init__.py
   particleao/__main__.py
-  particleao/trajectory.py)
+  particleao/trajectory.py
+  particleao/view.py)
 set(python_build_dir "${CMAKE_BINARY_DIR}/${particleao_python_destination}")
 foreach (file IN LISTS python_files)
   configure_file("${file}" "${python_build_dir}/${file}" COPYONLY)

@@ -15,5 +15,6 @@ from .particleaoRendering import *  # noqa: F401,F403
 if importlib.util.find_spec(".particleaoFiltersOpenVDB", __name__) is not None:
     from .particleaoFiltersOpenVDB import *  # noqa: F401,F403
 from .trajectory import TrajectoryReader  # noqa: F401  (MDAnalysis: topology + trajectory files)
+from .view import OffscreenView  # noqa: F401  (a mapper in an off-screen render window)
 
 __version__ = "0.1.0"

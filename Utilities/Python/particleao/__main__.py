@@ -372,25 +372,10 @@ def _render_setup(args, frames, poly):
         mapper.ScalarVisibilityOn()
     else:
         mapper.ScalarVisibilityOff()
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetColor(0.9, 0.9, 0.85)
-    renderer = vtk.vtkRenderer()
-    renderer.AddActor(actor)
-    renderer.SetBackground(1, 1, 1)
-    window = vtk.vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetMultiSamples(0)
-    window.AddRenderer(renderer)
-    window.SetSize(args.size, args.size)
-    renderer.ResetCamera()
-    camera = renderer.GetActiveCamera()
-    camera.Azimuth(args.azimuth)
-    camera.Elevation(args.elevation)
-    camera.OrthogonalizeViewUp()
-    renderer.ResetCamera()
-    camera.Zoom(1.3)
-    return window, mapper, errors
+    view = particleao.OffscreenView(mapper, (args.size, args.size), background=(1, 1, 1))
+    view.actor.GetProperty().SetColor(0.9, 0.9, 0.85)
+    view.turn(args.azimuth, args.elevation, zoom=1.3)
+    return view.window, mapper, errors
 
 
 def _render_frame(args, window, mapper, errors, out):
