@@ -9,10 +9,9 @@ import sys
 
 import numpy as np
 import overlap
-import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
-import particleao
+from particleao_testing import voxelize_window  # (Testing/Python)
 
 TOLERANCE = 1e-5
 
@@ -50,21 +49,7 @@ def reference(center, r, window):
 
 
 def voxelize(center, r, window, backend, method):
-    x0, y0, z0, n = window
-    points = vtk.vtkPoints()
-    points.SetDataTypeToDouble()
-    points.InsertNextPoint(*center)
-    poly = vtk.vtkPolyData()
-    poly.SetPoints(points)
-    vox = particleao.vtkParticleVoxelizer()
-    vox.SetInputData(poly)
-    vox.SetRadius(r)
-    vox.SetBounds(x0, x0 + n, y0, y0 + n, z0, z0 + n)
-    vox.SetResolution(n)
-    getattr(vox, "SetBackendTo" + backend)()
-    getattr(vox, "SetMethodTo" + method)()
-    vox.SetCoverageToExact()
-    vox.Update()
+    vox = voxelize_window(center, r, window, Backend=backend, Method=method)
     return vtk_to_numpy(vox.GetOutput().GetPointData().GetArray("density")).astype(float)
 
 

@@ -14,10 +14,10 @@ import tempfile
 
 import numpy as np
 import vtk
-from vtk.util.numpy_support import vtk_to_numpy
 
 import particleao
-from particleao_testing import FAILURES, check, observe, run_case  # noqa: E402  (Testing/Python)
+from particleao_testing import (FAILURES, check, observe, point_array, point_coords,  # noqa: E402
+                                read_particles, run_case)  # (Testing/Python)
 
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 TMP = tempfile.mkdtemp(prefix="particleao_mmcif_")
@@ -31,31 +31,6 @@ def write(name, text):
     with open(path, "w") as f:
         f.write(text)
     return path
-
-
-def read(cls, path, time=None):
-    reader = getattr(particleao, cls)()
-    log = observe(reader)
-    reader.SetFileName(path)
-    if time is None:
-        reader.Update()
-    else:
-        reader.UpdateInformation()
-        reader.UpdateTimeStep(time)
-    return reader, reader.GetOutput(), log
-
-
-def arr(poly, name):
-    a = poly.GetPointData().GetAbstractArray(name)
-    if a is None:
-        return None
-    if isinstance(a, vtk.vtkStringArray):
-        return [a.GetValue(i) for i in range(a.GetNumberOfValues())]
-    return vtk_to_numpy(a)
-
-
-def points(poly):
-    return vtk_to_numpy(poly.GetPoints().GetData()) if poly.GetPoints() else np.zeros((0, 3))
 
 
 def atom_site(path):
@@ -86,32 +61,32 @@ def check_good(label, reader, poly, log, count):
 def check_4x8u(label, path):
     _, names, rows, _ = atom_site(os.path.join(DATA, "4x8u.pdbx"))
     col = {n: k for k, n in enumerate(names)}
-    reader, poly, log = read("vtkParticleMMCIFReader", path)
+    reader, poly, log = read_particles("vtkParticleMMCIFReader", path)
     check_good(label, reader, poly, log, len(rows))
     check(len(rows) == 60, "%s: the file has 60 atom sites (SOURCES.md)" % label)
     text = np.array([[float(r[col["Cartn_" + a]]) for a in "xyz"] for r in rows])
-    check(np.array_equal(points(poly), text), "%s: coordinates equal Cartn_x/y/z of the text, in order" % label)
-    first, last = points(poly)[0], points(poly)[-1]
-    check(tuple(first) == (6.537, 37.168, 14.751) and arr(poly, "id")[0] == 315,
+    check(np.array_equal(point_coords(poly), text), "%s: coordinates equal Cartn_x/y/z of the text, in order" % label)
+    first, last = point_coords(poly)[0], point_coords(poly)[-1]
+    check(tuple(first) == (6.537, 37.168, 14.751) and point_array(poly, "id")[0] == 315,
           "%s: atom 315 at (6.537, 37.168, 14.751): %s" % (label, tuple(first)))
-    check(arr(poly, "id")[-1] == int(rows[-1][col["id"]]) and tuple(last) == tuple(text[-1]),
+    check(point_array(poly, "id")[-1] == int(rows[-1][col["id"]]) and tuple(last) == tuple(text[-1]),
           "%s: the last atom %s at %s" % (label, rows[-1][col["id"]], tuple(last)))
     symbols = [r[col["type_symbol"]] for r in rows]
     want = np.array([BONDI.get(s.upper(), 1.70) for s in symbols])
-    check(np.array_equal(arr(poly, "radius"), want),
+    check(np.array_equal(point_array(poly, "radius"), want),
           "%s: radius = Bondi radius of type_symbol (%s)" % (label, sorted(set(symbols))))
-    check(list(arr(poly, "atom_name")) == [r[col["auth_atom_id"]] for r in rows], "%s: atom_name" % label)
-    check(list(arr(poly, "residue_name")) == [r[col["auth_comp_id"]] for r in rows], "%s: residue_name" % label)
-    check(list(arr(poly, "residue")) == [int(r[col["auth_seq_id"]]) for r in rows], "%s: residue = auth_seq_id" % label)
+    check(list(point_array(poly, "atom_name")) == [r[col["auth_atom_id"]] for r in rows], "%s: atom_name" % label)
+    check(list(point_array(poly, "residue_name")) == [r[col["auth_comp_id"]] for r in rows], "%s: residue_name" % label)
+    check(list(point_array(poly, "residue")) == [int(r[col["auth_seq_id"]]) for r in rows], "%s: residue = auth_seq_id" % label)
     icodes = [" " if r[col["pdbx_PDB_ins_code"]] in "?." else r[col["pdbx_PDB_ins_code"]] for r in rows]
-    got = [chr(c) for c in arr(poly, "insertion_code")]
+    got = [chr(c) for c in point_array(poly, "insertion_code")]
     check(got == icodes and "".join(sorted(set(icodes))) == " ABCD",
           "%s: insertion codes %s" % (label, "".join(sorted(set(got)))))
-    check(set(arr(poly, "chain_name")) == {"H"} and set(arr(poly, "chain")) == {ord("H")},
+    check(set(point_array(poly, "chain_name")) == {"H"} and set(point_array(poly, "chain")) == {ord("H")},
           "%s: chain H (auth_asym_id)" % label)
     # gemmi keeps occupancy and B as float: equal to the text within float rounding.
     for name, column in (("bfactor", "B_iso_or_equiv"), ("occupancy", "occupancy")):
-        check(np.allclose(arr(poly, name), [float(r[col[column]]) for r in rows], rtol=1e-6, atol=0),
+        check(np.allclose(point_array(poly, name), [float(r[col[column]]) for r in rows], rtol=1e-6, atol=0),
               "%s: %s = %s (float rounding)" % (label, name, column))
     return reader, poly
 
@@ -125,8 +100,8 @@ def case_4x8u():
     st = gemmi.read_structure(os.path.join(DATA, "4x8u.pdbx"), format=gemmi.CoorFormat.Mmcif)
     atoms = [a for ch in st[0] for res in ch for a in res]
     theirs = np.array([[a.pos.x, a.pos.y, a.pos.z] for a in atoms])
-    check(np.array_equal(points(poly), theirs), "4x8u.pdbx: coordinates equal python3-gemmi's")
-    check(list(arr(poly, "element")) == [a.element.atomic_number for a in atoms],
+    check(np.array_equal(point_coords(poly), theirs), "4x8u.pdbx: coordinates equal python3-gemmi's")
+    check(list(point_array(poly, "element")) == [a.element.atomic_number for a in atoms],
           "4x8u.pdbx: element = python3-gemmi's atomic numbers")
 
 
@@ -158,7 +133,7 @@ def two_model_cif(second_count, shift):
 
 def case_models():
     path, first, second, col = two_model_cif(40, (10.0, -5.0, 2.5))
-    reader, poly, log = read("vtkParticleMMCIFReader", path, time=0.0)
+    reader, poly, log = read_particles("vtkParticleMMCIFReader", path, time=0.0)
     info = reader.GetOutputInformation(0)
     steps = list(info.Get(STEPS)) if info.Has(STEPS) else None
     check(steps == [0.0, 1.0], "two models: time steps %s, expected [0, 1]" % steps)
@@ -167,7 +142,7 @@ def case_models():
     poly = reader.GetOutput()
     check_good("model 2 (t = 1)", reader, poly, log, 40)
     want = np.array([[float(r[col["Cartn_" + a]]) for a in "xyz"] for r in second])
-    check(np.array_equal(points(poly), want), "model 2: its own coordinates")
+    check(np.array_equal(point_coords(poly), want), "model 2: its own coordinates")
     check(poly.GetInformation().Get(vtk.vtkDataObject.DATA_TIME_STEP()) == 1.0 and reader.GetCurrentFrame() == 1,
           "model 2: DATA_TIME_STEP 1, current frame 1")
     reader.UpdateTimeStep(0.0)
@@ -191,18 +166,18 @@ def case_altloc_hetatm():
         zn[col[key]] = value
     rows = rows[:1] + [a, b] + rows[2:] + [zn]
     path = write("altloc.cif", "\n".join(head + [" ".join(r) for r in rows] + tail) + "\n")
-    reader, poly, log = read("vtkParticleMMCIFReader", path)
+    reader, poly, log = read_particles("vtkParticleMMCIFReader", path)
     check_good("altloc + HETATM", reader, poly, log, 62)
-    ids = list(arr(poly, "id"))
-    alt = {i: chr(c) for i, c in zip(ids, arr(poly, "altloc"))}
+    ids = list(point_array(poly, "id"))
+    alt = {i: chr(c) for i, c in zip(ids, point_array(poly, "altloc"))}
     check(alt.get(316) == "A" and alt.get(999) == "B" and alt.get(315) == " ",
           "altloc: atom 316 'A', atom 999 'B', others ' '")
-    x = dict(zip(ids, points(poly)[:, 0]))
+    x = dict(zip(ids, point_coords(poly)[:, 0]))
     check(x.get(316) == 6.141 and x.get(999) == 7.141, "both conformers keep their coordinates")
     k = ids.index(1000) if 1000 in ids else -1
-    check(k >= 0 and arr(poly, "ishetatm")[k] == 1 and int(arr(poly, "ishetatm").sum()) == 1,
+    check(k >= 0 and point_array(poly, "ishetatm")[k] == 1 and int(point_array(poly, "ishetatm").sum()) == 1,
           "HETATM: only the zinc is flagged")
-    check(k >= 0 and arr(poly, "element")[k] == 30 and arr(poly, "radius")[k] == 1.39,
+    check(k >= 0 and point_array(poly, "element")[k] == 30 and point_array(poly, "radius")[k] == 1.39,
           "ZN: zinc (30), Bondi 1.39 Å")
 
 
@@ -214,7 +189,7 @@ def case_pdb_models():
     lines = [cryst, "MODEL        1"] + recs[:100] + ["ENDMDL", "MODEL        2"] + recs[100:130] + \
         ["ENDMDL", "MODEL        3"] + recs[130:131] + ["ENDMDL", "END"]
     path = write("models.pdb", "\n".join(lines) + "\n")
-    reader, poly, log = read("vtkParticlePDBReader", path, time=0.0)
+    reader, poly, log = read_particles("vtkParticlePDBReader", path, time=0.0)
     info = reader.GetOutputInformation(0)
     steps = list(info.Get(STEPS)) if info.Has(STEPS) else None
     check(steps == [0.0, 1.0, 2.0], "PDB with 3 models: time steps %s" % steps)
@@ -223,18 +198,18 @@ def case_pdb_models():
         poly = reader.GetOutput()
         check_good("PDB model t = %g" % t, reader, poly, log, len(rows))
         xyz = np.array([[float(l[30:38]), float(l[38:46]), float(l[46:54])] for l in rows])
-        check(np.array_equal(points(poly), xyz), "PDB model t = %g: its records' coordinates" % t)
+        check(np.array_equal(point_coords(poly), xyz), "PDB model t = %g: its records' coordinates" % t)
         cell = poly.GetFieldData().GetArray("cell")
         check(cell is not None and cell.GetValue(1) == 60.0, "PDB model t = %g: the header's CRYST1 cell" % t)
     # One MODEL: no time steps (as before).
     one = write("one.pdb", "\n".join(["MODEL        1"] + recs[:10] + ["ENDMDL", "END"]) + "\n")
-    reader, poly, log = read("vtkParticlePDBReader", one)
+    reader, poly, log = read_particles("vtkParticlePDBReader", one)
     check_good("PDB with one MODEL", reader, poly, log, 10)
     check(not reader.GetOutputInformation(0).Has(STEPS), "PDB with one MODEL: no time steps")
 
 
 def check_error(label, path, words):
-    reader, poly, log = read("vtkParticleMMCIFReader", path)
+    reader, poly, log = read_particles("vtkParticleMMCIFReader", path)
     message = " ".join(log["errors"])
     short = message.split("): ", 1)[-1].strip()
     check(len(log["errors"]) == 1 and path in message and all(w in message for w in words),

@@ -12,10 +12,10 @@ import sys
 import mpmath
 import numpy as np
 import overlap
-import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 import particleao
+from particleao_testing import voxelize_window  # (Testing/Python)
 
 W = particleao.vtkParticleVoxelizer.OctantVolume
 TOLERANCE = 1e-5  # relative to r^3 for W; absolute (voxel units) for coverage
@@ -116,21 +116,8 @@ def points(rng):
     yield "corner on the sphere", (1 / math.sqrt(3),) * 3, 1.0
 
 
-def voxelize_window(center, r, window):
-    x0, y0, z0, n = window
-    pts = vtk.vtkPoints()
-    pts.SetDataTypeToDouble()
-    pts.InsertNextPoint(*center)
-    poly = vtk.vtkPolyData()
-    poly.SetPoints(pts)
-    vox = particleao.vtkParticleVoxelizer()
-    vox.SetInputData(poly)
-    vox.SetRadius(r)
-    vox.SetBounds(x0, x0 + n, y0, y0 + n, z0, z0 + n)
-    vox.SetResolution(n)
-    vox.SetBackendToCPU()
-    vox.SetCoverageToExact()
-    vox.Update()
+def voxelize_cpu(center, r, window):
+    vox = voxelize_window(center, r, window, Backend="CPU")
     kernel = vox.GetOutput().GetFieldData().GetAbstractArray("cpu_kernel").GetValue(0)
     return vtk_to_numpy(vox.GetOutput().GetPointData().GetArray("density")).astype(float), kernel
 
@@ -154,7 +141,7 @@ def main():
             d = rng.normal(size=3)
             d /= np.linalg.norm(d)
             center = np.float32(rng.uniform(2.0, 3.0, 3) - r * d).astype(float)
-            got, kernel = voxelize_window(tuple(center), r, (0, 0, 0, 5))
+            got, kernel = voxelize_cpu(tuple(center), r, (0, 0, 0, 5))
             sphere = overlap.Sphere(center, r)
             ref = []
             for k in range(5):

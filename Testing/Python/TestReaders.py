@@ -19,7 +19,8 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 import particleao
-from particleao_testing import FAILURES, check, observe, run_case  # noqa: E402  (Testing/Python)
+from particleao_testing import (FAILURES, check, observe, point_array, point_coords,  # noqa: E402
+                                read_particles, run_case)  # (Testing/Python)
 
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 TMP = tempfile.mkdtemp(prefix="particleao_readers_")
@@ -46,35 +47,6 @@ def write(name, lines):
     return path
 
 
-def read(cls, path, time=None, reader=None):
-    """Update a reader (new, or `reader` with a new file); returns (reader, output, log)."""
-    if reader is None:
-        reader = getattr(particleao, cls)()
-        reader.log = observe(reader)
-    reader.log["errors"].clear()
-    reader.log["warnings"].clear()
-    reader.SetFileName(path)
-    if time is None:
-        reader.Update()
-    else:
-        reader.UpdateInformation()
-        reader.UpdateTimeStep(time)
-    return reader, reader.GetOutput(), reader.log
-
-
-def arr(poly, name):
-    a = poly.GetPointData().GetAbstractArray(name)
-    if a is None:
-        return None
-    if isinstance(a, vtk.vtkStringArray):
-        return [a.GetValue(i) for i in range(a.GetNumberOfValues())]
-    return vtk_to_numpy(a)
-
-
-def points(poly):
-    return vtk_to_numpy(poly.GetPoints().GetData()) if poly.GetPoints() else np.zeros((0, 3))
-
-
 def check_good(label, reader, poly, log, count):
     """The common facts of a good read: no messages, `count` points (double) each with a vertex."""
     check(not log["errors"] and not log["warnings"],
@@ -93,7 +65,7 @@ def check_good(label, reader, poly, log, count):
 
 def check_error(label, cls, path, line, words=(), reader=None, time=None):
     """One error naming path:line (and `words`), empty output, no crash."""
-    reader, poly, log = read(cls, path, reader=reader, time=time)
+    reader, poly, log = read_particles(cls, path, reader=reader, time=time)
     message = " ".join(log["errors"])
     where = "%s:%d:" % (path, line)
     short = message.split("): ", 1)[-1].strip()
@@ -124,17 +96,17 @@ def check_pdb(name, expected_count):
     recs = pdb_records(path)
     check(len(recs) == expected_count, "%s: %d ATOM/HETATM records (SOURCES.md: %d)"
           % (name, len(recs), expected_count))
-    reader, poly, log = read("vtkParticlePDBReader", path)
+    reader, poly, log = read_particles("vtkParticlePDBReader", path)
     check_good(name, reader, poly, log, len(recs))
     xyz = np.array([[float(l[30:38]), float(l[38:46]), float(l[46:54])] for l in recs])
-    check(np.array_equal(points(poly), xyz), "%s: coordinates equal columns 31-54" % name)
+    check(np.array_equal(point_coords(poly), xyz), "%s: coordinates equal columns 31-54" % name)
     elements = [l[76:78].strip().upper() for l in recs]
     want = np.array([BONDI.get(e, 1.70) for e in elements])
-    check(np.array_equal(arr(poly, "radius"), want), "%s: radius = Bondi radius of the element column (%s)"
+    check(np.array_equal(point_array(poly, "radius"), want), "%s: radius = Bondi radius of the element column (%s)"
           % (name, sorted(set(elements))))
     het = sum(l.startswith("HETATM") for l in recs)
-    check(int(arr(poly, "ishetatm").sum()) == het, "%s: %d HETATM flagged" % (name, het))
-    check(arr(poly, "atom_name")[0] == recs[0][12:16].strip(), "%s: atom_name" % name)
+    check(int(point_array(poly, "ishetatm").sum()) == het, "%s: %d HETATM flagged" % (name, het))
+    check(point_array(poly, "atom_name")[0] == recs[0][12:16].strip(), "%s: atom_name" % name)
     return reader, poly
 
 
@@ -144,8 +116,8 @@ def case_pdb_il2():
 
 def case_pdb_rho():
     _, poly = check_pdb("rho.pdb", 51983)
-    na = arr(poly, "element") == 11
-    check(na.sum() == 57 and np.all(arr(poly, "radius")[na] == 2.27), "rho.pdb: 57 Na with r = 2.27 Å")
+    na = point_array(poly, "element") == 11
+    check(na.sum() == 57 and np.all(point_array(poly, "radius")[na] == 2.27), "rho.pdb: 57 Na with r = 2.27 Å")
     cell = poly.GetFieldData().GetArray("cell")
     check(cell is not None and abs(cell.GetValue(0) - 76.675) < 1e-9, "rho.pdb: CRYST1 cell a = 76.675")
 
@@ -169,9 +141,9 @@ def case_vtk_pdb_reader():
         check(theirs.GetNumberOfVerts() == 0, "%s: vtkPDBReader makes no vertex cells" % name)
         check(theirs.GetPointData().GetArray("radius").GetNumberOfComponents() == 3,
               "%s: vtkPDBReader's radius has 3 components" % name)
-        _, ours, _ = read("vtkParticlePDBReader", data(name))
-        heavy = arr(ours, "element") != 1
-        check(np.allclose(points(ours)[heavy], points(theirs), atol=1e-4),
+        _, ours, _ = read_particles("vtkParticlePDBReader", data(name))
+        heavy = point_array(ours, "element") != 1
+        check(np.allclose(point_coords(ours)[heavy], point_coords(theirs), atol=1e-4),
               "%s: our non-hydrogen atoms are vtkPDBReader's atoms, in order" % name)
 
 
@@ -181,13 +153,13 @@ def case_pdb_models():
     first, second = recs[:100], recs[100:150]
     path = write("models.pdb", ["MODEL        1"] + first + ["ENDMDL", "MODEL        2"] + second +
                  ["ENDMDL", "END"])
-    reader, poly, log = read("vtkParticlePDBReader", path)
+    reader, poly, log = read_particles("vtkParticlePDBReader", path)
     check_good("two models", reader, poly, log, 100)
     # The element column cut off: the atom names (columns 13-16) give the same elements.
     cut = write("noelement.pdb", [l[:66] for l in recs])
-    reader, poly, log = read("vtkParticlePDBReader", cut)
+    reader, poly, log = read_particles("vtkParticlePDBReader", cut)
     check_good("no element column", reader, poly, log, len(recs))
-    guessed = arr(poly, "element")
+    guessed = point_array(poly, "element")
     table = {"H": 1, "C": 6, "N": 7, "O": 8, "S": 16}
     truth = np.array([table[l[76:78].strip()] for l in recs])
     check(np.array_equal(guessed, truth), "no element column: atom names give the element column's "
@@ -198,10 +170,10 @@ def case_pdb_models():
         "ATOM      2  CA  GLY A   2       4.000   5.000   6.000  1.00  0.00",
         "HETATM    3 FE   HEM A   3       7.000   8.000   9.000  1.00  0.00",
         "ATOM      4 HG21 THR A   4       1.000   1.000   1.000  1.00  0.00"])
-    _, poly, _ = read("vtkParticlePDBReader", ion)
-    check(list(arr(poly, "element")) == [20, 6, 26, 1],
+    _, poly, _ = read_particles("vtkParticlePDBReader", ion)
+    check(list(point_array(poly, "element")) == [20, 6, 26, 1],
           "atom names: CA/CA calcium, ' CA ' carbon, 'FE  ' iron, 'HG21' hydrogen (%s)"
-          % list(arr(poly, "element")))
+          % list(point_array(poly, "element")))
 
 
 # ---------------------------------------------------------------------------------------- PQR
@@ -209,19 +181,19 @@ def case_pdb_models():
 def case_pqr_adk():
     path = data("adk_open.pqr")
     recs = [l.split() for l in lines_of(path) if l.startswith(("ATOM", "HETATM"))]
-    reader, poly, log = read("vtkParticlePQRReader", path)
+    reader, poly, log = read_particles("vtkParticlePQRReader", path)
     check_good("adk_open.pqr", reader, poly, log, 3341)
     check(len(recs) == 3341, "adk_open.pqr: 3,341 ATOM records")
-    check(np.array_equal(arr(poly, "radius"), np.array([float(t[-1]) for t in recs])),
+    check(np.array_equal(point_array(poly, "radius"), np.array([float(t[-1]) for t in recs])),
           "adk_open.pqr: radius = the last column")
-    charge = arr(poly, "charge")
+    charge = point_array(poly, "charge")
     check(np.array_equal(charge, np.array([float(t[-2]) for t in recs])),
           "adk_open.pqr: charge = the column before it")
     total = [l for l in lines_of(path) if "Total charge" in l][0]
     check(abs(charge.sum() - float(total.split(":")[1].split()[0])) < 1e-6,
           "adk_open.pqr: charges sum to the header's '%s' (%.4f)" % (total[11:].strip(), charge.sum()))
     xyz = np.array([[float(v) for v in t[-5:-2]] for t in recs])
-    check(np.array_equal(points(poly), xyz), "adk_open.pqr: coordinates")
+    check(np.array_equal(point_coords(poly), xyz), "adk_open.pqr: coordinates")
     b = poly.GetBounds()
     check(np.allclose(b, [xyz[:, 0].min(), xyz[:, 0].max(), xyz[:, 1].min(), xyz[:, 1].max(),
                           xyz[:, 2].min(), xyz[:, 2].max()]), "adk_open.pqr: bounds %s" % (b,))
@@ -241,15 +213,15 @@ def case_gro_bigbox():
     path = bigbox()
     lines = lines_of(path)
     n = int(lines[1])
-    reader, poly, log = read("vtkParticleGROReader", path)
+    reader, poly, log = read_particles("vtkParticleGROReader", path)
     check_good("bigbox.gro", reader, poly, log, n)
     check(n == 132303, "bigbox.gro: line 2 says 132,303 atoms")
     atoms = lines[2:2 + n]
     xyz = np.array([[float(l[20:28]), float(l[28:36]), float(l[36:44])] for l in atoms])
-    check(np.array_equal(points(poly), xyz), "bigbox.gro: coordinates (nm) equal columns 21-44")
+    check(np.array_equal(point_coords(poly), xyz), "bigbox.gro: coordinates (nm) equal columns 21-44")
     names = np.array([l[10:15].strip()[0] for l in atoms])
     want = np.where(names == "O", 0.152, 0.120)
-    check(np.allclose(arr(poly, "radius"), want, rtol=0, atol=1e-12),
+    check(np.allclose(point_array(poly, "radius"), want, rtol=0, atol=1e-12),
           "bigbox.gro: radius in nm: OW 0.152, HW 0.120 (%d O, %d H)"
           % ((names == "O").sum(), (names == "H").sum()))
     box = poly.GetFieldData().GetArray("box")
@@ -269,13 +241,13 @@ def case_gro_frames():
                                               float(l[36:44]), 0.1, -0.2, 0.3) for l in atoms] + \
         ["   1.00000   1.00000   1.00000"]
     path = write("frames.gro", frame(0.0, 0.0) + frame(2.5, 1.0) + [""])
-    reader, poly, log = read("vtkParticleGROReader", path, time=2.5)
+    reader, poly, log = read_particles("vtkParticleGROReader", path, time=2.5)
     check_good("frames.gro", reader, poly, log, 30)
     steps = reader.GetOutputInformation(0).Get(STEPS)
     check(steps == (0.0, 2.5), "frames.gro: time steps = the titles' t= (%s)" % (steps,))
-    check(abs(points(poly)[0, 0] - (float(atoms[0][20:28]) + 1.0)) < 1e-9 and reader.GetCurrentFrame() == 1,
+    check(abs(point_coords(poly)[0, 0] - (float(atoms[0][20:28]) + 1.0)) < 1e-9 and reader.GetCurrentFrame() == 1,
           "frames.gro: t = 2.5 reads the second frame")
-    v = arr(poly, "velocity")
+    v = point_array(poly, "velocity")
     check(v is not None and v.shape == (30, 3) and np.allclose(v[0], [0.1, -0.2, 0.3]),
           "frames.gro: velocities")
 
@@ -291,11 +263,11 @@ def il2_as_xyz(records, comment="il2.pdb as XYZ"):
 def case_xyz():
     recs = pdb_records(data("il2.pdb"))
     path = write("il2.xyz", il2_as_xyz(recs))
-    reader, poly, log = read("vtkParticleXYZReader", path)
+    reader, poly, log = read_particles("vtkParticleXYZReader", path)
     check_good("il2.xyz", reader, poly, log, 2084)
-    _, pdb, _ = read("vtkParticlePDBReader", data("il2.pdb"))
-    check(np.array_equal(points(poly), points(pdb)) and np.array_equal(arr(poly, "radius"), arr(pdb, "radius"))
-          and np.array_equal(arr(poly, "element"), arr(pdb, "element")),
+    _, pdb, _ = read_particles("vtkParticlePDBReader", data("il2.pdb"))
+    check(np.array_equal(point_coords(poly), point_coords(pdb)) and np.array_equal(point_array(poly, "radius"), point_array(pdb, "radius"))
+          and np.array_equal(point_array(poly, "element"), point_array(pdb, "element")),
           "il2.xyz: the PDB reader's points, radii and elements")
     # VTK's own XYZ reader (vtkMolecule output) agrees on the count.
     mol = vtk.vtkXYZMolReader2()
@@ -308,7 +280,7 @@ def case_xyz_frames():
     recs = pdb_records(data("il2.pdb"))
     path = write("frames.xyz", il2_as_xyz(recs[:10], "frame 0") + il2_as_xyz(recs[:20], "frame 1") +
                  il2_as_xyz(recs[:5], "frame 2") + ["", ""])
-    reader, poly, log = read("vtkParticleXYZReader", path, time=1)
+    reader, poly, log = read_particles("vtkParticleXYZReader", path, time=1)
     check_good("frames.xyz at t=1", reader, poly, log, 20)
     check(reader.GetOutputInformation(0).Get(STEPS) == (0.0, 1.0, 2.0), "frames.xyz: 3 time steps")
     reader.UpdateTimeStep(2)
@@ -317,8 +289,8 @@ def case_xyz_frames():
     check(reader.GetOutput().GetNumberOfPoints() == 5, "frames.xyz: t=99 clamps to the last frame")
     # Symbols in any case and atomic numbers.
     path = write("symbols.xyz", ["4", "", "c 0 0 0", "8 1 0 0", "Na 2 0 0", "Xx 3 0 0"])
-    _, poly, log = read("vtkParticleXYZReader", path)
-    check(list(arr(poly, "element")) == [6, 8, 11, 0] and list(arr(poly, "radius")) == [1.70, 1.52, 2.27, 1.70],
+    _, poly, log = read_particles("vtkParticleXYZReader", path)
+    check(list(point_array(poly, "element")) == [6, 8, 11, 0] and list(point_array(poly, "radius")) == [1.70, 1.52, 2.27, 1.70],
           "symbols.xyz: 'c', 8, 'Na', unknown 'Xx' (1.70 Å)")
 
 
@@ -342,7 +314,7 @@ def case_lammps_dump():
     path = data("drum.lammpstrj")
     lines = lines_of(path)
     frames = dump_frames(lines)
-    reader, poly, log = read("vtkParticleLAMMPSDumpReader", path, time=frames[0][0])
+    reader, poly, log = read_particles("vtkParticleLAMMPSDumpReader", path, time=frames[0][0])
     steps = reader.GetOutputInformation(0).Get(STEPS)
     check(steps == tuple(float(f[0]) for f in frames) and len(steps) == 3,
           "drum.lammpstrj: TIME_STEPS = the %d TIMESTEP values %s" % (len(frames), steps))
@@ -355,13 +327,13 @@ def case_lammps_dump():
         check_good("drum frame %d" % timestep, reader, poly, reader.log, n)
         table = np.array([[float(v) for v in l.split()] for l in lines[start:start + n]])
         col = {c: i for i, c in enumerate(columns)}
-        check(np.array_equal(arr(poly, "radius"), table[:, col["radius"]]),
+        check(np.array_equal(point_array(poly, "radius"), table[:, col["radius"]]),
               "drum frame %d: radius = the radius column (%.3f-%.3f)" % (timestep, table[:, col["radius"]].min(),
                                                                        table[:, col["radius"]].max()))
-        check(np.array_equal(points(poly), table[:, [col["x"], col["y"], col["z"]]]),
+        check(np.array_equal(point_coords(poly), table[:, [col["x"], col["y"], col["z"]]]),
               "drum frame %d: points = x y z columns" % timestep)
-        check(np.array_equal(arr(poly, "id"), table[:, col["id"]].astype(int)) and
-              np.array_equal(arr(poly, "mass"), table[:, col["mass"]]), "drum frame %d: id, mass" % timestep)
+        check(np.array_equal(point_array(poly, "id"), table[:, col["id"]].astype(int)) and
+              np.array_equal(point_array(poly, "mass"), table[:, col["mass"]]), "drum frame %d: id, mass" % timestep)
         b = poly.GetBounds()
         check(0 <= b[0] and b[1] <= 30 and 0 <= b[2] and b[3] <= 30 and b[4] >= 0 and b[5] <= 50,
               "drum frame %d: inside the box 30 x 30 x 50" % timestep)
@@ -388,20 +360,20 @@ def case_lammps_dump_columns():
     }
     for label, (header, row, radius) in variants.items():
         path = write(label.replace(" ", "_") + ".lammpstrj", head + [header] + [row(i) for i in range(n)])
-        reader, poly, log = read("vtkParticleLAMMPSDumpReader", path)
+        reader, poly, log = read_particles("vtkParticleLAMMPSDumpReader", path)
         check_good("dump " + label, reader, poly, log, n)
-        check(np.allclose(points(poly), xyz, rtol=0, atol=1e-12), "dump %s: points" % label)
-        check(np.allclose(arr(poly, "radius"), radius, rtol=0, atol=1e-15), "dump %s: radius" % label)
+        check(np.allclose(point_coords(poly), xyz, rtol=0, atol=1e-12), "dump %s: points" % label)
+        check(np.allclose(point_array(poly, "radius"), radius, rtol=0, atol=1e-15), "dump %s: radius" % label)
     reader.SetDefaultRadius(0.25)
     path = write("no_radius.lammpstrj", head + ["ITEM: ATOMS x y z"] + ["%r %r %r" % tuple(p) for p in xyz])
-    reader, poly, log = read("vtkParticleLAMMPSDumpReader", path, reader=reader)
-    check(np.all(arr(poly, "radius") == 0.25), "dump without radius: SetDefaultRadius(0.25)")
+    reader, poly, log = read_particles("vtkParticleLAMMPSDumpReader", path, reader=reader)
+    check(np.all(point_array(poly, "radius") == 0.25), "dump without radius: SetDefaultRadius(0.25)")
     # Triclinic box with scaled coordinates: x = xlo + xs lx + ys xy + zs xz, ...
     tri = ["ITEM: TIMESTEP", "0", "ITEM: NUMBER OF ATOMS", "1", "ITEM: BOX BOUNDS xy xz yz pp pp pp",
            "0 12 2", "0 10 0", "0 10 0", "ITEM: ATOMS xs ys zs", "0.5 0.5 0.5"]
-    _, poly, log = read("vtkParticleLAMMPSDumpReader", write("tri.lammpstrj", tri))
-    check(not log["errors"] and np.allclose(points(poly)[0], [6.0, 5.0, 5.0]),
-          "triclinic scaled: (0.5, 0.5, 0.5) -> (6, 5, 5) in a box 10 wide with xy = 2 (%s)" % (points(poly)[:1],))
+    _, poly, log = read_particles("vtkParticleLAMMPSDumpReader", write("tri.lammpstrj", tri))
+    check(not log["errors"] and np.allclose(point_coords(poly)[0], [6.0, 5.0, 5.0]),
+          "triclinic scaled: (0.5, 0.5, 0.5) -> (6, 5, 5) in a box 10 wide with xy = 2 (%s)" % (point_coords(poly)[:1],))
 
 
 def case_lammps_data():
@@ -410,18 +382,18 @@ def case_lammps_data():
     n = int([l for l in lines[:10] if l.strip().endswith("atoms")][0].split()[0])
     start = lines.index("Atoms # sphere") + 2
     table = np.array([[float(v) for v in l.split()] for l in lines[start:start + n]])
-    reader, poly, log = read("vtkParticleLAMMPSDataReader", path)
+    reader, poly, log = read_particles("vtkParticleLAMMPSDataReader", path)
     check_good("data.powerlaw", reader, poly, log, n)
     check(n == 10000, "data.powerlaw: header says 10,000 atoms")
-    radius = arr(poly, "radius")
+    radius = point_array(poly, "radius")
     check(np.array_equal(radius, table[:, 2] / 2), "data.powerlaw: radius = diameter / 2 (%.1f-%.1f)"
           % (radius.min(), radius.max()))
     check(abs(2 * radius.min() - 1.0) < 1e-3 and abs(2 * radius.max() - 163.8) < 0.05,
           "data.powerlaw: diameters 1.0 to 163.8 (SOURCES.md)")
-    check(np.array_equal(points(poly), table[:, 4:7]) and np.all(points(poly)[:, 2] == 0),
+    check(np.array_equal(point_coords(poly), table[:, 4:7]) and np.all(point_coords(poly)[:, 2] == 0),
           "data.powerlaw: points = x y z, flat (z = 0)")
-    check(np.array_equal(arr(poly, "id"), table[:, 0].astype(int)) and
-          np.array_equal(arr(poly, "image"), table[:, 7:10].astype(int)), "data.powerlaw: id, image flags")
+    check(np.array_equal(point_array(poly, "id"), table[:, 0].astype(int)) and
+          np.array_equal(point_array(poly, "image"), table[:, 7:10].astype(int)), "data.powerlaw: id, image flags")
     box = poly.GetFieldData().GetArray("box")
     check(box is not None and abs(box.GetValue(1) - 331.8139610404791) < 1e-12, "data.powerlaw: box")
 
@@ -434,10 +406,10 @@ def case_crlf():
         path = os.path.join(TMP, "crlf_" + name)
         with open(data(name), "rb") as src, open(path, "wb") as dst:
             dst.write(src.read().replace(b"\n", b"\r\n"))
-        _, lf, _ = read(cls, data(name), time=time)
-        reader, crlf, log = read(cls, path, time=time)
+        _, lf, _ = read_particles(cls, data(name), time=time)
+        reader, crlf, log = read_particles(cls, path, time=time)
         check_good("CRLF " + name, reader, crlf, log, lf.GetNumberOfPoints())
-        check(np.array_equal(points(crlf), points(lf)) and np.array_equal(arr(crlf, "radius"), arr(lf, "radius")),
+        check(np.array_equal(point_coords(crlf), point_coords(lf)) and np.array_equal(point_array(crlf, "radius"), point_array(lf, "radius")),
               "CRLF %s: same points and radii as the original" % name)
 
 
@@ -461,7 +433,7 @@ def case_broken_pdb():
     # No ATOM records at all (a REMARK-only file).
     check_error("pdb no atoms", cls, write("noatoms.pdb", ["REMARK nothing", "END"]), 2, ["no ATOM"], reader=r)
     # The same reader recovers on the good file.
-    _, poly, log = read(cls, data("il2.pdb"), reader=r)
+    _, poly, log = read_particles(cls, data("il2.pdb"), reader=r)
     check(poly.GetNumberOfPoints() == 2084 and not log["errors"], "pdb: the reader recovers on a good file")
 
 
@@ -536,7 +508,7 @@ def case_broken_dump():
     bad_line = start1 + 5
     t = lines[bad_line].split()
     path = write("coord.lammpstrj", replace_line(lines, bad_line, " ".join(t[:4] + ["nan?"] + t[5:])))
-    reader, poly, log = read(cls, path, time=ts1)
+    reader, poly, log = read_particles(cls, path, time=ts1)
     check(len(log["errors"]) == 1 and "%s:%d:" % (path, bad_line + 1) in log["errors"][0] and "(x)" in log["errors"][0]
           and poly.GetNumberOfPoints() == 0, "dump coordinate: error at line %d naming column x: %s"
           % (bad_line + 1, log["errors"][0].split("): ", 1)[-1].strip() if log["errors"] else None))
@@ -583,7 +555,7 @@ def case_broken_files():
         dst.write(src.read())
     for cls in ("vtkParticlePDBReader", "vtkParticlePQRReader", "vtkParticleGROReader", "vtkParticleXYZReader",
                 "vtkParticleLAMMPSDumpReader", "vtkParticleLAMMPSDataReader"):
-        reader, poly, log = read(cls, os.path.join(TMP, "missing.file"))
+        reader, poly, log = read_particles(cls, os.path.join(TMP, "missing.file"))
         check(len(log["errors"]) == 1 and "does not exist" in log["errors"][0] and poly.GetNumberOfPoints() == 0
               and reader.GetErrorCode() == vtk.vtkErrorCode.CannotOpenFileError, "%s: missing file" % cls)
         check_error(cls + " empty file", cls, empty, 1, ["expected"], reader=reader)
@@ -632,11 +604,11 @@ def case_fuzz_findings():
         # through a double to int (3e9: UB).
         head = ["ITEM: TIMESTEP", "0", "ITEM: NUMBER OF ATOMS", "1", "ITEM: BOX BOUNDS pp pp pp",
                 "0 1", "0 1", "0 1", "ITEM: ATOMS id type x y z"]
-        reader, poly, log = read("vtkParticleLAMMPSDumpReader",
+        reader, poly, log = read_particles("vtkParticleLAMMPSDumpReader",
                                  write("id.lammpstrj", head + ["9223372036854775807 1 0 0 0"]))
         check_good("dump id INT64_MAX", reader, poly, log, 1)
-        check(int(arr(poly, "id")[0]) == 9223372036854775807, "dump id INT64_MAX read exactly (%s)"
-              % arr(poly, "id")[:1])
+        check(int(point_array(poly, "id")[0]) == 9223372036854775807, "dump id INT64_MAX read exactly (%s)"
+              % point_array(poly, "id")[:1])
         check_error("dump type out of int range", "vtkParticleLAMMPSDumpReader",
                     write("type.lammpstrj", head + ["1 3000000000 0 0 0"]), 10,
                     ["'3000000000' is not a 32-bit integer", "column 2 (type)"])
@@ -648,12 +620,12 @@ def case_fuzz_findings():
                     write("image.data", ["title", "1 atoms", "", "Atoms # sphere", "",
                                          "1 1 1 1 0 0 0 0 0 4294967296"]), 6, ["32-bit integer", "image flag"])
         # PQR/PDB: a serial or residue number an int cannot hold is -1 (as a non-number), not wrapped.
-        reader, poly, log = read("vtkParticlePQRReader", write("serial.pqr", [
+        reader, poly, log = read_particles("vtkParticlePQRReader", write("serial.pqr", [
             "ATOM 99999999999 N MET -99999999999 1.0 2.0 3.0 -0.3 1.85", "ATOM 7 N MET -3 1.0 2.0 3.0 -0.3 1.85"]))
         check_good("pqr serial out of int range", reader, poly, log, 2)
-        check(list(arr(poly, "id")) == [-1, 7] and list(arr(poly, "residue")) == [-1, -3],
+        check(list(point_array(poly, "id")) == [-1, 7] and list(point_array(poly, "residue")) == [-1, -3],
               "pqr: serial/residue beyond int are -1, negative residue kept (%s %s)"
-              % (list(arr(poly, "id")), list(arr(poly, "residue"))))
+              % (list(point_array(poly, "id")), list(point_array(poly, "residue"))))
     finally:
         resource.setrlimit(resource.RLIMIT_AS, (soft, hard))
     check(not window["errors"] and not window["warnings"],

@@ -14,6 +14,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 import particleao
+from particleao_testing import voxelizer  # (Testing/Python)
 
 
 def lattice_spheres(n_side, spacing, seed=3):
@@ -39,13 +40,7 @@ def lattice_spheres(n_side, spacing, seed=3):
 
 
 def run(poly, **settings):
-    vox = particleao.vtkParticleVoxelizer()
-    vox.SetInputData(poly)
-    for key, value in settings.items():
-        if value is None:
-            getattr(vox, key)()
-        else:
-            getattr(vox, "Set" + key)(value)
+    vox = voxelizer(poly, **settings)
     vox.Update()
     return vox
 
@@ -68,7 +63,7 @@ def main():
     for backend in ("GPU", "CPU"):
         methods = ("Gather", "Scatter", "ScatterSorted") if backend == "GPU" else ("Gather",)
         for method in methods:
-            vox = run(poly, Resolution=48, **{"SetBackendTo" + backend: None, "SetMethodTo" + method: None})
+            vox = run(poly, Resolution=48, Backend=backend, Method=method)
             image = vox.GetOutput()
             h = image.GetSpacing()[0]
             mass = density(image).sum() * h ** 3
@@ -104,11 +99,11 @@ def main():
             failures += fd.GetAbstractArray("method_used").GetValue(0) != method
 
     # Sampled(k) converges to Exact.
-    exact = density(run(poly, Resolution=32, SetBackendToGPU=None, SetMethodToGather=None).GetOutput())
+    exact = density(run(poly, Resolution=32, Backend="GPU", Method="Gather").GetOutput())
     errors = []
     for k in (1, 2, 4, 8):
-        got = density(run(poly, Resolution=32, SetBackendToGPU=None, SetMethodToGather=None,
-                          SetCoverageToSampled=None, SamplesPerAxis=k).GetOutput())
+        got = density(run(poly, Resolution=32, Backend="GPU", Method="Gather", Coverage="Sampled",
+                          SamplesPerAxis=k).GetOutput())
         errors.append(float(np.sqrt(np.mean((got - exact) ** 2))))
     print("Sampled RMSE vs Exact for k = 1, 2, 4, 8:", ["%.4f" % e for e in errors])
     failures += not all(b < a for a, b in zip(errors, errors[1:]))

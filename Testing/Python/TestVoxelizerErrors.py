@@ -15,7 +15,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 import particleao
-from particleao_testing import observe  # noqa: E402  (Testing/Python)
+from particleao_testing import observe, voxelizer  # noqa: E402  (Testing/Python)
 
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 
@@ -88,12 +88,8 @@ def main():
     far.GetPoints().SetPoint(0, 1e6, 1e6, 1e6)
     results = {}
     for backend in ("GPU", "CPU"):
-        vox = particleao.vtkParticleVoxelizer()
+        vox = voxelizer(far, Resolution=32, Bounds=(0, 10, 0, 10, 0, 10), Backend=backend)
         log = observe(vox)
-        vox.SetInputData(far)
-        vox.SetResolution(32)
-        vox.SetBounds(0, 10, 0, 10, 0, 10)
-        getattr(vox, "SetBackendTo" + backend)()
         vox.Update()
         results[backend] = vtk_to_numpy(vox.GetOutput().GetPointData().GetArray("density")).copy()
         print(backend, "outlier warnings:", [w[:80] for w in log["warnings"]])

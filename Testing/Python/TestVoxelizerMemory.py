@@ -12,7 +12,7 @@ import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
 import particleao
-from particleao_testing import check, observe, FAILURES
+from particleao_testing import check, observe, voxelizer, FAILURES
 
 
 def particles():
@@ -37,12 +37,8 @@ def available_bytes():
 def main():
     poly = particles()
     for backend in ("CPU", "GPU"):
-        vox = particleao.vtkParticleVoxelizer()
+        vox = voxelizer(poly, Radius=0.5, Bounds=(0, 10, 0, 10, 0, 10), Backend=backend)
         log = observe(vox)
-        vox.SetInputData(poly)
-        vox.SetRadius(0.5)
-        vox.SetBounds(0, 10, 0, 10, 0, 10)
-        getattr(vox, "SetBackendTo" + backend)()
         if backend == "GPU" and particleao.vtkParticleGLContext.GetGlobal().GetMaxStorageBlockSize() <= 0:
             print("no GL 4.3 context: GPU backend not checked")
             continue
