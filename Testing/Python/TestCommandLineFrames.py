@@ -12,15 +12,10 @@ import tempfile
 import vtk
 from vtk.util.numpy_support import vtk_to_numpy
 
+from particleao_testing import FAILURES, check  # (Testing/Python)
+
 DATA = os.environ["PARTICLEAO_DATA"]
 TMP = tempfile.mkdtemp(prefix="particleao_cli_frames_")
-failures = []
-
-
-def check(condition, what):
-    print(("ok   " if condition else "FAIL ") + what)
-    if not condition:
-        failures.append(what)
 
 
 def run(*args):
@@ -101,5 +96,5 @@ try:
 finally:
     shutil.rmtree(TMP, ignore_errors=True)
 
-print("failures:", len(failures))
-sys.exit(1 if failures else 0)
+print("failures:", len(FAILURES))
+sys.exit(1 if FAILURES else 0)

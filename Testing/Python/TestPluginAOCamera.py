@@ -23,13 +23,12 @@ from paraview.simple import CreateView, Delete, GetActiveCamera, LoadPlugin, Ope
 
 LoadPlugin(os.environ["PARTICLEAO_PLUGIN"], remote=False, ns=globals())
 import particleao  # noqa: E402  before the first GetClientSideObject()
-import vtk  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 sys.path.insert(0, os.path.join(HERE, "..", "Reference"))
 import reference_ao  # noqa: E402
-from particleao_testing import FAILURES, ao_image, check  # noqa: E402
+from particleao_testing import ao_image, check, exit_status  # noqa: E402
 
 PDB = os.path.join(os.environ["PARTICLEAO_DATA"], "il2.pdb")
 REFERENCE = os.environ["PARTICLEAO_REFERENCE_AO"]
@@ -71,19 +70,11 @@ def serial_ao(camera, mode):
     mapper.SetInputData(particles)
     mapper.SetAOOnly(True)
     getattr(mapper, "SetAOModeTo" + mode)()
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    renderer = vtk.vtkRenderer()
-    renderer.AddActor(actor)
-    window = vtk.vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetMultiSamples(0)
-    window.AddRenderer(renderer)
-    window.SetSize(*SIZE)
-    renderer.GetActiveCamera().DeepCopy(camera)
-    window.Render()
+    serial = particleao.OffscreenView(mapper, SIZE)
+    serial.renderer.GetActiveCamera().DeepCopy(camera)
+    serial.window.Render()
     A = ao_image(mapper)
-    window.Finalize()
+    serial.window.Finalize()
     return A
 
 
@@ -180,8 +171,4 @@ check(rmse <= RAY_RMSE, f"Ray Cast RMSE vs reference {rmse:.4f} <= {RAY_RMSE}")
 Delete(view)
 del view
 
-if FAILURES:
-    print(f"{len(FAILURES)} check(s) failed")
-    sys.exit(1)
-print("ok")
-sys.exit(0)
+sys.exit(exit_status())

@@ -28,18 +28,12 @@ LoadPlugin(os.environ["PARTICLEAO_PLUGIN"], remote=False, ns=globals())
 import particleao  # noqa: E402  before the first GetClientSideObject()
 import vtk  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+from particleao_testing import check, exit_status  # noqa: E402
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 BASELINE = os.path.join(HERE, "..", "Data", "Baseline", "TestPluginAORepresentation.png")
 SIZE = [300, 300]
 TMP = tempfile.mkdtemp()
-FAILURES = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        FAILURES.append(what)
 
 
 def mapper_of(display, view):
@@ -297,8 +291,4 @@ else:
 Delete(view)
 del view
 
-if FAILURES:
-    print(f"{len(FAILURES)} check(s) failed")
-    sys.exit(1)
-print("ok")
-sys.exit(0)
+sys.exit(exit_status())

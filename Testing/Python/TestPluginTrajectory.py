@@ -23,16 +23,10 @@ LoadPlugin(os.environ["PARTICLEAO_PLUGIN"], remote=False, ns=globals())
 import particleao  # noqa: E402,F401  before the first GetClientSideObject()
 import vtk  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
+from particleao_testing import FAILURES, check  # noqa: E402
 
 DATA = os.environ["PARTICLEAO_DATA"]
 TMP = tempfile.mkdtemp(prefix="particleao_pv_trajectory_")
-FAILURES = []
-
-
-def check(ok, what):
-    print(("ok   " if ok else "FAIL ") + what)
-    if not ok:
-        FAILURES.append(what)
 
 
 def screenshot(view, name):

@@ -31,7 +31,7 @@ import tempfile
 
 import numpy as np
 
-from particleao_testing import FAILURES, ao_image, check
+from particleao_testing import ao_image, check, exit_status
 
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 PDB = os.path.join(DATA, "il2.pdb")
@@ -76,7 +76,6 @@ def compare(name, grey, A, rays, total=TOTAL):
 
 def vtk_scene(background=(0.0, 0.0, 0.0), zoom=1.0, resolution=None):
     """il2.pdb drawn by a Ray Cast, AO-only mapper from the turned camera: (window, mapper)."""
-    import vtk
     import particleao
     reader = particleao.vtkParticlePDBReader()
     reader.SetFileName(PDB)
@@ -88,24 +87,9 @@ def vtk_scene(background=(0.0, 0.0, 0.0), zoom=1.0, resolution=None):
     mapper.SetRaysPerFrame(PER_FRAME)
     if resolution:
         mapper.SetVoxelResolution(resolution)
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    renderer = vtk.vtkRenderer()
-    renderer.AddActor(actor)
-    renderer.SetBackground(*background)
-    window = vtk.vtkRenderWindow()
-    window.SetOffScreenRendering(1)
-    window.SetMultiSamples(0)
-    window.AddRenderer(renderer)
-    window.SetSize(SIZE, SIZE)
-    renderer.ResetCamera()
-    camera = renderer.GetActiveCamera()
-    camera.Azimuth(AZIMUTH)
-    camera.Elevation(ELEVATION)
-    camera.OrthogonalizeViewUp()
-    renderer.ResetCamera()
-    camera.Zoom(zoom)
-    return window, mapper
+    view = particleao.OffscreenView(mapper, (SIZE, SIZE), background=background)
+    view.turn(AZIMUTH, ELEVATION, zoom=zoom)
+    return view.window, mapper
 
 
 def case_window_to_image():
@@ -261,8 +245,4 @@ if __name__ == "__main__":
         print("usage: TestSavedImages.py " + "|".join(CASES))
         sys.exit(2)
     CASES[sys.argv[1]]()
-    if FAILURES:
-        print(f"{len(FAILURES)} check(s) failed")
-        sys.exit(1)
-    print("ok")
-    sys.exit(0)
+    sys.exit(exit_status())

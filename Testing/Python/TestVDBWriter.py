@@ -26,7 +26,7 @@ import vtk
 from vtk.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 import particleao
-from particleao_testing import observe  # noqa: E402  (Testing/Python)
+from particleao_testing import FAILURES, check, observe  # noqa: E402  (Testing/Python)
 
 try:
     import pyopenvdb
@@ -34,14 +34,7 @@ except ImportError:
     pyopenvdb = None
 
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
-failures = []
-
-
-def check(ok, what):
-    print(("ok    " if ok else "FAIL  ") + what)
-    if not ok:
-        failures.append(what)
-    return ok
+failures = FAILURES  # check() (particleao_testing) records there
 
 
 def write(data, path, **settings):
