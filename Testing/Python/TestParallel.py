@@ -36,28 +36,11 @@ LoadPlugin(os.environ["PARTICLEAO_PLUGIN"], remote=False, ns=globals())
 import particleao  # noqa: E402  before the first GetClientSideObject()
 import vtk  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
-from vtkmodules.vtkParallelCore import vtkMultiProcessController  # noqa: E402
+from particleao_testing import check, mpi_finish, mpi_ranks, read_vdb  # noqa: E402
 
-CONTROLLER = vtkMultiProcessController.GetGlobalController()
-RANK = CONTROLLER.GetLocalProcessId()
-RANKS = CONTROLLER.GetNumberOfProcesses()
+CONTROLLER, RANK, RANKS = mpi_ranks()
 DATA = os.environ["PARTICLEAO_DATA"]
-FAILURES = []
-
-
-def check(ok, what):
-    print("[rank %d/%d] %s %s" % (RANK, RANKS, "ok  " if ok else "FAIL", what), flush=True)
-    if not ok:
-        FAILURES.append(what)
-
-
-def all_ranks(ok):
-    """True on every rank when `ok` is true on all (collective)."""
-    out = vtk.vtkIntArray()
-    mine = vtk.vtkIntArray()
-    mine.InsertNextValue(1 if ok else 0)
-    CONTROLLER.AllReduce(mine, out, 1)  # 1 = MIN_OP
-    return out.GetValue(0) == 1
+TMP = os.environ.get("PARTICLEAO_TEST_TMP", tempfile.gettempdir())  # where the vdb and pvti cases write
 
 
 def values(image):
@@ -168,18 +151,15 @@ def case_voxels():
                    "1tii.pdb all on rank 0, Gather")
 
 
-def read_vdb(path):
-    import pyopenvdb
-    grids, _ = pyopenvdb.readAll(path)
-    out = {}
-    for g in grids:
-        lo, hi = g.evalActiveVoxelBoundingBox()
-        shape = tuple(int(hi[i] - lo[i] + 1) for i in range(3))
-        a = np.zeros(shape, np.float32)
-        if g.activeVoxelCount() > 0:
-            g.copyToArray(a, ijk=lo)
-        out[g.name] = (tuple(lo), a)
-    return out
+def gather_64(path):
+    """"Particle Voxelizer" (Gather, Backend GPU, resolution 64) on the plugin's PDB reader of
+    `path`: what the vdb and pvti cases save, and serial(path, 64, "Gather", "GPU") compares."""
+    reader = ParticleAOPDBReader(FileName=path)  # noqa: F821 (defined by LoadPlugin)
+    vox = ParticleVoxelizer(Input=reader)  # noqa: F821
+    vox.Resolution = 64
+    vox.Method = "Gather"
+    vox.Backend = "GPU"  # as the reference (Auto is the CPU on a software GL)
+    return vox
 
 
 def case_vdb():
@@ -187,15 +167,9 @@ def case_vdb():
         check(True, "this build has no OpenVDB: nothing to write")
         return
     path = os.path.join(DATA, "1tii.pdb")
-    tmp = os.environ.get("PARTICLEAO_TEST_TMP", tempfile.gettempdir())
-    parallel_file = os.path.join(tmp, "parallel-%d.vdb" % RANKS)
-    serial_file = os.path.join(tmp, "serial-%d.vdb" % RANKS)
-    reader = ParticleAOPDBReader(FileName=path)  # noqa: F821
-    vox = ParticleVoxelizer(Input=reader)  # noqa: F821
-    vox.Resolution = 64
-    vox.Method = "Gather"
-    vox.Backend = "GPU"  # as the reference (Auto is the CPU on a software GL)
-    SaveData(parallel_file, proxy=OutputPort(vox, 1))
+    parallel_file = os.path.join(TMP, "parallel-%d.vdb" % RANKS)
+    serial_file = os.path.join(TMP, "serial-%d.vdb" % RANKS)
+    SaveData(parallel_file, proxy=OutputPort(gather_64(path), 1))
     if RANK == 0:
         _, direct = serial(path, 64, "Gather", "GPU")
         writer = particleao.vtkParticleVDBWriter()
@@ -215,13 +189,8 @@ def case_vdb():
 
 def case_pvti():
     path = os.path.join(DATA, "rho.pdb")
-    tmp = os.environ.get("PARTICLEAO_TEST_TMP", tempfile.gettempdir())
-    out = os.path.join(tmp, "rho-%d.pvti" % RANKS)
-    reader = ParticleAOPDBReader(FileName=path)  # noqa: F821
-    vox = ParticleVoxelizer(Input=reader)  # noqa: F821
-    vox.Resolution = 64
-    vox.Method = "Gather"
-    vox.Backend = "GPU"  # as the reference (Auto is the CPU on a software GL)
+    out = os.path.join(TMP, "rho-%d.pvti" % RANKS)
+    vox = gather_64(path)
     # Inline binary: Debian's VTK cannot read back the default appended data (its XML parser
     # stops at the raw bytes: "not well-formed (invalid token)"; shared/STACK.md).
     SaveData(out, proxy=OutputPort(vox, 0), DataMode="Binary")
@@ -295,24 +264,16 @@ class SerialAO:
         self.mapper = particleao.vtkParticleAOMapper()
         self.mapper.SetInputConnection(reader.GetOutputPort())
         self.mapper.SetAOOnly(True)
-        actor = vtk.vtkActor()
-        actor.SetMapper(self.mapper)
-        renderer = vtk.vtkRenderer()
-        renderer.AddActor(actor)
-        renderer.SetBackground(0, 0, 0)
-        cam = renderer.GetActiveCamera()
+        serial = particleao.OffscreenView(self.mapper, (300, 300), background=(0, 0, 0))
+        cam = serial.renderer.GetActiveCamera()
         cam.SetPosition(view.CameraPosition)
         cam.SetFocalPoint(view.CameraFocalPoint)
         cam.SetViewUp(view.CameraViewUp)
         cam.SetViewAngle(view.CameraViewAngle)
         cam.SetParallelProjection(view.CameraParallelProjection)
         cam.SetParallelScale(view.CameraParallelScale)
-        renderer.ResetCameraClippingRange()
-        self.window = vtk.vtkRenderWindow()
-        self.window.SetOffScreenRendering(1)
-        self.window.SetMultiSamples(0)
-        self.window.SetSize(300, 300)
-        self.window.AddRenderer(renderer)
+        serial.renderer.ResetCameraClippingRange()
+        self.window = serial.window
 
     def render(self, mode):
         """A per pixel (rows from the bottom) after rendering `mode` as the view did."""
@@ -428,7 +389,4 @@ if case == "render":
     case_render(sys.argv[2])
 else:
     {"voxels": case_voxels, "vdb": case_vdb, "pvti": case_pvti, "errors": case_errors}[case]()
-ok = all_ranks(not FAILURES)
-print("[rank %d] %s" % (RANK, "ok" if ok else "FAILED: %s" % FAILURES), flush=True)
-if not ok:
-    sys.exit(1)  # (success ends the script normally: pvbatch's sys.exit(0) skips MPI_Finalize)
+mpi_finish(CONTROLLER)

@@ -26,28 +26,12 @@ from paraview.simple import OpenDataFile, OutputPort, SaveData, Delete, LoadPlug
 LoadPlugin(os.environ["PARTICLEAO_PLUGIN"], remote=False, ns=globals())
 import vtk  # noqa: E402
 from vtkmodules.util.numpy_support import vtk_to_numpy  # noqa: E402
-from vtkmodules.vtkParallelCore import vtkMultiProcessController  # noqa: E402
+from particleao_testing import check, mpi_finish, mpi_ranks, read_vdb  # noqa: E402
 
-CONTROLLER = vtkMultiProcessController.GetGlobalController()
-RANK = CONTROLLER.GetLocalProcessId()
-RANKS = CONTROLLER.GetNumberOfProcesses()
+CONTROLLER, RANK, RANKS = mpi_ranks()
 DATA = os.environ["PARTICLEAO_DATA"]
 DIR = sys.argv[1]
 INPUTS = os.path.join(DIR, "inputs-%d" % RANKS)  # per run: ctest may run the 2- and 3-rank entries at once
-FAILURES = []
-
-
-def check(ok, what):
-    print("[rank %d/%d] %s %s" % (RANK, RANKS, "ok  " if ok else "FAIL", what), flush=True)
-    if not ok:
-        FAILURES.append(what)
-
-
-def all_ranks(ok):
-    out, mine = vtk.vtkIntArray(), vtk.vtkIntArray()
-    mine.InsertNextValue(1 if ok else 0)
-    CONTROLLER.AllReduce(mine, out, 1)  # MIN_OP
-    return out.GetValue(0) == 1
 
 
 def small_gro():
@@ -111,20 +95,6 @@ def run(case, path, variant):
     Delete(vox)
     Delete(reader)
     return stem, used
-
-
-def read_vdb(path):
-    import pyopenvdb
-    grids, _ = pyopenvdb.readAll(path)
-    out = {}
-    for g in grids:
-        lo, hi = g.evalActiveVoxelBoundingBox()
-        a = np.zeros(tuple(int(hi[i] - lo[i] + 1) for i in range(3)), np.float32)
-        if g.activeVoxelCount() > 0:
-            g.copyToArray(a, ijk=lo)
-        meta = {k: g[k] for k in g.metadata if k in ("voxel_size", "resolution", "level")}
-        out[g.name] = (tuple(lo), a, meta, str(g.transform))
-    return out
 
 
 def read_pvti(path):
@@ -235,7 +205,4 @@ for case, path in cases:
 if RANKS > 1:
     empty_first_frame()
     last_time_step()
-ok = all_ranks(not FAILURES)
-print("[rank %d] %s" % (RANK, "ok" if ok else "FAILED: %s" % FAILURES), flush=True)
-if not ok:
-    sys.exit(1)
+mpi_finish(CONTROLLER)
