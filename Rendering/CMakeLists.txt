@@ -2,16 +2,22 @@ set(classes
   vtkParticleAOMapper)
 
 # Private helpers, in Private/ (on no other module's include path): the cones of cone tracing, the
-# estimate pass, the off-screen buffers. The GPU scene (hash grid, pyramid texture) is Filters'
+# estimate pass and its two estimators (one interface, ParticleAOEstimator.h: cone tracing, ray
+# casting), the off-screen buffers. The GPU scene (hash grid, pyramid texture) is Filters'
 # ParticleAOSceneGPU, run in the render window's context.
 set(private_sources
   Private/ParticleAOConeSet.cxx
+  Private/ParticleAOConeTracedEstimator.cxx
   Private/ParticleAOEstimatePass.cxx
-  Private/ParticleAOFrameBuffers.cxx)
+  Private/ParticleAOFrameBuffers.cxx
+  Private/ParticleAORayCastEstimator.cxx)
 set(private_headers
   Private/ParticleAOConeSet.h
+  Private/ParticleAOConeTracedEstimator.h
   Private/ParticleAOEstimatePass.h
-  Private/ParticleAOFrameBuffers.h)
+  Private/ParticleAOEstimator.h
+  Private/ParticleAOFrameBuffers.h
+  Private/ParticleAORayCastEstimator.h)
 
 # Each named after the class that uses it (glsl/<Class><Stage>.glsl); embedded as the C string of
 # that name.

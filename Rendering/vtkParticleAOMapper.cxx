@@ -1,13 +1,16 @@
 // vtkParticleAOMapper: a frame with AO is G-buffer -> AO estimate -> composite (see the
-// header). The GPU scene (hash grid, pyramid) is ParticleAOSceneGPU (Filters), the framebuffers
-// ParticleAOFrameBuffers, the estimators glsl/ParticleAOConeTracedEstimatorFS.glsl and
-// glsl/ParticleAORayCastEstimatorFS.glsl (Private/).
+// header; RenderPiece lists the steps). The GPU scene (hash grid, pyramid) is ParticleAOSceneGPU
+// (Filters); in Private/: the framebuffers ParticleAOFrameBuffers, the estimate pass
+// ParticleAOEstimatePass and the estimator AOMode picks, ParticleAOConeTracedEstimator or
+// ParticleAORayCastEstimator (one interface, ParticleAOEstimator.h).
 #include "vtkParticleAOMapper.h"
 
 #include "ParticleAOConeSet.h"
+#include "ParticleAOConeTracedEstimator.h"
 #include "ParticleAOEstimatePass.h"
 #include "ParticleAOFrameBuffers.h"
 #include "ParticleAOParticles.h"
+#include "ParticleAORayCastEstimator.h"
 #include "ParticleAOSceneGPU.h"
 
 // The shaders, embedded from glsl/<name>.glsl.
@@ -55,6 +58,15 @@
 
 vtkStandardNewMacro(vtkParticleAOMapper);
 
+namespace
+{
+// tan of half of the cones' full opening angle.
+double TanHalfAperture(const particleao::ConeSet& cones)
+{
+  return std::tan(0.5 * cones.ApertureDegrees * 3.14159265358979323846 / 180.0);
+}
+}
+
 struct vtkParticleAOMapper::Internals
 {
   particleao::SceneGPU Scene;
@@ -63,6 +75,8 @@ struct vtkParticleAOMapper::Internals
   std::string SceneError; // the last build's failure, reported once
   particleao::FrameBuffers Buffers;
   particleao::EstimatePass Estimate;
+  particleao::ConeTracedEstimator ConeTraced; // the estimators: AOMode picks one
+  particleao::RayCastEstimator RayCast;
   std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
   bool OverBudgetReported = false;
   std::string ViewKey;        // what must match exactly for the AO estimate to go on
@@ -101,6 +115,23 @@ struct vtkParticleAOMapper::Internals
   double LapStart = 0.0;      // Lap(): when the current pass started
   vtkWeakPointer<vtkOpenGLRenderWindow> Window;
 
+  // The estimator of the mapper's AOMode, with its settings (RayCast's are per pass: EstimateAO).
+  particleao::AOEstimator& ChooseEstimator(const vtkParticleAOMapper& self)
+  {
+    if (self.AOMode == RAY_CAST)
+    {
+      return this->RayCast;
+    }
+    particleao::ConeTracedSettings settings;
+    settings.Cones = particleao::MakeConeSet(self.NumberOfCones, self.ConeAperture);
+    settings.TanHalfAperture = TanHalfAperture(settings.Cones);
+    settings.LevelBias = self.ConeLevelBias;
+    settings.NearRays = self.NearFieldRays;
+    settings.NearLength = std::min(self.AORadiusUsed, self.NearFieldLength * this->LargestRadius);
+    this->ConeTraced.SetSettings(settings);
+    return this->ConeTraced;
+  }
+
   void Release(vtkWindow* window)
   {
     if (this->Window && (!window || window == this->Window))
@@ -108,6 +139,8 @@ struct vtkParticleAOMapper::Internals
       this->Window->MakeCurrent();
       this->Scene.Release();
       this->Estimate.Release(this->Window);
+      this->RayCast.Release(this->Window);
+      this->ConeTraced.Release(this->Window);
       this->Buffers.Release(this->Window);
       if (this->CompositeQuad)
       {
@@ -115,6 +148,8 @@ struct vtkParticleAOMapper::Internals
       }
     }
     this->Estimate.Release(nullptr);
+    this->RayCast.Release(nullptr);
+    this->ConeTraced.Release(nullptr);
     this->CompositeQuad.reset();
     this->SceneBuilt = false;
     this->SceneKey.clear();
@@ -156,15 +191,6 @@ void vtkParticleAOMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Impl->Release(window);
   this->Superclass::ReleaseGraphicsResources(window);
-}
-
-namespace
-{
-// tan of half of the cones' full opening angle.
-double TanHalfAperture(const particleao::ConeSet& cones)
-{
-  return std::tan(0.5 * cones.ApertureDegrees * 3.14159265358979323846 / 180.0);
-}
 }
 
 int vtkParticleAOMapper::ConeLevels(const double gridBounds[6], double aoRadius) const
@@ -443,35 +469,26 @@ bool vtkParticleAOMapper::EstimateAO(
   // One pass, or with ConvergeInOneRender (RayCast) passes of RaysPerFrame rays, added up, until
   // TotalRays.
   Internals& impl = *this->Impl;
-  const bool raycast = this->AOMode == RAY_CAST;
-  const particleao::ConeSet cones =
-    particleao::MakeConeSet(this->NumberOfCones, this->ConeAperture);
-  particleao::EstimateSettings settings;
-  settings.RayCast = raycast;
-  settings.AORadius = this->AORadiusUsed;
-  settings.Cones = &cones;
-  settings.TanHalfAperture = TanHalfAperture(cones);
-  settings.LevelBias = this->ConeLevelBias;
-  settings.NearRays = this->NearFieldRays;
-  settings.NearLength = std::min(this->AORadiusUsed, this->NearFieldLength * impl.LargestRadius);
+  particleao::AOEstimator& estimator = impl.ChooseEstimator(*this);
   bool clear = reset;
   for (int passRays = rays; clear || passRays > 0; clear = false)
   {
-    settings.Rays = passRays;
-    settings.Frame = impl.Frame++;
-    bool overBudget = false;
+    particleao::RayCastSettings raySettings;
+    raySettings.Rays = passRays;
+    raySettings.Frame = impl.Frame++; // every pass counts, in both modes
+    impl.RayCast.SetSettings(raySettings);
     std::string error;
-    if (!impl.Estimate.Draw(
-          window, ren, act, impl.Scene, impl.Buffers, settings, clear, overBudget, error))
+    if (!impl.Estimate.Draw(window, ren, act, impl.Scene, impl.Buffers, estimator,
+          this->AORadiusUsed, clear, error))
     {
       vtkErrorMacro(<< error);
       return false;
     }
-    if (!raycast)
+    if (!estimator.Accumulates())
     {
       break;
     }
-    if (overBudget && !impl.OverBudgetReported)
+    if (estimator.OverBudget() && !impl.OverBudgetReported)
     {
       impl.OverBudgetReported = true;
       vtkWarningMacro(<< "RayCast: some pixels needed more than this GPU's per-pixel loop "

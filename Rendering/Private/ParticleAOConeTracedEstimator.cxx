@@ -1,0 +1,102 @@
+#include "ParticleAOConeTracedEstimator.h"
+
+#include "ParticleAOSceneGPU.h"
+
+// The shaders, embedded from glsl/<name>.glsl.
+#include "ParticleAOConeTracedEstimatorFS.h"
+#include "ParticleAOConeTracedEstimatorNearField.h"
+
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLState.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureUnitManager.h"
+
+#include "vtk_glew.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace particleao
+{
+
+ConeTracedEstimator::ConeTracedEstimator()
+  : AOEstimator("ConeTraced", false)
+{
+}
+
+void ConeTracedEstimator::SetSettings(const ConeTracedSettings& settings)
+{
+  this->Settings = settings;
+  this->NearRays =
+    settings.NearLength <= 0.0 ? 0 : std::min(32, std::max(0, settings.NearRays));
+  if (this->NearRays > 0)
+  {
+    AddNearRays(this->Settings.Cones, this->NearRays);
+  }
+}
+
+std::string ConeTracedEstimator::FragmentSource() const
+{
+  return "#define PARTICLEAO_NEAR_RAYS " + std::to_string(this->NearRays) + "\n" +
+    (this->NearRays > 0 ? ParticleAOConeTracedEstimatorNearField : "") +
+    ParticleAOConeTracedEstimatorFS;
+}
+
+void ConeTracedEstimator::SceneFrame(
+  const SceneGPU& scene, const double*& origin, double& scale) const
+{
+  origin = scene.VoxelOrigin();
+  scale = 1.0 / scene.VoxelSize();
+}
+
+void ConeTracedEstimator::Bind(
+  vtkOpenGLRenderWindow* window, vtkShaderProgram* program, const SceneGPU& scene)
+{
+  const ConeTracedSettings& s = this->Settings;
+  this->PyramidUnit = window->GetTextureUnitManager()->Allocate();
+  window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + this->PyramidUnit);
+  glBindTexture(GL_TEXTURE_3D, scene.PyramidTexture());
+  program->SetUniformi("uPyramid", this->PyramidUnit);
+  const int* d = scene.PaddedDims();
+  const float inv[3] = { 1.0f / d[0], 1.0f / d[1], 1.0f / d[2] };
+  program->SetUniform3f("uInvPaddedDims", inv);
+  const int n = static_cast<int>(s.Cones.Weights.size());
+  program->SetUniformi("uCones", n);
+  program->SetUniform3fv("uConeDirs", n, s.Cones.Directions.data());
+  program->SetUniform1fv("uConeWeights", n, s.Cones.Weights.data());
+  program->SetUniformf("uTanHalfAperture", static_cast<float>(s.TanHalfAperture));
+  program->SetUniformf("uMaxLod", static_cast<float>(scene.NumberOfLevels() - 1));
+  const double h = scene.VoxelSize();
+  program->SetUniformf("uStartOffset", 1.0f); // voxels
+  program->SetUniformf("uStepFactor", 0.5f);  // measured: 1.0 is not better overall
+  program->SetUniformf("uLodBias", static_cast<float>(s.LevelBias));
+  const int nearRays = this->NearRays;
+  if (nearRays > 0)
+  {
+    program->SetUniform3fv("uNearDirs", nearRays, s.Cones.NearDirections.data());
+    program->SetUniform1iv("uConeRays", n, s.Cones.ConeRays.data());
+    program->SetUniformf("uNearLength", static_cast<float>(s.NearLength));
+    // Thick rays half as wide as a ray's share of the hemisphere (a cone of solid angle
+    // 2 pi / rays): measured on the suite against 0 (binary rays), 0.35, 0.7 and 1.
+    program->SetUniformf(
+      "uNearTan", static_cast<float>(0.5 * std::tan(std::acos(1.0 - 1.0 / nearRays))));
+  }
+  program->SetUniformf(
+    "uFarStart", static_cast<float>(nearRays > 0 ? s.NearLength / h : 0.0)); // voxels
+  program->SetUniformf("uVoxelSize", static_cast<float>(h));
+  const double* vo = scene.VoxelOrigin();
+  const double* go = scene.GridOrigin();
+  const float toGrid[3] = { static_cast<float>(vo[0] - go[0]), static_cast<float>(vo[1] - go[1]),
+    static_cast<float>(vo[2] - go[2]) };
+  program->SetUniform3f("uVoxelToGrid", toGrid);
+}
+
+void ConeTracedEstimator::Unbind(vtkOpenGLRenderWindow* window)
+{
+  window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + this->PyramidUnit);
+  glBindTexture(GL_TEXTURE_3D, 0);
+  window->GetTextureUnitManager()->Free(this->PyramidUnit);
+  this->PyramidUnit = -1;
+}
+
+}
