@@ -478,8 +478,11 @@ bool vtkParticleAOMapper::EstimateAO(
     raySettings.Frame = impl.Frame++; // every pass counts, in both modes
     impl.RayCast.SetSettings(raySettings);
     std::string error;
+    particleao::SparseSettings sparse;
+    sparse.Enabled = this->SparseEstimate;
+    sparse.LargestRadius = impl.LargestRadius;
     if (!impl.Estimate.Draw(window, ren, act, impl.Scene, impl.Buffers, estimator,
-          this->AORadiusUsed, clear, error))
+          this->AORadiusUsed, clear, sparse, error))
     {
       vtkErrorMacro(<< error);
       return false;
@@ -769,6 +772,7 @@ void vtkParticleAOMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConeLevelBias: " << this->ConeLevelBias << "\n";
   os << indent << "NearFieldRays: " << this->NearFieldRays << "\n";
   os << indent << "NearFieldLength: " << this->NearFieldLength << "\n";
+  os << indent << "SparseEstimate: " << this->SparseEstimate << "\n";
   os << indent << "VoxelResolution: " << this->VoxelResolution << "\n";
   os << indent << "RaysPerFrame: " << this->RaysPerFrame << "\n";
   os << indent << "TotalRays: " << this->TotalRays << "\n";

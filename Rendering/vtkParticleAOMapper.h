@@ -175,6 +175,23 @@ public:
 
   ///@{
   /**
+   * ConeTraced: estimate one pixel of each 2 x 2 block first, then every other pixel from the
+   * estimates around it that lie on its own surface (the same tangent plane within a tenth of
+   * the largest radius, normals within 18 degrees). A pixel estimates itself where its spheres
+   * are under 8 pixels in radius on screen, where a neighbour pixel shows another surface (where
+   * spheres meet and at silhouettes) and where no estimate around it lies on its surface; those
+   * pixels are packed into a list and estimated together, so that they keep the GPU's lanes
+   * busy. Default on; off: every pixel estimates. RESULTS.md ("Sparse estimate") has the frame
+   * times and errors of both; with it on, the image is the same where spheres are small on screen
+   * and close to every pixel's estimate (TestAOSparse) where they are large.
+   */
+  vtkSetMacro(SparseEstimate, bool);
+  vtkGetMacro(SparseEstimate, bool);
+  vtkBooleanMacro(SparseEstimate, bool);
+  ///@}
+
+  ///@{
+  /**
    * ConeTraced: voxels along the longest edge of the particles' bounds (default 64).
    */
   vtkSetClampMacro(VoxelResolution, int, 1, 2048);
@@ -322,6 +339,7 @@ protected:
   double ConeLevelBias = 0.0;
   int NearFieldRays = 16;
   double NearFieldLength = 2.5;
+  bool SparseEstimate = true;
   int VoxelResolution = 64;
   int RaysPerFrame = 4;
   int TotalRays = 256;

@@ -23,6 +23,8 @@
 
 #include "vtk_glew.h"
 
+#include <cmath>
+
 
 namespace particleao
 {
@@ -88,34 +90,103 @@ void SetViewToScene(vtkShaderProgram* program, vtkRenderer* ren, vtkActor* act,
 }
 }
 
+struct EstimatePass::Frame
+{
+  vtkOpenGLRenderWindow* Window;
+  vtkRenderer* Renderer;
+  vtkActor* Actor;
+  const SceneGPU& Scene;
+  FrameBuffers& Buffers;
+  AOEstimator& Estimator;
+  double AORadius;
+  const SparseSettings& Sparse;
+  std::string& Error;
+};
+
 bool EstimatePass::Draw(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act,
   const SceneGPU& scene, FrameBuffers& buffers, AOEstimator& estimator, double aoRadius,
-  bool clear, std::string& error)
+  bool clear, const SparseSettings& sparse, std::string& error)
 {
+  const Frame frame{ window, ren, act, scene, buffers, estimator, aoRadius, sparse, error };
+  return sparse.Enabled && !estimator.Accumulates() ? this->DrawSparse(frame, clear)
+                                                   : this->DrawPass(0, frame, clear);
+}
+
+bool EstimatePass::DrawSparse(const Frame& frame, bool clear)
+{
+  if (!this->DrawPass(1, frame, true))
+  {
+    return false;
+  }
+  // The list: a count, then at most one entry per pixel of the viewport.
+  int size[2], origin[2];
+  frame.Renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  const std::size_t bytes = sizeof(GLuint) * (1 + std::size_t(size[0]) * size[1]);
+  if (!this->List)
+  {
+    glGenBuffers(1, &this->List);
+  }
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->List);
+  if (bytes != this->ListBytes)
+  {
+    glBufferData(GL_SHADER_STORAGE_BUFFER, bytes, nullptr, GL_DYNAMIC_COPY);
+    this->ListBytes = bytes;
+  }
+  GLuint count = 0;
+  glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(count), &count);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, this->List);
+  bool ok = this->DrawPass(2, frame, clear);
+  if (ok)
+  {
+    // The count (4 bytes back) sizes pass 3; the fill's framebuffer writes and the list's
+    // stores are done before pass 3 reads the list and stores into the AO texture.
+    glMemoryBarrier(GL_ALL_BARRIER_BITS);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->List);
+    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(count), &count);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    ok = count == 0 || this->DrawPass(3, frame, false, count);
+  }
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
+  return ok;
+}
+
+bool EstimatePass::DrawPass(int pass, const Frame& frame, bool clear, unsigned int listCount)
+{
+  vtkOpenGLRenderWindow* window = frame.Window;
+  vtkRenderer* ren = frame.Renderer;
+  vtkActor* act = frame.Actor;
+  const SceneGPU& scene = frame.Scene;
+  FrameBuffers& buffers = frame.Buffers;
+  AOEstimator& estimator = frame.Estimator;
   const std::string source = estimator.FragmentSource();
-  if (!this->Quad || this->Source != source)
+  std::unique_ptr<vtkOpenGLQuadHelper>& quad = this->Quads[pass];
+  if (!quad || this->Sources[pass] != source)
   {
     const std::string fs = std::string(ParticleAOEstimatePassCommon) +
-      ParticleAOSceneGPUHashGrid + source + ParticleAOEstimatePassFS;
-    this->Quad.reset(new vtkOpenGLQuadHelper(window,
+      ParticleAOSceneGPUHashGrid + source + "#define PARTICLEAO_PASS " + std::to_string(pass) +
+      "\n" + ParticleAOEstimatePassFS;
+    quad.reset(new vtkOpenGLQuadHelper(window,
       vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
-    this->Source = source;
+    this->Sources[pass] = source;
   }
   else
   {
-    window->GetShaderCache()->ReadyShaderProgram(this->Quad->Program);
+    window->GetShaderCache()->ReadyShaderProgram(quad->Program);
   }
-  vtkShaderProgram* program = this->Quad->Program;
+  vtkShaderProgram* program = quad->Program;
   if (!program || !program->GetCompiled())
   {
-    error = std::string("Cannot compile the ") + estimator.Name() + " AO shader.";
+    const char* passes[4] = { "", " (sparse pass)", " (fill pass)", " (list pass)" };
+    frame.Error = std::string("Cannot compile the ") + estimator.Name() + " AO shader" +
+      passes[pass] + ".";
     return false;
   }
   const double* sceneOrigin = nullptr;
   double scale = 1.0;
   estimator.SceneFrame(scene, sceneOrigin, scale);
   SetViewToScene(program, ren, act, sceneOrigin, scale);
-  program->SetUniformf("uAORadius", static_cast<float>(aoRadius * scale));
+  program->SetUniformf("uAORadius", static_cast<float>(frame.AORadius * scale));
   int size[2], origin[2];
   ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
   const float invSize[2] = { 1.0f / size[0], 1.0f / size[1] };
@@ -131,7 +202,38 @@ bool EstimatePass::Draw(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActo
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 0, scene.CellStartsBuffer());
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 1, scene.SortedParticlesBuffer());
   estimator.Bind(window, program, scene);
-  buffers.DrawEstimate(window, this->Quad.get(), clear, estimator.Accumulates());
+  if (pass == 2)
+  {
+    buffers.BindSparseTexture(program, "uSparse");
+    // View units per input unit: the actor's scale (the camera's transform is rigid).
+    const double actorScale = std::cbrt(std::abs(act->GetMatrix()->Determinant()));
+    const double radius = frame.Sparse.LargestRadius * actorScale;
+    program->SetUniformf("uPlaneTolerance", static_cast<float>(0.1 * radius));
+    // Measured on TestAOSparse's views against 0.9 and 0.97-0.99, and 6 and 10 pixels.
+    program->SetUniformf("uNormalTolerance", 0.95f); // 18 degrees
+    program->SetUniformf("uLeastPixels2", 8.0f * 8.0f);
+    program->SetUniformf("uRadius2", static_cast<float>(radius * radius));
+  }
+  if (pass == 1)
+  {
+    buffers.DrawSparseEstimate(window, quad.get());
+  }
+  else if (pass == 3)
+  {
+    buffers.DrawPacked(window, quad.get(), listCount,
+      [program](unsigned int offset, unsigned int width) {
+        glUniform1ui(program->FindUniform("uListOffset"), offset);
+        glUniform1ui(program->FindUniform("uListWidth"), width);
+      });
+  }
+  else
+  {
+    buffers.DrawEstimate(window, quad.get(), clear, estimator.Accumulates());
+  }
+  if (pass == 2)
+  {
+    buffers.UnbindSparseTexture();
+  }
   for (GLuint b = 0; b < 2; ++b)
   {
     glBindBufferBase(GL_SHADER_STORAGE_BUFFER, b, 0);
@@ -143,12 +245,21 @@ bool EstimatePass::Draw(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActo
 
 void EstimatePass::Release(vtkOpenGLRenderWindow* window)
 {
-  if (window && this->Quad)
+  for (int pass = 0; pass < 4; ++pass)
   {
-    this->Quad->ReleaseGraphicsResources(window);
+    if (window && this->Quads[pass])
+    {
+      this->Quads[pass]->ReleaseGraphicsResources(window);
+    }
+    this->Quads[pass].reset();
+    this->Sources[pass].clear();
   }
-  this->Quad.reset();
-  this->Source.clear();
+  if (window && this->List)
+  {
+    glDeleteBuffers(1, &this->List);
+  }
+  this->List = 0;
+  this->ListBytes = 0;
 }
 
 }

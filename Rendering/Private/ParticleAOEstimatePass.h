@@ -15,6 +15,7 @@
 #ifndef ParticleAOEstimatePass_h
 #define ParticleAOEstimatePass_h
 
+#include <cstddef>
 #include <memory>
 #include <string>
 
@@ -33,6 +34,15 @@ class SceneGPU;
 /// Column-major floats of a row-major VTK matrix, for glUniformMatrix*fv(..., GL_FALSE, ...).
 void ColumnMajor(vtkMatrix4x4* m, float out[16]);
 
+/// The sparse estimate (vtkParticleAOMapper::SparseEstimate; glsl/ParticleAOEstimatePassFS.glsl):
+/// one pixel per 2 x 2 block estimated, the others from those on their own surface, the rest
+/// packed into a list and estimated together. For estimators that do not accumulate.
+struct SparseSettings
+{
+  bool Enabled = false;
+  double LargestRadius = 0.0; ///< the spheres' largest radius, in the input's units
+};
+
 class EstimatePass
 {
 public:
@@ -41,17 +51,27 @@ public:
 
   /**
    * Draw `estimator`'s estimate with AO radius `aoRadius` (world units) into `buffers`' AO
-   * texture (cleared first when `clear`; added to it when the estimator accumulates). Returns
-   * false with `error` set when the shader does not compile.
+   * texture (cleared first when `clear`; added to it when the estimator accumulates), sparse
+   * when `sparse` says so and the estimator does not accumulate. Returns false with `error` set
+   * when a shader does not compile.
    */
   bool Draw(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act, const SceneGPU& scene,
     FrameBuffers& buffers, AOEstimator& estimator, double aoRadius, bool clear,
-    std::string& error);
+    const SparseSettings& sparse, std::string& error);
   void Release(vtkOpenGLRenderWindow* window);
 
 private:
-  std::unique_ptr<vtkOpenGLQuadHelper> Quad;
-  std::string Source; // the estimator's part of Quad's program
+  struct Frame; // one Draw's arguments
+  // One pass of glsl/ParticleAOEstimatePassFS.glsl (PARTICLEAO_PASS `pass`: 0 every pixel,
+  // 1 sparse, 2 fill, 3 the fill's list of `listCount` pixels).
+  bool DrawPass(int pass, const Frame& frame, bool clear, unsigned int listCount = 0);
+  // Sparse, fill, then the fill's list.
+  bool DrawSparse(const Frame& frame, bool clear);
+
+  std::unique_ptr<vtkOpenGLQuadHelper> Quads[4]; // per pass
+  std::string Sources[4]; // the estimator's part of each program
+  unsigned int List = 0;  // storage buffer: the fill's list of pixels to estimate (pass 3)
+  std::size_t ListBytes = 0;
 };
 
 }

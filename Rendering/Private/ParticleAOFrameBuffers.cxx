@@ -9,6 +9,8 @@
 
 #include "vtk_glew.h"
 
+#include <algorithm>
+
 
 namespace particleao
 {
@@ -69,6 +71,9 @@ void FrameBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int height)
   AllocateFloat(this->Colour, window, width, height, GL_RGBA8, GL_RGBA, 4, VTK_UNSIGNED_CHAR);
   AllocateFloat(this->Normals, window, width, height, GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT);
   AllocateFloat(this->AO, window, width, height, GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT);
+  AllocateFloat(
+    this->Sparse, window, (width + 1) / 2, (height + 1) / 2, GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT);
+  this->SparseEstimate->SetContext(window);
   this->Depth->SetContext(window);
   this->Depth->AllocateDepth(width, height, vtkTextureObject::Float32);
   this->GBuffer->SetContext(window);
@@ -146,6 +151,68 @@ void FrameBuffers::DrawEstimate(
   this->Estimate->RestorePreviousBindingsAndBuffers();
 }
 
+void FrameBuffers::DrawSparseEstimate(vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad)
+{
+  vtkOpenGLState* state = window->GetState();
+  const SavedState saved(state);
+  this->SparseEstimate->SaveCurrentBindingsAndBuffers();
+  this->SparseEstimate->Bind();
+  this->SparseEstimate->AddColorAttachment(0, this->Sparse);
+  this->SparseEstimate->ActivateDrawBuffers(1);
+  this->SparseEstimate->StartNonOrtho(
+    static_cast<int>(this->Sparse->GetWidth()), static_cast<int>(this->Sparse->GetHeight()));
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_BLEND);
+  state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
+  state->vtkglClear(GL_COLOR_BUFFER_BIT);
+  quad->Render();
+  this->SparseEstimate->UnBind();
+  this->SparseEstimate->RestorePreviousBindingsAndBuffers();
+}
+
+void FrameBuffers::DrawPacked(vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad,
+  unsigned int count, const std::function<void(unsigned int, unsigned int)>& before)
+{
+  vtkOpenGLState* state = window->GetState();
+  const SavedState saved(state);
+  this->SparseEstimate->SaveCurrentBindingsAndBuffers();
+  this->SparseEstimate->Bind();
+  this->SparseEstimate->AddColorAttachment(0, this->Sparse);
+  this->SparseEstimate->ActivateDrawBuffers(1);
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglDisable(GL_DEPTH_TEST);
+  state->vtkglDisable(GL_BLEND);
+  glBindImageTexture(0, this->AO->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  const unsigned int width = this->Sparse->GetWidth();
+  const unsigned int chunk = width * this->Sparse->GetHeight();
+  this->SparseEstimate->StartNonOrtho(
+    static_cast<int>(width), static_cast<int>(this->Sparse->GetHeight()));
+  for (unsigned int offset = 0; offset < count; offset += chunk)
+  {
+    const unsigned int rows = (std::min(chunk, count - offset) + width - 1) / width;
+    state->vtkglViewport(0, 0, static_cast<int>(width), static_cast<int>(rows));
+    before(offset, width);
+    quad->Render();
+  }
+  glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
+  // The AO texture is read next by texel fetches (the composite, the impostors' shading).
+  glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
+  this->SparseEstimate->UnBind();
+  this->SparseEstimate->RestorePreviousBindingsAndBuffers();
+}
+
+void FrameBuffers::BindSparseTexture(vtkShaderProgram* program, const char* name)
+{
+  this->Sparse->Activate();
+  program->SetUniformi(name, this->Sparse->GetTextureUnit());
+}
+
+void FrameBuffers::UnbindSparseTexture()
+{
+  this->Sparse->Deactivate();
+}
+
 void FrameBuffers::Composite(
   vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad, const int origin[2], bool aoOnly)
 {
@@ -209,18 +276,20 @@ std::vector<float> FrameBuffers::ReadAOTexture(vtkOpenGLRenderWindow* window, in
 
 std::size_t FrameBuffers::GPUBytes() const
 {
-  return std::size_t(32) * this->Size[0] * this->Size[1];
+  return std::size_t(32) * this->Size[0] * this->Size[1] +
+    std::size_t(16) * ((this->Size[0] + 1) / 2) * ((this->Size[1] + 1) / 2);
 }
 
 void FrameBuffers::Release(vtkWindow* window)
 {
   for (vtkTextureObject* t : { this->Colour.Get(), this->Normals.Get(),
-         this->Depth.Get(), this->AO.Get() })
+         this->Depth.Get(), this->AO.Get(), this->Sparse.Get() })
   {
     t->ReleaseGraphicsResources(window);
   }
   this->GBuffer->ReleaseGraphicsResources(window);
   this->Estimate->ReleaseGraphicsResources(window);
+  this->SparseEstimate->ReleaseGraphicsResources(window);
   this->Size[0] = this->Size[1] = 0;
 }
 

@@ -1,25 +1,203 @@
 // The deferred AO pass: one invocation per pixel of the particles' G-buffer, so hidden
 // particles cost nothing. Background pixels write (0, 0): no estimate.
-void main()
+// PARTICLEAO_PASS (a #define) says which pixels estimate:
+//  0: every pixel of the viewport (into the AO texture);
+//  1: sparse: one fragment per 2 x 2 block of the viewport (into the half-size sparse texture),
+//     estimating at the block's first covered pixel in the order of ParticleAOBlockPixel;
+//     writes (A, 1, which pixel, 0), or 0 where the block has no particle;
+//  2: fill (every pixel, into the AO texture): a pixel that the sparse pass estimated takes its A;
+//     another takes the bilinear mean of the sparse estimates around it that lie on its own
+//     surface (the same tangent plane within uPlaneTolerance view units, normals within
+//     uNormalTolerance of each other), unless its sphere is under 8 pixels wide on screen (A
+//     changes too fast across a pixel there) or a neighbour pixel lies on another surface (where
+//     spheres meet A falls within a pixel or two; at a silhouette the samples may all lie on other
+//     spheres). Those pixels, and those with no sample on their surface, go to a list instead;
+//  3: the list's pixels estimated, one fragment each (fragment i of a uListWidth-wide viewport
+//     takes entry uListOffset + i), written to the AO texture with imageStore. Packed so, those
+//     few pixels keep the GPU's lanes busy: estimated in place in pass 2, each would hold up the
+//     whole block of pixels shaded with it.
+// A is smooth within one surface (it changes over the scale of a sphere), so the pixels that take
+// it from their neighbours are close to their own estimate.
+#ifndef PARTICLEAO_PASS
+#define PARTICLEAO_PASS 0
+#endif
+
+// The surface point and normal of a pixel in view coordinates; false where no particle is.
+bool ParticleAOSurfaceVC(ivec2 pixel, out vec3 p, out vec3 n)
 {
-  ivec2 pixel = ivec2(gl_FragCoord.xy);
-  if (texCoord.x < -1.0)
-  {
-    discard; // never: keeps VTK's quad attribute alive (its VAO binds it)
-  }
   float depth = texelFetch(uGDepth, pixel, 0).r;
   if (depth >= 1.0)
   {
-    gl_FragData[0] = vec4(0.0);
-    return;
+    return false;
   }
   // The surface point from the pixel centre and its depth (float32: ample for the tight clipping
   // range VTK sets), through the inverse projection.
   vec4 ndc = vec4((vec2(pixel) + 0.5) * uInvSize * 2.0 - 1.0, depth * 2.0 - 1.0, 1.0);
   vec4 positionVC = uDCToVC * ndc;
-  positionVC /= positionVC.w;
-  vec3 normalVC = texelFetch(uGNormal, pixel, 0).xyz;
-  vec3 p = (uVCToScene * vec4(positionVC.xyz, 1.0)).xyz;
-  vec3 n = normalize(uNormalToScene * normalVC);
+  p = positionVC.xyz / positionVC.w;
+  n = texelFetch(uGNormal, pixel, 0).xyz;
+  return true;
+}
+
+// The same in scene coordinates.
+bool ParticleAOSurface(ivec2 pixel, out vec3 p, out vec3 n)
+{
+  vec3 pVC, nVC;
+  if (!ParticleAOSurfaceVC(pixel, pVC, nVC))
+  {
+    return false;
+  }
+  p = (uVCToScene * vec4(pVC, 1.0)).xyz;
+  n = normalize(uNormalToScene * nVC);
+  return true;
+}
+
+#if PARTICLEAO_PASS >= 2
+// The fill's list: the pixels that estimate in pass 3, (x | y << 16).
+layout(std430, binding = 3) buffer ParticleAOEstimateList { uint listCount; uint listPixels[]; };
+#endif
+
+#if PARTICLEAO_PASS == 1 || PARTICLEAO_PASS == 2
+// Pixel k (0...3) of the 2 x 2 block `block`: (0, 0), (1, 1), (1, 0), (0, 1), the diagonal first
+// so that the sparse samples of a surface spread evenly.
+ivec2 ParticleAOBlockPixel(ivec2 block, int k)
+{
+  ivec2 offsets[4] = ivec2[4](ivec2(0, 0), ivec2(1, 1), ivec2(1, 0), ivec2(0, 1));
+  return 2 * block + offsets[k];
+}
+#endif
+
+#if PARTICLEAO_PASS == 3
+layout(rgba32f, binding = 0) writeonly uniform image2D uAOImage;
+uniform uint uListOffset;
+uniform uint uListWidth;
+#endif
+
+#if PARTICLEAO_PASS == 2
+uniform sampler2D uSparse;     // the sparse pass's output, half the viewport's size (rounded up)
+uniform float uPlaneTolerance; // view-coordinate units
+uniform float uNormalTolerance; // least cosine between the normals of one surface
+uniform float uLeastPixels2;   // (the least sphere radius on screen, in pixels, to fill)^2
+uniform float uRadius2;        // (the largest radius in view units)^2
+
+// A from the sparse estimates on the surface of (p, n) around the pixel; false when none lies on it.
+bool ParticleAOFromSparse(ivec2 pixel, vec3 p, vec3 n, out float A)
+{
+  ivec2 block = pixel / 2;
+  vec4 own = texelFetch(uSparse, block, 0);
+  if (own.g > 0.0 && ParticleAOBlockPixel(block, int(own.b)) == pixel)
+  {
+    A = own.r;
+    return true;
+  }
+  // Spheres whose largest radius spans fewer than uLeastPixels pixels at this depth change A too
+  // fast across a pixel to take it from neighbours: estimate.
+  vec4 side = uDCToVC * vec4((vec2(pixel) + vec2(1.5, 0.5)) * uInvSize * 2.0 - 1.0,
+                             texelFetch(uGDepth, pixel, 0).r * 2.0 - 1.0, 1.0);
+  vec3 footprint = side.xyz / side.w - p;
+  if (dot(footprint, footprint) * uLeastPixels2 > uRadius2)
+  {
+    A = 1.0;
+    return false;
+  }
+  // Where another surface meets this one (a neighbour pixel on another sphere) A changes steeply
+  // within a pixel or two, and at a silhouette the pixel's samples may all lie on other spheres:
+  // estimate there.
+  for (int k = 0; k < 4; ++k)
+  {
+    ivec2 q = pixel + ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1))[k];
+    vec3 pq, nq;
+    if (ParticleAOSurfaceVC(q, pq, nq) && dot(nq, n) < uNormalTolerance)
+    {
+      A = 1.0;
+      return false;
+    }
+  }
+  // The 2 x 2 sparse blocks whose centres surround the pixel, weighted bilinearly by the
+  // distance of the pixel to the estimated pixels themselves.
+  ivec2 last = textureSize(uSparse, 0) - 1;
+  ivec2 b0 = (pixel - 1) / 2;
+  float weights = 0.0, sum = 0.0;
+  for (int j = 0; j < 2; ++j)
+  {
+    for (int i = 0; i < 2; ++i)
+    {
+      ivec2 b = clamp(b0 + ivec2(i, j), ivec2(0), last);
+      vec4 s = texelFetch(uSparse, b, 0);
+      if (s.g <= 0.0)
+      {
+        continue;
+      }
+      ivec2 q = ParticleAOBlockPixel(b, int(s.b));
+      vec3 pq, nq;
+      if (!ParticleAOSurfaceVC(q, pq, nq) || dot(nq, n) < uNormalTolerance ||
+        abs(dot(pq - p, n)) > uPlaneTolerance)
+      {
+        continue;
+      }
+      vec2 d = abs(vec2(q - pixel));
+      float w = max(0.0, 2.0 - d.x) * max(0.0, 2.0 - d.y);
+      weights += w;
+      sum += w * s.r;
+    }
+  }
+  A = weights > 0.0 ? sum / weights : 1.0;
+  return weights > 0.0;
+}
+#endif
+
+void main()
+{
+  if (texCoord.x < -1.0)
+  {
+    discard; // never: keeps VTK's quad attribute alive (its VAO binds it)
+  }
+  vec3 p, n;
+#if PARTICLEAO_PASS == 3
+  uint entry = uListOffset + uint(gl_FragCoord.y) * uListWidth + uint(gl_FragCoord.x);
+  if (entry >= listCount)
+  {
+    return;
+  }
+  ivec2 pixel = ivec2(int(listPixels[entry] & 0xffffu), int(listPixels[entry] >> 16));
+  ParticleAOSurface(pixel, p, n);
+  imageStore(uAOImage, pixel, ParticleAOEstimate(p, n, pixel));
+#elif PARTICLEAO_PASS == 1
+  ivec2 block = ivec2(gl_FragCoord.xy);
+  for (int k = 0; k < 4; ++k)
+  {
+    ivec2 pixel = ParticleAOBlockPixel(block, k);
+    if (all(lessThan(vec2(pixel), 1.0 / uInvSize)) && ParticleAOSurface(pixel, p, n))
+    {
+      gl_FragData[0] = vec4(ParticleAOEstimate(p, n, pixel).r, 1.0, float(k), 0.0);
+      return;
+    }
+  }
+  gl_FragData[0] = vec4(0.0);
+#else
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+#if PARTICLEAO_PASS == 2
+  // Compared in view coordinates: no pixel estimates here.
+  if (!ParticleAOSurfaceVC(pixel, p, n))
+  {
+    gl_FragData[0] = vec4(0.0);
+    return;
+  }
+  float A;
+  if (ParticleAOFromSparse(pixel, p, n, A))
+  {
+    gl_FragData[0] = vec4(A, 1.0, 0.0, 0.0);
+    return;
+  }
+  listPixels[atomicAdd(listCount, 1u)] = uint(pixel.x) | (uint(pixel.y) << 16);
+  discard; // pass 3 writes it
+#else
+  if (!ParticleAOSurface(pixel, p, n))
+  {
+    gl_FragData[0] = vec4(0.0);
+    return;
+  }
   gl_FragData[0] = ParticleAOEstimate(p, n, pixel);
+#endif
+#endif
 }

@@ -112,6 +112,10 @@ def main():
     p.add_argument("--apertures", default="0,45,90", help="degrees, 0 = automatic")
     p.add_argument("--near", default="16/2.5,0/0",
                    help="near fields, rays/length in largest radii (0/0 = none; the first is pictured)")
+    p.add_argument("--ray-counts", default="1,4,16,64",
+                   help="RayCast rays per pixel to time against the reference (one render each)")
+    p.add_argument("--sparse", default="1",
+                   help="SparseEstimate values to time (1 = on, the default; 0 = every pixel estimates)")
     p.add_argument("--plots", default=None, help="folder for the plot and the pictures")
     p.add_argument("--view", default="35,25,20", help="azimuth,elevation,roll from VTK's default view")
     p.add_argument("--reference", default=os.environ.get(
@@ -174,6 +178,19 @@ def main():
     e = errors(ref, ref, mask, args.ref_rays, exact)
     rows.append((f"RayCast {args.ref_rays} rays (converged)", ref_s * 1000.0, None, None, None, None, "-",
                  e[3], e[4]))
+    # RayCast with few rays: one render of N rays per pixel (ConvergeInOneRender), timed.
+    m.SetAOModeToRayCast()
+    m.SetConvergeInOneRender(True)
+    for rays in [int(r) for r in args.ray_counts.split(",") if r]:
+        m.SetTotalRays(rays)
+        m.SetRaysPerFrame(min(rays, 8))
+        times = [ours.timed_render(m.Modified) for _ in range(max(1, args.runs // 2))]
+        A = ao_image(m, size)
+        rmse, rmse_c, worst, ex_rmse, ex_mean = errors(A, ref, mask, args.ref_rays, exact)
+        rows.append((f"RayCast {rays} rays", statistics.median(times), None, rmse, rmse_c, worst, f"ray {rays}",
+                     ex_rmse, ex_mean))
+    m.SetConvergeInOneRender(False)
+    m.SetRaysPerFrame(8)
 
     # ConeTraced configurations; the picture is of the default cone count (else the last row).
     default_cones = particleao.vtkParticleAOMapper().GetNumberOfCones()
@@ -182,10 +199,14 @@ def main():
     ours.window.Render()
     build_ms = m.GetSceneBuildTime()
     nears = [tuple(float(v) for v in n.split("/")) for n in args.near.split(",")]
-    for (near_rays, near_length), cones in itertools.product(nears, [int(c) for c in args.cones.split(",")]):
+    sparses = [bool(int(v)) for v in args.sparse.split(",")]
+    for (near_rays, near_length), cones, sparse in itertools.product(
+            nears, [int(c) for c in args.cones.split(",")], sparses):
         m.SetNearFieldRays(int(near_rays))
         m.SetNearFieldLength(near_length)
+        m.SetSparseEstimate(sparse)
         near = f", near {int(near_rays)} rays {near_length:g} r" if near_rays > 0 else ", no near field"
+        near += "" if sparse else ", every pixel"
         for aperture in [float(a) for a in args.apertures.split(",")]:
             m.SetNumberOfCones(cones)
             m.SetConeAperture(aperture)
@@ -199,9 +220,10 @@ def main():
             split = [statistics.median(p[i] for p in passes) for i in range(3)]
             label = (f"ConeTraced {cones} cones, aperture {'auto' if aperture == 0 else f'{aperture:g} deg'}"
                      + near)
-            rows.append((label, statistics.median(times), split, rmse, rmse_c, worst, f"{cones}/{aperture:g}",
+            key = f"{cones}/{aperture:g}" + (f" n{int(near_rays)}/{near_length:g}" if near_rays > 0 else " n0")
+            rows.append((label, statistics.median(times), split, rmse, rmse_c, worst, key + ("" if sparse else " e"),
                          ex_rmse, ex_mean))
-            if args.plots and cones == default_cones and aperture == 0 and pictured is None:
+            if args.plots and cones == default_cones and aperture == 0 and sparse and pictured is None:
                 ours.window.Render()
                 ours.png(os.path.join(args.plots, "ao-conetraced.png"))
                 pictured = label
@@ -261,8 +283,10 @@ def main():
     ssao128 = [r for r in rows if r[0] == "vtkSSAOPass kernel 128"][0]
     ssao32 = [r for r in rows if r[0] == "vtkSSAOPass kernel 32"][0]
     cones = [r for r in rows if r[0].startswith("ConeTraced")]
-    n = particleao.vtkParticleAOMapper().GetNumberOfCones()
-    default = [r for r in cones if r[0] == f"ConeTraced {n} cones, aperture auto"]
+    dm = particleao.vtkParticleAOMapper()
+    n = dm.GetNumberOfCones()
+    default_key = f"{n}/0 n{dm.GetNearFieldRays()}/{dm.GetNearFieldLength():g}"
+    default = [r for r in cones if r[6] == default_key]
     if default:
         d = default[0]
         print(f"Target (defaults, {n} cones): frame / SSAO-32 frame = {d[1] / ssao32[1]:.2f} (<= 1.5), "
@@ -284,13 +308,17 @@ def main():
         for label, ms, _, rmse, _, _, key, *_ in rows:
             if rmse is None:
                 continue
-            colour = "tab:red" if key.startswith("ssao") else "tab:blue"
+            colour = ("tab:red" if key.startswith("ssao") else "tab:green" if key.startswith("ray")
+                      else "tab:blue")
             ax.scatter(ms, rmse, color=colour)
             ax.annotate(key if not key.startswith("ssao") else label.replace("vtkSSAOPass ", "SSAO "),
                         (ms, rmse), fontsize=7, xytext=(3, 3), textcoords="offset points")
         ax.set_xlabel(f"frame time, ms ({size}x{size}, llvmpipe)")
         ax.set_ylabel("AO RMSE vs converged RayCast")
-        ax.set_title("Blue: ConeTraced (cones/aperture deg, 0 = auto); red: vtkSSAOPass")
+        ax.set_title("Blue: ConeTraced (cones/aperture deg, n near rays/length r; e: every pixel);\n"
+                     "green: RayCast (rays); red: vtkSSAOPass", fontsize=9)
+        ax.set_xscale("log")
+        ax.set_yscale("log")
         ax.grid(True, alpha=0.3)
         fig.tight_layout()
         fig.savefig(os.path.join(args.plots, "ao-time-vs-error.png"), dpi=110)

@@ -155,6 +155,14 @@ foreach (data IN ITEMS il2 adk drum)
   endforeach ()
 endforeach ()
 
+# The sparse estimate (vtkParticleAOMapper::SparseEstimate) against every pixel's and the Embree
+# reference, from turned views with spheres large on screen. TestAOSparse.py states the bars.
+add_test(NAME AO.sparse
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestAOSparse.py"
+          $<TARGET_FILE:ParticleAOReferenceAO>)
+set_tests_properties(AO.sparse PROPERTIES ENVIRONMENT "${python_env}"
+  LABELS "ao;x" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+
 # ParaView over MPI (ctest -L mpi): TestParallel.py under `mpiexec -n 2` and `-n 3`
 # `pvbatch --symmetric`, against one process: the voxelizer's pieces bit for bit (Gather), the
 # .vdb and .pvti written from the distributed image, collective errors, and IceT-composited
