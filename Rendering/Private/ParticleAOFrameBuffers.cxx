@@ -62,6 +62,29 @@ struct SavedState
 };
 }
 
+namespace
+{
+// A full-screen pass into one texture: `fbo` bound with `target` as its only colour attachment,
+// the viewport its size, no scissor, no depth test (the caller's SavedState restores them).
+void BeginQuadPass(
+  vtkOpenGLState* state, vtkOpenGLFramebufferObject* fbo, vtkTextureObject* target)
+{
+  fbo->SaveCurrentBindingsAndBuffers();
+  fbo->Bind();
+  fbo->AddColorAttachment(0, target);
+  fbo->ActivateDrawBuffers(1);
+  fbo->StartNonOrtho(static_cast<int>(target->GetWidth()), static_cast<int>(target->GetHeight()));
+  state->vtkglDisable(GL_SCISSOR_TEST);
+  state->vtkglDisable(GL_DEPTH_TEST);
+}
+
+void EndQuadPass(vtkOpenGLFramebufferObject* fbo)
+{
+  fbo->UnBind();
+  fbo->RestorePreviousBindingsAndBuffers();
+}
+}
+
 void FrameBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int height)
 {
   if (width == this->Size[0] && height == this->Size[1] && this->AO->GetHandle())
@@ -125,13 +148,7 @@ void FrameBuffers::DrawEstimate(
 {
   vtkOpenGLState* state = window->GetState();
   const SavedState saved(state);
-  this->Estimate->SaveCurrentBindingsAndBuffers();
-  this->Estimate->Bind();
-  this->Estimate->AddColorAttachment(0, this->AO);
-  this->Estimate->ActivateDrawBuffers(1);
-  this->Estimate->StartNonOrtho(this->Size[0], this->Size[1]);
-  state->vtkglDisable(GL_SCISSOR_TEST);
-  state->vtkglDisable(GL_DEPTH_TEST);
+  BeginQuadPass(state, this->Estimate, this->AO);
   if (clear)
   {
     state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
@@ -147,28 +164,19 @@ void FrameBuffers::DrawEstimate(
     state->vtkglDisable(GL_BLEND);
   }
   quad->Render();
-  this->Estimate->UnBind();
-  this->Estimate->RestorePreviousBindingsAndBuffers();
+  EndQuadPass(this->Estimate);
 }
 
 void FrameBuffers::DrawSparseEstimate(vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad)
 {
   vtkOpenGLState* state = window->GetState();
   const SavedState saved(state);
-  this->SparseEstimate->SaveCurrentBindingsAndBuffers();
-  this->SparseEstimate->Bind();
-  this->SparseEstimate->AddColorAttachment(0, this->Sparse);
-  this->SparseEstimate->ActivateDrawBuffers(1);
-  this->SparseEstimate->StartNonOrtho(
-    static_cast<int>(this->Sparse->GetWidth()), static_cast<int>(this->Sparse->GetHeight()));
-  state->vtkglDisable(GL_SCISSOR_TEST);
-  state->vtkglDisable(GL_DEPTH_TEST);
+  BeginQuadPass(state, this->SparseEstimate, this->Sparse);
   state->vtkglDisable(GL_BLEND);
   state->vtkglClearColor(0.0, 0.0, 0.0, 0.0);
   state->vtkglClear(GL_COLOR_BUFFER_BIT);
   quad->Render();
-  this->SparseEstimate->UnBind();
-  this->SparseEstimate->RestorePreviousBindingsAndBuffers();
+  EndQuadPass(this->SparseEstimate);
 }
 
 void FrameBuffers::DrawPacked(vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper* quad,
@@ -176,18 +184,11 @@ void FrameBuffers::DrawPacked(vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper
 {
   vtkOpenGLState* state = window->GetState();
   const SavedState saved(state);
-  this->SparseEstimate->SaveCurrentBindingsAndBuffers();
-  this->SparseEstimate->Bind();
-  this->SparseEstimate->AddColorAttachment(0, this->Sparse);
-  this->SparseEstimate->ActivateDrawBuffers(1);
-  state->vtkglDisable(GL_SCISSOR_TEST);
-  state->vtkglDisable(GL_DEPTH_TEST);
+  BeginQuadPass(state, this->SparseEstimate, this->Sparse);
   state->vtkglDisable(GL_BLEND);
   glBindImageTexture(0, this->AO->GetHandle(), 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   const unsigned int width = this->Sparse->GetWidth();
   const unsigned int chunk = width * this->Sparse->GetHeight();
-  this->SparseEstimate->StartNonOrtho(
-    static_cast<int>(width), static_cast<int>(this->Sparse->GetHeight()));
   for (unsigned int offset = 0; offset < count; offset += chunk)
   {
     const unsigned int rows = (std::min(chunk, count - offset) + width - 1) / width;
@@ -198,8 +199,7 @@ void FrameBuffers::DrawPacked(vtkOpenGLRenderWindow* window, vtkOpenGLQuadHelper
   glBindImageTexture(0, 0, 0, GL_FALSE, 0, GL_WRITE_ONLY, GL_RGBA32F);
   // The AO texture is read next by texel fetches (the composite, the impostors' shading).
   glMemoryBarrier(GL_TEXTURE_FETCH_BARRIER_BIT | GL_SHADER_IMAGE_ACCESS_BARRIER_BIT);
-  this->SparseEstimate->UnBind();
-  this->SparseEstimate->RestorePreviousBindingsAndBuffers();
+  EndQuadPass(this->SparseEstimate);
 }
 
 void FrameBuffers::BindSparseTexture(vtkShaderProgram* program, const char* name)

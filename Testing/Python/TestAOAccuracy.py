@@ -197,6 +197,11 @@ def main():
     if table:
         with open(table, "a") as f:
             f.write("\n".join(rows) + "\n")
+    return report(failures)
+
+
+def report(failures):
+    """Print the failures and their count; the exit status."""
     for f in failures:
         print("FAIL " + f)
     print(f"{len(failures)} failures")

@@ -15,7 +15,7 @@ import sys
 
 import numpy as np
 
-from TestAOAccuracy import Scene, compare, random_rotation, read_il2
+from TestAOAccuracy import Scene, compare, random_rotation, read_il2, report
 from particleao_testing import ao_image
 from reference_ao import camera_of, reference_image  # on the path through TestAOAccuracy
 
@@ -85,10 +85,7 @@ def main():
                 failures.append(f"{view}: {what}")
         if scene.log["errors"] or scene.log["warnings"]:
             failures.append(f"mapper messages: {scene.log}")
-    for f in failures:
-        print("FAIL " + f)
-    print(f"{len(failures)} failures")
-    return 1 if failures else 0
+    return report(failures)
 
 
 if __name__ == "__main__":
