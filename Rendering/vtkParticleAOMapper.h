@@ -164,8 +164,9 @@ public:
    * (the walk through the hash grid around each pixel dominates), a longer near field much more.
    * The error left is the far field's at the larger radius (proteins too dark by 0.02-0.035 on
    * average, the drum up to 0.022 too bright): the mean-density pyramid. The near field costs
-   * about twice the frame of cones alone on llvmpipe, so the frame misses issue 18's
-   * 1.5 x SSAO-32 there; NearFieldRays 0 is the fast, less exact choice.
+   * about twice the frame of cones alone on llvmpipe: with SparseEstimate the defaults' frame is
+   * 2.95 x SSAO-32 at 512^2 there (4.2 x with every pixel estimating), so it misses issue 18's
+   * 1.5 x; NearFieldRays 0 is the fast, less exact choice (RESULTS.md, "Sparse estimate").
    */
   vtkSetClampMacro(NearFieldRays, int, 0, 32);
   vtkGetMacro(NearFieldRays, int);
