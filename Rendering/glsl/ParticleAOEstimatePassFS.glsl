@@ -107,7 +107,8 @@ bool ParticleAOFromSparse(ivec2 pixel, vec3 p, vec3 n, out float A)
   {
     ivec2 q = pixel + ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1))[k];
     vec3 pq, nq;
-    if (ParticleAOSurfaceVC(q, pq, nq) && dot(nq, n) < uNormalTolerance)
+    if (all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, textureSize(uGDepth, 0))) &&
+      ParticleAOSurfaceVC(q, pq, nq) && dot(nq, n) < uNormalTolerance)
     {
       A = 1.0;
       return false;
