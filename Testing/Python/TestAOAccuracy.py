@@ -4,9 +4,13 @@ from views a user would take: random camera rotations with roll, perspective and
 projections, an actor rotated, moved and scaled, and VTK's default view.
 
 Per view, over the pixels both images cover:
-  RayCast, converged with 1024 rays:   RMSE <= 0.02 and |mean A - reference mean A| <= 0.01
   ConeTraced with the mapper defaults: RMSE and |mean error| within the bars of CONE below,
                                        the largest pixel error within CONE_MAX
+  RayCast, converged with 1024 rays:   RMSE <= 0.02 and |mean A - reference mean A| <= 0.01,
+                                       on the views of RAY_VIEWS (each kind of view once: VTK's
+                                       default, a turned perspective and a turned parallel
+                                       camera, a rotated and a scaled actor; its 1024 rays are
+                                       90 % of the suite's time, so not on all 14)
 and the two images cover the same pixels (at most 0.5 % of them differ, silhouettes only).
 The ConeTraced RMSE bar is issue 13's 0.06 on every view (issue 18's 0.03 is not met yet); the
 mean-error bars are the present estimator's with a margin. With the exact near field (the mapper's
@@ -45,6 +49,7 @@ CONE = {"il2": (0.06, 0.04), "adk": (0.06, 0.04), "drum": (0.06, 0.03)}
 # field's (measured 0.227 / 0.332).
 CONE_MAX = {"il2": 0.25, "adk": 0.25, "drum": 0.35}
 RAYS, RAYS_PER_FRAME, REFERENCE_RAYS_SQRT = 1024, 16, 32
+RAY_VIEWS = ("default", "random0", "random1", "actor-rotated", "actor-scaled")
 
 
 def read_il2():
@@ -170,26 +175,31 @@ def main():
     print(header)
     for view, parallel, rotation, actor in views():
         scene.set_view(parallel, rotation, actor)
-        ray = scene.render("RayCast")
+        ray = scene.render("RayCast") if view in RAY_VIEWS else None
         cone = scene.render("ConeTraced")
         spheres, scale = scene.world_spheres()
         # AORadius is in the data's units: an actor's scale scales it with the particles.
         ref, _, _ = reference_image(exe, spheres, camera_of(scene.renderer.GetActiveCamera()),
                                     SIZE, R * scale, REFERENCE_RAYS_SQRT)
         ref = ref.astype(np.float64)
-        cr, cc = compare(ray, ref), compare(cone, ref)
+        cc = compare(cone, ref)
+        cr = compare(ray, ref) if ray is not None else None
+        ray_cells = (f"{cr['rmse']:.4f} | {cr['mean']:+.4f}" if cr else "- | -")
         row = (f"| {name} | {R:.3g} | {view} | {'parallel' if parallel else 'perspective'} | "
-               f"{cr['pixels']} | {cr['cover']:.4f} | {np.nanmean(ref):.4f} | {cr['rmse']:.4f} | "
-               f"{cr['mean']:+.4f} | {cc['rmse']:.4f} | {cc['mean']:+.4f} | {cc['max']:.3f} |")
+               f"{cc['pixels']} | {cc['cover']:.4f} | {np.nanmean(ref):.4f} | {ray_cells} | "
+               f"{cc['rmse']:.4f} | {cc['mean']:+.4f} | {cc['max']:.3f} |")
         print(row, flush=True)
         rows.append(row)
-        for ok, what in ((cr["pixels"] > 500, f"covers {cr['pixels']} pixels (> 500)"),
-                         (cr["cover"] <= COVER, f"covered pixels differ by {cr['cover']:.4f} (<= {COVER})"),
-                         (cr["rmse"] <= RAY_RMSE, f"RayCast RMSE {cr['rmse']:.4f} (<= {RAY_RMSE})"),
-                         (abs(cr["mean"]) <= RAY_MEAN, f"RayCast mean error {cr['mean']:+.4f} (<= {RAY_MEAN})"),
+        checks = [(cc["pixels"] > 500, f"covers {cc['pixels']} pixels (> 500)"),
+                  (cc["cover"] <= COVER, f"covered pixels differ by {cc['cover']:.4f} (<= {COVER})")]
+        if cr:
+            checks += [(cr["cover"] <= COVER, f"RayCast: covered pixels differ by {cr['cover']:.4f} (<= {COVER})"),
+                       (cr["rmse"] <= RAY_RMSE, f"RayCast RMSE {cr['rmse']:.4f} (<= {RAY_RMSE})"),
+                       (abs(cr["mean"]) <= RAY_MEAN, f"RayCast mean error {cr['mean']:+.4f} (<= {RAY_MEAN})")]
+        for ok, what in checks + [
                          (cc["rmse"] <= CONE[name][0], f"ConeTraced RMSE {cc['rmse']:.4f} (<= {CONE[name][0]})"),
                          (abs(cc["mean"]) <= CONE[name][1], f"ConeTraced mean error {cc['mean']:+.4f} (<= {CONE[name][1]})"),
-                         (cc["max"] <= CONE_MAX[name], f"ConeTraced max error {cc['max']:.3f} (<= {CONE_MAX[name]})")):
+                         (cc["max"] <= CONE_MAX[name], f"ConeTraced max error {cc['max']:.3f} (<= {CONE_MAX[name]})")]:
             if not ok:
                 failures.append(f"{name} R={R:.3g} view {view}: {what}")
     if scene.log["errors"] or scene.log["warnings"]:

@@ -25,10 +25,10 @@ class View(AOWindow):
         super().__init__(poly, size)
         self.camera = self.renderer.GetActiveCamera()
 
-    def top_down(self, scale):
+    def top_down(self, scale, centre=(0.0, 0.0)):
         self.camera.ParallelProjectionOn()
-        self.camera.SetPosition(0, 0, 100)
-        self.camera.SetFocalPoint(0, 0, 0)
+        self.camera.SetPosition(centre[0], centre[1], 100)
+        self.camera.SetFocalPoint(centre[0], centre[1], 0)
         self.camera.SetViewUp(0, 1, 0)
         self.camera.SetParallelScale(scale)
         self.renderer.ResetCameraClippingRange()
@@ -149,8 +149,10 @@ def case_analytic():
     centres, r = plane(n=17)
     big, a = [0.0, 0.0, 4.0], 2.0
     poly = spheres(np.vstack([centres, [big]]), np.concatenate([np.full(len(centres), r), [a]]))
-    v = View(poly, size=(300, 300))
-    v.top_down(9.0)
+    # The view holds the five points at 0.06 units per pixel (the whole plane and sphere are in
+    # the scene, most of the plane outside the view: the ray caster's 512 rays cost per pixel).
+    v = View(poly, size=(180, 180))
+    v.top_down(5.5, centre=(-1.0, -1.0))
     v.mapper.SetAORadius(9.0)
     points = [[x, y, r] for x, y in [(3, 0), (0, 4), (-5, 0), (3, 3), (0, -6)]]
     exact = [1.0 - form_factor(p, big, a) for p in points]

@@ -5,7 +5,7 @@
 Cases (every rank runs the script; ParaView's pipeline hands each rank its piece):
 - voxels: the plugin's PDB reader (pieces in file order) -> "Particle Voxelizer" on real data
   (1tii.pdb, rho.pdb); every rank's piece of every pyramid level equals the same voxels of the
-  serial vtkParticleVoxelizer (run on each rank on the whole file) bit for bit for Gather (GPU
+  serial vtkParticleVoxelizer (run on rank 0 on the whole file, broadcast) bit for bit for Gather (GPU
   and CPU backends) and to 2 ulp for ScatterSorted; the shares cover the whole grid; the
   distributed image's whole extent is the serial grid's. Also particles that are all on rank 0.
 - vdb: the pyramid saved with Save Data as one .vdb from the distributed image; read back with
@@ -67,6 +67,36 @@ def serial(path, resolution, method, backend):
     return [values(mb.GetBlock(i))[1] for i in range(mb.GetNumberOfBlocks())], vox
 
 
+def shared_serial(path, resolution, method, backend):
+    """serial() run once, on rank 0, and broadcast: (levels, whole extent) on every rank (each
+    rank running its own serial voxelizer would multiply the reference's work by the ranks, on a
+    machine with fewer cores than ranks)."""
+    header = vtk.vtkIntArray()
+    header.SetNumberOfValues(64)
+    header.Fill(0)
+    levels = []
+    if RANK == 0:
+        levels, direct = serial(path, resolution, method, backend)
+        values_ = [len(levels)] + list(direct.GetOutput().GetExtent())
+        for a in levels:
+            values_ += list(a.shape)
+        for i, v in enumerate(values_):
+            header.SetValue(i, v)
+    CONTROLLER.Broadcast(header, 0)
+    count = header.GetValue(0)
+    whole = [header.GetValue(1 + i) for i in range(6)]
+    out = []
+    for level in range(count):
+        shape = tuple(header.GetValue(7 + 3 * level + i) for i in range(3))
+        data = vtk.vtkFloatArray()
+        data.SetNumberOfValues(int(np.prod(shape)))
+        if RANK == 0:
+            vtk_to_numpy(data)[:] = levels[level].ravel()
+        CONTROLLER.Broadcast(data, 0)
+        out.append(vtk_to_numpy(data).reshape(shape).copy())
+    return out, whole
+
+
 def compare_levels(pieces, reference, exact, what):
     """Each rank's piece of each level against the same voxels of the serial levels."""
     worst, bitwise = 0.0, True
@@ -103,11 +133,14 @@ def coverage_of_shares(extent, whole):
 
 
 def case_voxels():
-    for name, resolution in (("1tii.pdb", 96), ("rho.pdb", 80)):
+    # rho.pdb (52,000 atoms): the software GL's kernels at 48 voxels (at 80 they took 3/4 of the
+    # entry's time), the CPU's at 80.
+    for name, resolutions in (("1tii.pdb", (96, 96)), ("rho.pdb", (48, 80))):
         path = os.path.join(DATA, name)
         reader = ParticleAOPDBReader(FileName=path)  # noqa: F821 (defined by LoadPlugin)
         for method, backend, exact in (("Gather", "GPU", True), ("Gather", "CPU", True),
                                        ("ScatterSorted", "GPU", False)):
+            resolution = resolutions[backend == "CPU"]
             vox = ParticleVoxelizer(Input=reader)  # noqa: F821
             vox.Resolution = resolution
             vox.Method = {"Gather": "Gather", "ScatterSorted": "Scatter (sorted)"}[method]
@@ -117,14 +150,13 @@ def case_voxels():
             mb = local.GetOutputDataObject(1)
             image = local.GetOutputDataObject(0)
             what = "%s %s/%s on %d ranks" % (name, method, backend, RANKS)
-            reference, direct = serial(path, resolution, method, backend)
+            reference, whole = shared_serial(path, resolution, method, backend)
             fd = image.GetFieldData()
             print("[rank %d] %s: extent %s, ghost particles %d, distributed levels %d, method %s" % (
                 RANK, what, image.GetExtent(), fd.GetArray("ghost_particles").GetValue(0),
                 fd.GetArray("distributed_levels").GetValue(0),
                 fd.GetAbstractArray("method_used").GetValue(0)), flush=True)
             compare_levels([mb.GetBlock(i) for i in range(mb.GetNumberOfBlocks())], reference, exact, what)
-            whole = list(direct.GetOutput().GetExtent())
             key = vtk.vtkStreamingDemandDrivenPipeline.WHOLE_EXTENT()
             advertised = list(local.GetOutputInformation(0).Get(key))
             check(advertised == whole, "%s: the pipeline's WHOLE_EXTENT %s is the serial grid's %s" % (
@@ -145,18 +177,18 @@ def case_voxels():
     vox.SetMethodToGather()
     vox.SetBackendToGPU()  # as the reference (Auto is the CPU on a software GL)
     vox.UpdatePiece(RANK, RANKS, 0)
-    reference, _ = serial(os.path.join(DATA, "1tii.pdb"), 64, "Gather", "GPU")
+    reference, _ = shared_serial(os.path.join(DATA, "1tii.pdb"), 64, "Gather", "GPU")
     mb = vox.GetOutputDataObject(1)
     compare_levels([mb.GetBlock(i) for i in range(mb.GetNumberOfBlocks())], reference, True,
                    "1tii.pdb all on rank 0, Gather")
 
 
-def gather_64(path):
-    """"Particle Voxelizer" (Gather, Backend GPU, resolution 64) on the plugin's PDB reader of
-    `path`: what the vdb and pvti cases save, and serial(path, 64, "Gather", "GPU") compares."""
+def gather(path, resolution):
+    """"Particle Voxelizer" (Gather, Backend GPU) on the plugin's PDB reader of `path`: what the
+    vdb and pvti cases save, and serial(path, resolution, "Gather", "GPU") compares."""
     reader = ParticleAOPDBReader(FileName=path)  # noqa: F821 (defined by LoadPlugin)
     vox = ParticleVoxelizer(Input=reader)  # noqa: F821
-    vox.Resolution = 64
+    vox.Resolution = resolution
     vox.Method = "Gather"
     vox.Backend = "GPU"  # as the reference (Auto is the CPU on a software GL)
     return vox
@@ -169,7 +201,7 @@ def case_vdb():
     path = os.path.join(DATA, "1tii.pdb")
     parallel_file = os.path.join(TMP, "parallel-%d.vdb" % RANKS)
     serial_file = os.path.join(TMP, "serial-%d.vdb" % RANKS)
-    SaveData(parallel_file, proxy=OutputPort(gather_64(path), 1))
+    SaveData(parallel_file, proxy=OutputPort(gather(path, 64), 1))
     if RANK == 0:
         _, direct = serial(path, 64, "Gather", "GPU")
         writer = particleao.vtkParticleVDBWriter()
@@ -190,7 +222,7 @@ def case_vdb():
 def case_pvti():
     path = os.path.join(DATA, "rho.pdb")
     out = os.path.join(TMP, "rho-%d.pvti" % RANKS)
-    vox = gather_64(path)
+    vox = gather(path, 48)  # 48 voxels: the software GL's gather on 52,000 atoms is slow
     # Inline binary: Debian's VTK cannot read back the default appended data (its XML parser
     # stops at the raw bytes: "not well-formed (invalid token)"; shared/STACK.md).
     SaveData(out, proxy=OutputPort(vox, 0), DataMode="Binary")
@@ -200,7 +232,7 @@ def case_pvti():
         r.SetFileName(out)
         r.Update()
         got = values(r.GetOutput())[1]
-        want = serial(path, 64, "Gather", "GPU")[0][0]
+        want = serial(path, 48, "Gather", "GPU")[0][0]
         check(got.shape == want.shape and np.array_equal(got, want),
               "the .pvti of %d pieces read back equals the serial density %s" % (RANKS, want.shape))
 
