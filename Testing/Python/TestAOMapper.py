@@ -348,7 +348,10 @@ def case_cone_vs_ray():
     rmse = float(np.sqrt(np.mean((A[mask] - ref[mask]) ** 2)))
     bias = float(np.mean(A[mask] - ref[mask]))
     print(f"ConeTraced vs RayCast: RMSE {rmse:.4f}, mean difference {bias:+.4f}")
-    check(rmse <= 0.15, f"RMSE {rmse:.4f} <= 0.15")
+    # The accuracy suite's bars (TestAOAccuracy.py: RMSE 0.06, |mean| 0.04 on il2); measured
+    # RMSE 0.044, mean -0.020 (the far field's darkness, see there).
+    check(rmse <= 0.06, f"RMSE {rmse:.4f} <= 0.06")
+    check(abs(bias) <= 0.04, f"|mean difference| {abs(bias):.4f} <= 0.04")
 
 
 def case_compose():
