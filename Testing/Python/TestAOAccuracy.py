@@ -23,6 +23,10 @@ RayCast's 1024 random rays: 0.014 RMS at these radii). A failure names the view;
 row is printed.
 
 Usage: TestAOAccuracy.py <reference executable> <data set> <radius index> [--table FILE]
+           [--set Setter=value ...] [--cone-only]
+--set calls vtkParticleAOMapper.Set<Setter>(value) before the views (e.g. --set NearFieldLength=3.0),
+--cone-only skips RayCast: with them the script measures an estimator's variant against the
+reference (the bars still apply; RESULTS.md lists such runs).
 """
 import math
 import os
@@ -158,6 +162,8 @@ def compare(A, ref):
 def main():
     exe, name, which = sys.argv[1], sys.argv[2], int(sys.argv[3])
     table = sys.argv[sys.argv.index("--table") + 1] if "--table" in sys.argv else None
+    settings = [sys.argv[i + 1] for i, a in enumerate(sys.argv) if a == "--set"]
+    ray_views = () if "--cone-only" in sys.argv else RAY_VIEWS
     reader, radii = DATASETS[name]
     poly = reader()
     r = vtk_to_numpy(poly.GetPointData().GetArray("radius"))
@@ -167,15 +173,20 @@ def main():
     print(f"{name}: {poly.GetNumberOfPoints()} particles, radius {r.min():.3g}..{r.max():.3g}, "
           f"AO radius {R:.3g}, {SIZE[0]}x{SIZE[1]}")
     scene = Scene(poly, R)
+    for setting in settings:
+        key, value = setting.split("=")
+        getattr(scene.mapper, "Set" + key)(float(value) if "." in value else int(value))
+        print(f"mapper: Set{key}({value})")
     failures = []
     rows = []
+    summary = []  # ConeTraced (RMSE, mean error, largest error) per view
     header = ("| data | R | view | projection | pixels | cover diff | reference mean A | "
               "RayCast RMSE | RayCast mean err | ConeTraced RMSE | ConeTraced mean err | "
               "ConeTraced max err |")
     print(header)
     for view, parallel, rotation, actor in views():
         scene.set_view(parallel, rotation, actor)
-        ray = scene.render("RayCast") if view in RAY_VIEWS else None
+        ray = scene.render("RayCast") if view in ray_views else None
         cone = scene.render("ConeTraced")
         spheres, scale = scene.world_spheres()
         # AORadius is in the data's units: an actor's scale scales it with the particles.
@@ -183,6 +194,7 @@ def main():
                                     SIZE, R * scale, REFERENCE_RAYS_SQRT)
         ref = ref.astype(np.float64)
         cc = compare(cone, ref)
+        summary.append((cc["rmse"], cc["mean"], cc["max"]))
         cr = compare(ray, ref) if ray is not None else None
         ray_cells = (f"{cr['rmse']:.4f} | {cr['mean']:+.4f}" if cr else "- | -")
         row = (f"| {name} | {R:.3g} | {view} | {'parallel' if parallel else 'perspective'} | "
@@ -202,6 +214,8 @@ def main():
                          (cc["max"] <= CONE_MAX[name], f"ConeTraced max error {cc['max']:.3f} (<= {CONE_MAX[name]})")]:
             if not ok:
                 failures.append(f"{name} R={R:.3g} view {view}: {what}")
+    print(f"ConeTraced over the {len(rows)} views: worst RMSE {max(r[0] for r in summary):.4f}, "
+          f"mean error {np.mean([r[1] for r in summary]):+.4f}, largest error {max(r[2] for r in summary):.3f}")
     if scene.log["errors"] or scene.log["warnings"]:
         failures.append(f"mapper messages: {scene.log}")
     if table:
