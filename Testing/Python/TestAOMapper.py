@@ -118,7 +118,7 @@ def case_closed():
     shell = 6.0 * np.column_stack([np.cos(theta) * np.sin(phi), np.sin(theta) * np.sin(phi), np.cos(phi)])
     centres = np.vstack([[0, 0, 0], shell])
     radii = np.concatenate([[1.0], np.full(n, 0.8)])
-    v = View(spheres(centres, radii))
+    v = View(spheres(centres, radii), size=(120, 120))  # every pixel sees the inside: rays of R = 8 radii
     v.camera.SetPosition(0, 0, 3.5)
     v.camera.SetFocalPoint(0, 0, 0)
     v.camera.SetViewUp(0, 1, 0)

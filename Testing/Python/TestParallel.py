@@ -133,9 +133,9 @@ def coverage_of_shares(extent, whole):
 
 
 def case_voxels():
-    # rho.pdb (52,000 atoms): the software GL's kernels at 48 voxels (at 80 they took 3/4 of the
-    # entry's time), the CPU's at 80.
-    for name, resolutions in (("1tii.pdb", (96, 96)), ("rho.pdb", (48, 80))):
+    # The software GL's kernels at 64 and 48 voxels (rho.pdb, 52,000 atoms: at 80 they took 3/4
+    # of the entry's time), the CPU's at 96 and 80.
+    for name, resolutions in (("1tii.pdb", (64, 96)), ("rho.pdb", (48, 80))):
         path = os.path.join(DATA, name)
         reader = ParticleAOPDBReader(FileName=path)  # noqa: F821 (defined by LoadPlugin)
         for method, backend, exact in (("Gather", "GPU", True), ("Gather", "CPU", True),
