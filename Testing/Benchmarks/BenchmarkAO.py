@@ -40,6 +40,7 @@ sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, os.path.join(HERE, "..", "Reference"))
 sys.path.insert(0, HERE)
 from benchlib.scenes import ReadPolyData  # noqa: E402  (through the project's readers)
+from benchlib.ssao import ambient_white, ssao_pass, white_spheres  # noqa: E402
 from reference_ao import camera_of, reference_image  # noqa: E402
 
 
@@ -238,29 +239,14 @@ def main():
         ours.png(os.path.join(args.plots, "ao-none.png"))
 
     # VTK: vtkOpenGLSphereMapper + vtkSSAOPass, white spheres in ambient light only.
-    sphere = vtk.vtkOpenGLSphereMapper()
-    sphere.SetScaleArray("radius_f")
-    radius = vtk.vtkFloatArray()  # vtkOpenGLSphereMapper reads its scale array as float
-    radius.DeepCopy(poly.GetPointData().GetArray("radius"))
-    radius.SetName("radius_f")
-    poly.GetPointData().AddArray(radius)
-    sphere.ScalarVisibilityOff()
-    vtk_scene = Scene(poly, size, sphere, view)
-    prop = vtk_scene.actor.GetProperty()
-    prop.SetColor(1, 1, 1)
-    prop.SetAmbient(1.0)
-    prop.SetDiffuse(0.0)
-    prop.SetSpecular(0.0)
-    vtk_scene.renderer.SetAmbient(1, 1, 1)
+    sphere = white_spheres(poly)
+    vtk_scene = Scene(sphere.GetInput(), size, sphere, view)
+    ambient_white(vtk_scene.actor, vtk_scene.renderer)
     vtk_scene.renderer.SetActiveCamera(ours.renderer.GetActiveCamera())
     plain_ms = statistics.median(vtk_scene.timed_render() for _ in range(args.runs))
     rows.append(("vtkOpenGLSphereMapper, no AO", plain_ms, None, None, None, None, "-"))
     for kernel in (32, 128):
-        ssao = vtk.vtkSSAOPass()
-        ssao.SetRadius(R)
-        ssao.SetKernelSize(kernel)
-        ssao.BlurOff()
-        ssao.SetDelegatePass(vtk.vtkRenderStepsPass())
+        ssao = ssao_pass(R, kernel)
         vtk_scene.renderer.SetPass(ssao)
         vtk_scene.window.Render()
         times = [vtk_scene.timed_render(ssao.Modified) for _ in range(args.runs)]

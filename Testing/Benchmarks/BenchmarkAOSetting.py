@@ -25,6 +25,7 @@ HERE = os.path.dirname(os.path.abspath(__file__))
 sys.dont_write_bytecode = True  # no __pycache__ in the source tree
 sys.path.insert(0, HERE)
 from benchlib.scenes import ReadPolyData  # noqa: E402  (through the project's readers)
+from benchlib.ssao import ambient_white, ssao_pass, white_spheres  # noqa: E402
 
 
 def timed(window, before):
@@ -36,29 +37,11 @@ def timed(window, before):
 
 
 def ssao_view(poly, size, camera, radius):
-    """vtkOpenGLSphereMapper + vtkSSAOPass (kernel 32, no blur), white spheres, ambient only."""
-    sphere = vtk.vtkOpenGLSphereMapper()
-    scale = vtk.vtkFloatArray()  # vtkOpenGLSphereMapper reads its scale array as float
-    scale.DeepCopy(poly.GetPointData().GetArray("radius"))
-    scale.SetName("radius_f")
-    copy = vtk.vtkPolyData()
-    copy.ShallowCopy(poly)
-    copy.GetPointData().AddArray(scale)
-    sphere.SetInputData(copy)
-    sphere.SetScaleArray("radius_f")
-    sphere.ScalarVisibilityOff()
-    view = particleao.OffscreenView(sphere, (size, size), background=(0, 0, 0))
-    prop = view.actor.GetProperty()
-    prop.SetColor(1, 1, 1)
-    prop.SetAmbient(1.0)
-    prop.SetDiffuse(0.0)
-    prop.SetSpecular(0.0)
+    """vtkOpenGLSphereMapper + vtkSSAOPass (kernel 32) on `camera` (benchlib/ssao.py)."""
+    view = particleao.OffscreenView(white_spheres(poly), (size, size), background=(0, 0, 0))
+    ambient_white(view.actor, view.renderer)
     view.renderer.SetActiveCamera(camera)
-    ssao = vtk.vtkSSAOPass()
-    ssao.SetRadius(radius)
-    ssao.SetKernelSize(32)
-    ssao.BlurOff()
-    ssao.SetDelegatePass(vtk.vtkRenderStepsPass())
+    ssao = ssao_pass(radius, 32)
     view.renderer.SetPass(ssao)
     return view, ssao
 
