@@ -71,7 +71,7 @@
           (cones of equal solid angle).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NearFieldRays" label="Near Field Rays" command="SetNearFieldRays"
-        number_of_elements="1" default_values="16" panel_visibility="advanced">
+        number_of_elements="1" default_values="32" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="32"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AOMode"

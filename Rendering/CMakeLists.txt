@@ -9,6 +9,7 @@ set(private_sources
   Private/ParticleAOConeSet.cxx
   Private/ParticleAOConeTracedEstimator.cxx
   Private/ParticleAOEstimatePass.cxx
+  Private/ParticleAONearFieldCover.cxx
   Private/ParticleAOFrameBuffers.cxx
   Private/ParticleAORayCastEstimator.cxx)
 set(private_headers
@@ -16,6 +17,7 @@ set(private_headers
   Private/ParticleAOConeTracedEstimator.h
   Private/ParticleAOEstimatePass.h
   Private/ParticleAOEstimator.h
+  Private/ParticleAONearFieldCover.h
   Private/ParticleAOFrameBuffers.h
   Private/ParticleAORayCastEstimator.h)
 

@@ -133,40 +133,41 @@ public:
 
   ///@{
   /**
-   * ConeTraced: the near field, traced exactly against the spheres. Within NearFieldLength
-   * (in units of the largest particle radius, at most AORadius; default 2.5) of the surface,
-   * A is not read from the pyramid but from NearFieldRays (0...32, default 16; 0 = none: cones
-   * from the surface, as before) fixed, cosine-weighted, stratified rays tested against the
-   * spheres of the hash grid; each ray is a thin cone (half as wide as its share of the
-   * hemisphere) that a sphere covers partly at its silhouette, so the estimate is smooth, not
-   * noisy. Each ray belongs to the closest cone, which continues it beyond NearFieldLength
-   * through the pyramid (one level finer than without a near field); A = mean over the rays of
-   * (near openness x far transmittance of its cone). The near field is where most of the
-   * occlusion of a packed sphere surface comes from, and where the mean-density pyramid is
-   * coarsest relative to the geometry (crevices too dark on proteins, granular heaps too bright).
-   * Measured on the AO accuracy suite (TestAOAccuracy.py: 14 views x il2, adk, drum x 2 radii,
-   * worst view's RMSE against the Embree reference; the two numbers: AO radius 4 and 10 A on the
-   * proteins, 2.5 and 6 mean radii on the drum) and the frame at 1024^2 on 1tii.pdb against
-   * vtkOpenGLSphereMapper + vtkSSAOPass kernel 32, timed as BenchmarkAO.py does, side by side in
-   * one run (llvmpipe on 2 cores under a load of 8: about +-20 %; medians of 5):
-   *  | rays, length | il2         | adk         | drum        | frame / SSAO-32 |
-   *  | none         | 0.066 0.071 | 0.068 0.072 | 0.138 0.151 | 1.7             |
-   *  | 8, 2.5       | 0.051 0.084 | 0.049 0.080 | 0.058 0.072 | 3.2             |
-   *  | 12, 2.5      | 0.039 0.056 | 0.037 0.055 | 0.044 0.062 | 3.4             |
-   *  | 16, 2        | 0.034 0.063 | 0.030 0.062 | 0.036 0.061 |                 |
-   *  | 16, 2.5      | 0.031 0.054 | 0.030 0.050 | 0.036 0.056 | 3.2             |
-   *  | 16, 3        | 0.031 0.045 | 0.030 0.042 | 0.036 0.054 | 3.7             |
-   *  | 24, 2.5      | 0.023 0.052 | 0.023 0.049 | 0.026 0.050 | 3.7             |
-   *  | 32, 2.5      | 0.019 0.048 | 0.021 0.044 | 0.021 0.048 | 4.8             |
-   *  | 32, 6 (= R)  | 0.019 0.021 | 0.021 0.020 | 0.021 0.032 | 7.7             |
-   * The default, 16 rays over 2.5 radii, is the cheapest measured that keeps every view within
-   * RMSE 0.06 (12 rays or 2 radii leave a data set at 0.061-0.063); more rays cost little more
-   * (the walk through the hash grid around each pixel dominates), a longer near field much more.
-   * The error left is the far field's at the larger radius (proteins too dark by 0.02-0.035 on
-   * average, the drum up to 0.022 too bright): the mean-density pyramid. The near field costs
-   * about twice the frame of cones alone on llvmpipe: with SparseEstimate the defaults' frame is
-   * 2.95 x SSAO-32 at 512^2 there (4.2 x with every pixel estimating), so it misses issue 18's
-   * 1.5 x; NearFieldRays 0 is the fast, less exact choice (RESULTS.md, "Sparse estimate").
+   * ConeTraced: the near field, traced against the spheres. Within NearFieldLength (in units
+   * of the largest particle radius, at most AORadius; default 2.5) of the surface, A is not read
+   * from the pyramid but from NearFieldRays (0...32, default 32; 0 = none: cones from the
+   * surface) fixed, cosine-weighted, stratified rays against the spheres of the hash grid. Each
+   * ray is a thin cone (half as wide as its share of the hemisphere); a sphere covers the part of
+   * it that its disc overlaps (of the part of the sphere a ray enters within NearFieldLength: the
+   * cones beyond see the rest), so the estimate is smooth, not noisy. The covers of all rays by
+   * one sphere come from a table indexed by the sphere's direction and angular size (made once
+   * per number of rays, 0.1-0.2 s), one texture fetch per sphere: the number of rays costs
+   * almost nothing, the walk through the hash grid around each pixel is the near field's cost.
+   * Each ray belongs to the closest cone, which continues it beyond NearFieldLength through the
+   * pyramid (one level finer than without a near field); A = mean over the rays of (near
+   * openness x far transmittance of its cone). The near field is where most of the occlusion of
+   * a packed sphere surface comes from, and where the mean-density pyramid is coarsest relative
+   * to the geometry (crevices too dark on proteins, granular heaps too bright).
+   * Measured on the AO accuracy suite (TestAOAccuracy.py --cone-only --set ...: 14 views x il2,
+   * adk, drum x 2 radii, worst view's RMSE against the Embree reference; the two numbers: AO
+   * radius 4 and 10 A on the proteins, 2.5 and 6 mean radii on the drum) and the frame at 1024^2
+   * on 1tii.pdb, a turned view, against vtkOpenGLSphereMapper + vtkSSAOPass kernel 32 timed in
+   * turns (BenchmarkAOSetting.py, llvmpipe on 2 cores, medians of 5; about +-10 % run to run):
+   *  | rays, length      | il2         | adk         | drum        | frame / SSAO-32 |
+   *  | none              | 0.066 0.071 | 0.068 0.072 | 0.138 0.151 | 1.3-1.45        |
+   *  | 16, 2.5           | 0.032 -     | 0.028 -     | 0.039 -     | 2.2             |
+   *  | 32, 2             | 0.022 0.056 | 0.018 0.054 | 0.022 0.056 | 2.4             |
+   *  | 32, 2.5           | 0.019 0.044 | 0.018 0.041 | 0.022 0.049 | 2.2-2.3         |
+   *  | 32, 3             | 0.019 0.037 | 0.018 0.032 | 0.022 0.045 | 2.6             |
+   *  | 32, 2.5, 9 cones  | 0.019 0.042 | 0.018 0.040 | 0.022 0.041 |                 |
+   * The default, 32 rays over 2.5 radii, keeps every view within RMSE 0.03 where the near field
+   * covers the AO radius (16 rays leave il2 at 0.032 and the drum at 0.039) and within 0.05 at
+   * the larger radius; 3 radii are more exact there and 15 % slower. The error left is the far
+   * field's at the larger radius (proteins too dark by about 0.02 on average, the drum's largest
+   * errors 0.33): the mean-density pyramid. The near field about doubles the AO's share of the
+   * frame on llvmpipe (2.2-2.3 x SSAO-32 against 1.3-1.45 x without it), so it misses issue 18's
+   * 1.5 x; NearFieldRays 0 is the fast, less exact choice (RESULTS.md, "The near field's cover
+   * table").
    */
   vtkSetClampMacro(NearFieldRays, int, 0, 32);
   vtkGetMacro(NearFieldRays, int);
@@ -338,7 +339,7 @@ protected:
   int NumberOfCones = 6;
   double ConeAperture = 0.0;
   double ConeLevelBias = 0.0;
-  int NearFieldRays = 16;
+  int NearFieldRays = 32;
   double NearFieldLength = 2.5;
   bool SparseEstimate = true;
   int VoxelResolution = 64;

@@ -1,5 +1,6 @@
 #include "ParticleAOConeTracedEstimator.h"
 
+#include "ParticleAONearFieldCover.h"
 #include "ParticleAOSceneGPU.h"
 
 // The shaders, embedded from glsl/<name>.glsl.
@@ -38,8 +39,39 @@ void ConeTracedEstimator::SetSettings(const ConeTracedSettings& settings)
 std::string ConeTracedEstimator::FragmentSource() const
 {
   return "#define PARTICLEAO_NEAR_RAYS " + std::to_string(this->NearRays) + "\n" +
+    "#define PARTICLEAO_NEAR_DIRECTION_BINS " + std::to_string(NearCoverTable::DirectionBins) +
+    "\n#define PARTICLEAO_NEAR_SIZE_BINS " + std::to_string(NearCoverTable::SizeBins) + "\n" +
     (this->NearRays > 0 ? ParticleAOConeTracedEstimatorNearField : "") +
     ParticleAOConeTracedEstimatorFS;
+}
+
+double ConeTracedEstimator::NearTanHalfWidth(int rays)
+{
+  // Thick rays half as wide as a ray's share of the hemisphere (a cone of solid angle
+  // 2 pi / rays): measured on the suite against 0 (binary rays), 0.35, 0.7 and 1.
+  return 0.5 * std::tan(std::acos(1.0 - 1.0 / rays));
+}
+
+void ConeTracedEstimator::UploadNearCover()
+{
+  unsigned int& texture = this->NearCoverTextures[this->NearRays];
+  if (texture)
+  {
+    glBindTexture(GL_TEXTURE_3D, texture);
+    return;
+  }
+  const NearCoverTable table =
+    MakeNearCoverTable(this->Settings.Cones.NearDirections, NearTanHalfWidth(this->NearRays));
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_3D, texture);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_BASE_LEVEL, 0);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, 0);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  const int d = NearCoverTable::DirectionBins;
+  glTexImage3D(GL_TEXTURE_3D, 0, GL_RGBA32UI, d, d, NearCoverTable::SizeBins, 0, GL_RGBA_INTEGER,
+    GL_UNSIGNED_INT, table.Planes.data());
 }
 
 void ConeTracedEstimator::SceneFrame(
@@ -73,13 +105,12 @@ void ConeTracedEstimator::Bind(
   const int nearRays = this->NearRays;
   if (nearRays > 0)
   {
-    program->SetUniform3fv("uNearDirs", nearRays, s.Cones.NearDirections.data());
+    this->NearCoverUnit = window->GetTextureUnitManager()->Allocate();
+    window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + this->NearCoverUnit);
+    this->UploadNearCover();
+    program->SetUniformi("uNearCover", this->NearCoverUnit);
     program->SetUniform1iv("uConeRays", n, s.Cones.ConeRays.data());
     program->SetUniformf("uNearLength", static_cast<float>(s.NearLength));
-    // Thick rays half as wide as a ray's share of the hemisphere (a cone of solid angle
-    // 2 pi / rays): measured on the suite against 0 (binary rays), 0.35, 0.7 and 1.
-    program->SetUniformf(
-      "uNearTan", static_cast<float>(0.5 * std::tan(std::acos(1.0 - 1.0 / nearRays))));
   }
   program->SetUniformf(
     "uFarStart", static_cast<float>(nearRays > 0 ? s.NearLength / h : 0.0)); // voxels
@@ -93,10 +124,28 @@ void ConeTracedEstimator::Bind(
 
 void ConeTracedEstimator::Unbind(vtkOpenGLRenderWindow* window)
 {
-  window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + this->PyramidUnit);
-  glBindTexture(GL_TEXTURE_3D, 0);
-  window->GetTextureUnitManager()->Free(this->PyramidUnit);
-  this->PyramidUnit = -1;
+  for (int* unit : { &this->PyramidUnit, &this->NearCoverUnit })
+  {
+    if (*unit >= 0)
+    {
+      window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + *unit);
+      glBindTexture(GL_TEXTURE_3D, 0);
+      window->GetTextureUnitManager()->Free(*unit);
+      *unit = -1;
+    }
+  }
+}
+
+void ConeTracedEstimator::Release(vtkOpenGLRenderWindow* window)
+{
+  for (auto& entry : this->NearCoverTextures)
+  {
+    if (window && entry.second)
+    {
+      glDeleteTextures(1, &entry.second);
+    }
+  }
+  this->NearCoverTextures.clear();
 }
 
 }

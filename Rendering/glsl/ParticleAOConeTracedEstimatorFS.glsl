@@ -6,8 +6,8 @@
 // density rho (the covered fraction of a voxel of that level, edge 2^L) becomes the opacity of
 // the step length s as 1 - (1 - rho)^(s / 2^L); the march stops at R or at opacity 0.99.
 // A = sum_i w_i (1 - opacity_i), with cosine weights w_i that sum to 1.
-// With a near field (PARTICLEAO_NEAR_RAYS > 0, glsl/ParticleAOConeTracedEstimatorNearField.glsl: the rays' openness within
-// uNearLength of the surface, exact against the spheres), cone i starts at uFarStart (that
+// With a near field (PARTICLEAO_NEAR_RAYS > 0, glsl/ParticleAOConeTracedEstimatorNearField.glsl: the rays' cover within
+// uNearLength of the surface, against the spheres, as 4 bit planes), cone i starts at uFarStart (that
 // length, in voxels) from the surface point itself, and w_i is the summed openness of its rays
 // over the number of rays: A = mean over rays of (open near) x (the far transmittance of its cone).
 
@@ -33,9 +33,9 @@ vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
   vec3 origin = p + n * uStartOffset;
 #if PARTICLEAO_NEAR_RAYS > 0
   // Beyond the loop budget (a pile of coincident spheres), cones from the surface instead.
-  float open[PARTICLEAO_NEAR_RAYS];
+  uvec4 closed;
   bool nearDone =
-    ParticleAONearField(p * uVoxelSize + uVoxelToGrid + n * (1e-3 * uMaxRadius), n, b1, b2, open);
+    ParticleAONearField(p * uVoxelSize + uVoxelToGrid + n * (1e-3 * uMaxRadius), n, b1, b2, closed);
   if (nearDone)
   {
     origin = p;
@@ -55,13 +55,12 @@ vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
 #if PARTICLEAO_NEAR_RAYS > 0
     if (nearDone)
     {
-      // The cone's near rays: their openness summed, each ray weighing 1 / PARTICLEAO_NEAR_RAYS.
-      weight = 0.0;
-      for (int k = 0; k < PARTICLEAO_NEAR_RAYS; ++k)
-      {
-        weight += ((uConeRays[i] >> k) & 1) != 0 ? open[k] : 0.0;
-      }
-      weight /= float(PARTICLEAO_NEAR_RAYS);
+      // The cone's near rays: their openness summed (each plane of `closed` a quarter of a
+      // ray's cover), each ray weighing 1 / PARTICLEAO_NEAR_RAYS.
+      uint rays = uint(uConeRays[i]);
+      int quarters = bitCount(closed.x & rays) + bitCount(closed.y & rays) +
+        bitCount(closed.z & rays) + bitCount(closed.w & rays);
+      weight = (float(bitCount(rays)) - 0.25 * float(quarters)) / float(PARTICLEAO_NEAR_RAYS);
       t = uFarStart;
     }
 #endif

@@ -1,28 +1,40 @@
-// The near field of cone tracing, from the spheres themselves: PARTICLEAO_NEAR_RAYS fixed thick rays
-// (cosine-weighted, in the (b1, b2, n) frame of the surface; glsl source gets the count as a
-// #define, so the loops unroll and the rays' openness stays in registers) against the spheres of
-// the hash grid (glsl/ParticleAOSceneGPUHashGrid.glsl) up to uNearLength. A thick ray is the axis of a small
-// cone of half-width tan = uNearTan: a sphere whose centre passes at distance d_perp from the axis
-// covers it by clamp(1/2 + (r - d_perp) / (2 |oc| tan), 0, 1) (a linear ramp across the sphere's
-// silhouette), and the ray's openness is 1 - the largest cover of the spheres it meets within
-// uNearLength (a ray entering a sphere is closed: binary rays when uNearTan = 0).
-// One pass over the spheres with centres within uNearLength + r_max of p, in the box of the
-// half ball above the tangent plane; spheres out of reach, below the plane, or the pixel's own
-// are skipped. The spheres' count is held to the loop budget uBudget (as the ray caster's):
-// beyond it the near field gives up and the caller traces cones from the surface instead.
+// The near field of cone tracing, from the spheres themselves: PARTICLEAO_NEAR_RAYS (<= 32) fixed
+// thick rays (cosine-weighted, in the (b1, b2, n) frame of the surface) against the spheres of the
+// hash grid (glsl/ParticleAOSceneGPUHashGrid.glsl) within uNearLength of the point. A thick ray
+// is a thin cone; a sphere covers the part of it that its disc overlaps, and the ray's openness
+// is 1 - the largest cover of the spheres it meets. The covers of all rays by one sphere depend
+// only on the sphere's direction w from the point (in the surface frame) and on s, the sine of
+// its angular radius: they are read from a table (Private/ParticleAONearFieldCover.h: an
+// octahedral map of w by PARTICLEAO_NEAR_DIRECTION_BINS^2 cells x PARTICLEAO_NEAR_SIZE_BINS
+// steps of s, each cell's covers in quarters as 4 bit planes of the 32 rays), and the largest
+// cover over spheres is the OR of their cells: one fetch per sphere, whatever the number of rays.
+// One pass over the spheres with centres within uNearLength + r of p, in the box of the half
+// ball above the tangent plane, each row of cells cut to the ball and to the centres that may
+// reach above the plane; spheres out of reach, below the plane, or the pixel's own are skipped. The spheres' count is held to the loop budget uBudget (as the ray caster's): beyond it
+// the near field gives up and the caller traces cones from the surface instead.
 // Scene units: world units from the hash grid's origin.
 
-uniform vec3 uNearDirs[PARTICLEAO_NEAR_RAYS]; // unit, (b1, b2, n) frame
+uniform highp usampler3D uNearCover;
 uniform float uNearLength;
-uniform float uNearTan;
 
-// Returns false when the spheres to test exceed the loop budget uBudget (then `open` is partial).
-bool ParticleAONearField(vec3 p, vec3 n, vec3 b1, vec3 b2, out float open[PARTICLEAO_NEAR_RAYS])
+// The table's cell of the unit direction w (NearCoverDirectionBin, NearCoverSizeBin).
+ivec3 ParticleAONearCoverCell(vec3 w, float s)
 {
-  for (int k = 0; k < PARTICLEAO_NEAR_RAYS; ++k)
+  vec2 q = w.xy / (abs(w.x) + abs(w.y) + abs(w.z));
+  if (w.z < 0.0)
   {
-    open[k] = 1.0;
+    q = (1.0 - abs(q.yx)) * vec2(q.x >= 0.0 ? 1.0 : -1.0, q.y >= 0.0 ? 1.0 : -1.0);
   }
+  ivec2 uv = clamp(ivec2((q * 0.5 + 0.5) * float(PARTICLEAO_NEAR_DIRECTION_BINS)), ivec2(0),
+    ivec2(PARTICLEAO_NEAR_DIRECTION_BINS - 1));
+  return ivec3(uv, int(min(s, 1.0) * float(PARTICLEAO_NEAR_SIZE_BINS - 1) + 0.5));
+}
+
+// The 4 bit planes of the rays' largest cover (plane p: the rays covered at least (p + 1/2) / 4).
+// Returns false when the spheres to test exceed the loop budget uBudget (then `closed` is partial).
+bool ParticleAONearField(vec3 p, vec3 n, vec3 b1, vec3 b2, out uvec4 closed)
+{
+  closed = uvec4(0u);
   float reach = uNearLength + uMaxRadius;
   // The box of the half ball of radius `reach` above the tangent plane (an axis along n is cut
   // at the rim, reach sqrt(1 - n_a^2)), grown by r_max against n: a centre up to r_max below
@@ -57,8 +69,24 @@ bool ParticleAONearField(vec3 p, vec3 n, vec3 b1, vec3 b2, out float open[PARTIC
         continue;
       }
       float extent = sqrt(reach2 - d2);
-      int x0 = max(c0.x, int(floor((p.x - extent) * uInvCellSize)));
-      int x1 = min(c1.x, int(floor((p.x + extent) * uInvCellSize)));
+      float xlo = p.x - extent, xhi = p.x + extent;
+      // And the row's centres that may reach above the tangent plane: n . (c - p) >= -r_max,
+      // with the row's (y, z) at its most favourable corner (g: how far below the plane x may
+      // take it).
+      float g = uMaxRadius + n.y * ((n.y > 0.0 ? float(y + 1) : float(y)) * cell - p.y) +
+        n.z * ((n.z > 0.0 ? float(z + 1) : float(z)) * cell - p.z);
+      if (abs(n.x) > 1e-3)
+      {
+        float bound = p.x - g / n.x;
+        xlo = n.x > 0.0 ? max(xlo, bound) : xlo;
+        xhi = n.x < 0.0 ? min(xhi, bound) : xhi;
+      }
+      else if (g < 0.0)
+      {
+        continue;
+      }
+      int x0 = max(c0.x, int(floor(xlo * uInvCellSize)));
+      int x1 = min(c1.x, int(floor(xhi * uInvCellSize)));
       if (x0 > x1)
       {
         continue;
@@ -84,31 +112,21 @@ bool ParticleAONearField(vec3 p, vec3 n, vec3 b1, vec3 b2, out float open[PARTIC
         {
           continue;
         }
-        vec3 local = vec3(dot(oc, b1), dot(oc, b2), dot(oc, n));
-        if (oc2 <= r2)
+        // The sphere's direction from p in the surface frame, and the sine s of the angular
+        // radius of its part that a ray enters within uNearLength: its whole silhouette (r / d)
+        // when the tangent rays' length sqrt(d^2 - r^2) is within, else the circle where the
+        // sphere meets the ball of radius uNearLength around p (cos = (d^2 + L^2 - r^2) / 2dL),
+        // so that the cones beyond see the rest. s >= 1 (p inside another sphere, where two
+        // meet, within the depth's rounding) closes the half space towards it.
+        float inv = inversesqrt(max(oc2, 1e-30));
+        vec3 w = -vec3(dot(oc, b1), dot(oc, b2), dot(oc, n)) * inv;
+        float s = sphere.w * inv;
+        if (oc2 - r2 > uNearLength * uNearLength)
         {
-          // p inside another sphere (where two spheres meet, within the depth's rounding): a ray
-          // into it (towards its centre) is closed at once.
-          for (int k = 0; k < PARTICLEAO_NEAR_RAYS; ++k)
-          {
-            open[k] = dot(local, uNearDirs[k]) < 0.0 ? 0.0 : open[k];
-          }
-          continue;
+          float c = (oc2 + uNearLength * uNearLength - r2) * inv / (2.0 * uNearLength);
+          s = sqrt(max(0.0, 1.0 - c * c));
         }
-        float invWidth = uNearTan > 0.0 ? 1.0 / (2.0 * sqrt(oc2) * uNearTan) : 1e30;
-        for (int k = 0; k < PARTICLEAO_NEAR_RAYS; ++k)
-        {
-          float bq = dot(local, uNearDirs[k]); // -(distance along the ray to the centre's foot)
-          float perp2 = max(oc2 - bq * bq, 0.0);
-          float reachK = sphere.w + 0.5 / invWidth;
-          if (bq < 0.0 && perp2 < reachK * reachK)
-          {
-            float perp = sqrt(perp2);
-            float cover = clamp(0.5 + (sphere.w - perp) * invWidth, 0.0, 1.0);
-            float entry = -bq - sqrt(max(r2 - perp2, 0.0));
-            open[k] = entry <= uNearLength ? min(open[k], 1.0 - cover) : open[k];
-          }
-        }
+        closed |= texelFetch(uNearCover, ParticleAONearCoverCell(w, s), 0);
       }
     }
   }

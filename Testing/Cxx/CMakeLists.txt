@@ -92,6 +92,17 @@ foreach (mode IN ITEMS none cone ray)
     FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 endforeach ()
 
+# The near field's cover table (a private helper of Rendering, compiled in: not exported) against
+# its thick-ray cover computed from the 3D construction. No GL; labelled gl so that the sanitizer
+# stage runs it too.
+add_executable(TestNearFieldCover TestNearFieldCover.cxx
+  "${CMAKE_SOURCE_DIR}/Rendering/Private/ParticleAONearFieldCover.cxx")
+target_include_directories(TestNearFieldCover PRIVATE "${CMAKE_SOURCE_DIR}/Rendering/Private")
+set_property(GLOBAL APPEND PROPERTY particleao_cxx_tests TestNearFieldCover)
+add_test(NAME AO.NearFieldCover COMMAND TestNearFieldCover)
+set_tests_properties(AO.NearFieldCover PROPERTIES LABELS "ao;gl")
+
 # All C++ test programs: what the sanitizer stage (Utilities/sanitize.sh) builds.
 get_property(cxx_tests GLOBAL PROPERTY particleao_cxx_tests)
 add_custom_target(particleao_cxx_tests DEPENDS ${cxx_tests})
+

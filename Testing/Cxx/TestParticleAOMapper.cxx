@@ -180,6 +180,12 @@ int main(int argc, char* argv[])
   vtkNew<vtkParticlePDBReader> reader;
   reader->SetFileName(paotest::DataFile("1tii.pdb").c_str());
   reader->Update();
+  if (!reader->GetOutput()->GetPointData()->GetArray("bfactor"))
+  {
+    std::cerr << "FAIL: no atoms read from " << paotest::DataFile("1tii.pdb")
+              << " (set PARTICLEAO_DATA to the project's Data/, as ctest does)\n";
+    return 1;
+  }
 
   vtkNew<vtkLookupTable> lut;
   lut->SetHueRange(0.6, 0.0);

@@ -4,20 +4,24 @@ from views a user would take: random camera rotations with roll, perspective and
 projections, an actor rotated, moved and scaled, and VTK's default view.
 
 Per view, over the pixels both images cover:
-  ConeTraced with the mapper defaults: RMSE and |mean error| within the bars of CONE below,
-                                       the largest pixel error within CONE_MAX
+  ConeTraced with the mapper defaults: RMSE, |mean error| and the largest pixel error within
+                                       the bars of CONE below
   RayCast, converged with 1024 rays:   RMSE <= 0.02 and |mean A - reference mean A| <= 0.01,
                                        on the views of RAY_VIEWS (each kind of view once: VTK's
                                        default, a turned perspective and a turned parallel
                                        camera, a rotated and a scaled actor; its 1024 rays are
                                        90 % of the suite's time, so not on all 14)
 and the two images cover the same pixels (at most 0.5 % of them differ, silhouettes only).
-The ConeTraced RMSE bar is issue 13's 0.06 on every view (issue 18's 0.03 is not met yet); the
-mean-error bars are the present estimator's with a margin. With the exact near field (the mapper's
-NearFieldRays, NearFieldLength) the error left is the far field's, beyond 2.5 radii, at the larger
-AO radius: the mean-density pyramid makes proteins too dark (mean error -0.02 to -0.035) and the
-granular drum too bright (up to +0.022); without the near field the RMSE is 0.064-0.072 on the
-proteins and 0.11-0.15 on the drum, and every data set fails the bar.
+The ConeTraced bars are per data set and AO radius (CONE, CONE_MAX): at the smaller radius
+issue 18's (RMSE 0.03, largest error 0.25) on every view; at the larger one issue 13's RMSE 0.06
+(issue 18's 0.03 is not met there yet). The mean-error bars are the present estimator's with a
+margin. The near field (the mapper's NearFieldRays, NearFieldLength: 32 thick rays against the
+spheres within 2.5 radii, whose covers come from a table) reaches the whole AO radius at the
+smaller radius; at the larger one the error left is the far field's, beyond 2.5 radii: the
+mean-density pyramid makes proteins too dark (mean error about -0.02) and leaves the granular
+drum's largest errors at 0.33. With the near field's 16 rays of the last release (NearFieldRays
+16) il2's and the drum's smaller radius fail the 0.03 bar (0.032, 0.039); without a near field the RMSE is 0.064-0.072 on
+the proteins and 0.11-0.15 on the drum, and every data set fails.
 The reference uses 32 x 32 stratified cosine-weighted rays per pixel (its own error is far below
 RayCast's 1024 random rays: 0.014 RMS at these radii). A failure names the view; every view's
 row is printed.
@@ -45,13 +49,12 @@ from reference_ao import camera_of, reference_image  # noqa: E402
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 SIZE = (128, 128)
 RAY_RMSE, RAY_MEAN, COVER = 0.02, 0.01, 0.005
-# Data set -> ConeTraced (RMSE, |mean error|) bars; measured at most (0.054, 0.035) on il2,
-# (0.050, 0.034) on adk and (0.056, 0.022) on the drum (the worst views are at the larger radius).
-CONE = {"il2": (0.06, 0.04), "adk": (0.06, 0.04), "drum": (0.06, 0.03)}
-# Data set -> ConeTraced largest |A - reference| of a pixel: issue 18's 0.25 where it is met
-# (measured 0.156 / 0.206 on il2, 0.166 / 0.205 on adk); the drum's larger radius is the far
-# field's (measured 0.227 / 0.332).
-CONE_MAX = {"il2": 0.25, "adk": 0.25, "drum": 0.35}
+# (Data set, radius index) -> ConeTraced (RMSE, |mean error|, largest |A - reference| of a pixel)
+# bars. Measured (worst view): il2 0.019 / 0.044 RMSE, adk 0.018 / 0.041, drum 0.022 / 0.049;
+# largest errors il2 0.13 / 0.19, adk 0.13 / 0.23, drum 0.16 / 0.33 (the far field's).
+CONE = {("il2", 0): (0.03, 0.02, 0.25), ("il2", 1): (0.06, 0.04, 0.25),
+        ("adk", 0): (0.03, 0.02, 0.25), ("adk", 1): (0.06, 0.04, 0.25),
+        ("drum", 0): (0.03, 0.02, 0.25), ("drum", 1): (0.06, 0.03, 0.35)}
 RAYS, RAYS_PER_FRAME, REFERENCE_RAYS_SQRT = 1024, 16, 32
 RAY_VIEWS = ("default", "random0", "random1", "actor-rotated", "actor-scaled")
 
@@ -208,14 +211,16 @@ def main():
             checks += [(cr["cover"] <= COVER, f"RayCast: covered pixels differ by {cr['cover']:.4f} (<= {COVER})"),
                        (cr["rmse"] <= RAY_RMSE, f"RayCast RMSE {cr['rmse']:.4f} (<= {RAY_RMSE})"),
                        (abs(cr["mean"]) <= RAY_MEAN, f"RayCast mean error {cr['mean']:+.4f} (<= {RAY_MEAN})")]
+        rmse_bar, mean_bar, max_bar = CONE[(name, which)]
         for ok, what in checks + [
-                         (cc["rmse"] <= CONE[name][0], f"ConeTraced RMSE {cc['rmse']:.4f} (<= {CONE[name][0]})"),
-                         (abs(cc["mean"]) <= CONE[name][1], f"ConeTraced mean error {cc['mean']:+.4f} (<= {CONE[name][1]})"),
-                         (cc["max"] <= CONE_MAX[name], f"ConeTraced max error {cc['max']:.3f} (<= {CONE_MAX[name]})")]:
+                         (cc["rmse"] <= rmse_bar, f"ConeTraced RMSE {cc['rmse']:.4f} (<= {rmse_bar})"),
+                         (abs(cc["mean"]) <= mean_bar, f"ConeTraced mean error {cc['mean']:+.4f} (<= {mean_bar})"),
+                         (cc["max"] <= max_bar, f"ConeTraced max error {cc['max']:.3f} (<= {max_bar})")]:
             if not ok:
                 failures.append(f"{name} R={R:.3g} view {view}: {what}")
     print(f"ConeTraced over the {len(rows)} views: worst RMSE {max(r[0] for r in summary):.4f}, "
-          f"mean error {np.mean([r[1] for r in summary]):+.4f}, largest error {max(r[2] for r in summary):.3f}")
+          f"mean error {np.mean([r[1] for r in summary]):+.4f} (worst view "
+          f"{max((r[1] for r in summary), key=abs):+.4f}), largest error {max(r[2] for r in summary):.3f}")
     if scene.log["errors"] or scene.log["warnings"]:
         failures.append(f"mapper messages: {scene.log}")
     if table:
