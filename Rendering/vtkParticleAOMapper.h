@@ -156,18 +156,19 @@ public:
    *  | rays, length      | il2         | adk         | drum        | frame / SSAO-32 |
    *  | none              | 0.066 0.071 | 0.068 0.072 | 0.138 0.151 | 1.3-1.45        |
    *  | 16, 2.5           | 0.032 -     | 0.028 -     | 0.039 -     | 2.2             |
-   *  | 32, 2             | 0.022 0.056 | 0.018 0.054 | 0.022 0.056 | 2.4             |
-   *  | 32, 2.5           | 0.019 0.044 | 0.018 0.041 | 0.022 0.049 | 2.2-2.3         |
-   *  | 32, 3             | 0.019 0.037 | 0.018 0.032 | 0.022 0.045 | 2.6             |
-   *  | 32, 2.5, 9 cones  | 0.019 0.042 | 0.018 0.040 | 0.022 0.041 |                 |
+   *  | 32, 2             | 0.022 0.056 | 0.018 0.054 | 0.022 0.056 | 2.0             |
+   *  | 32, 2.5           | 0.019 0.038 | 0.018 0.035 | 0.022 0.049 | 2.1-2.2         |
+   *  | 32, 3             | 0.019 0.033 | 0.018 0.028 | 0.022 0.045 | 2.3             |
+   * (the rows with 2 radii and 9 cones, 0.042 0.040 0.041 at the larger radius, were measured
+   * before the far cones' footprint was lifted off the tangent plane; RESULTS.md has both.)
    * The default, 32 rays over 2.5 radii, keeps every view within RMSE 0.03 where the near field
    * covers the AO radius (16 rays leave il2 at 0.032 and the drum at 0.039) and within 0.05 at
-   * the larger radius; 3 radii are more exact there and 15 % slower. The error left is the far
-   * field's at the larger radius (proteins too dark by about 0.02 on average, the drum's largest
-   * errors 0.33): the mean-density pyramid. The near field about doubles the AO's share of the
-   * frame on llvmpipe (2.2-2.3 x SSAO-32 against 1.3-1.45 x without it), so it misses issue 18's
-   * 1.5 x; NearFieldRays 0 is the fast, less exact choice (RESULTS.md, "The near field's cover
-   * table").
+   * the larger radius; 3 radii are more exact there (the proteins within 0.033) and about 9 %
+   * slower. The error left is the far field's at the larger radius (proteins too dark by about
+   * 0.015 on average, the drum's largest errors 0.33): the mean-density pyramid. The near field
+   * costs the walk through the hash grid around each pixel: 2.1-2.2 x SSAO-32 against 1.3-1.45 x
+   * without it on llvmpipe, so it misses issue 18's 1.5 x; NearFieldRays 0 is the fast, less
+   * exact choice (RESULTS.md, "The near field's cover table").
    */
   vtkSetClampMacro(NearFieldRays, int, 0, 32);
   vtkGetMacro(NearFieldRays, int);

@@ -4,7 +4,7 @@ Embree reference (Testing/Reference), on one turned view of real data.
 
     PYTHONPATH=build/lib/python3/dist-packages Utilities/with-xvfb.sh /usr/bin/python3 \\
         Testing/Benchmarks/BenchmarkAO.py [--size 1024] [--ref-rays 1024] [--runs 5] \\
-        [--data Data/1tii.pdb] [--view 35,25,20] [--near 16/2.5,0/0] \\
+        [--data Data/1tii.pdb] [--view 35,25,20] [--near 32/2.5,0/0] \\
         [--reference build/bin/ParticleAOReferenceAO] \\
         [--plots Testing/Benchmarks]
 
@@ -111,7 +111,7 @@ def main():
     p.add_argument("--runs", type=int, default=5)
     p.add_argument("--cones", default="3,6,9,16")
     p.add_argument("--apertures", default="0,45,90", help="degrees, 0 = automatic")
-    p.add_argument("--near", default="16/2.5,0/0",
+    p.add_argument("--near", default="32/2.5,0/0",
                    help="near fields, rays/length in largest radii (0/0 = none; the first is pictured)")
     p.add_argument("--ray-counts", default="1,4,16,64",
                    help="RayCast rays per pixel to time against the reference (one render each)")

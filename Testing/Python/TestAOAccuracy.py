@@ -18,7 +18,7 @@ issue 18's (RMSE 0.03, largest error 0.25) on every view; at the larger one issu
 margin. The near field (the mapper's NearFieldRays, NearFieldLength: 32 thick rays against the
 spheres within 2.5 radii, whose covers come from a table) reaches the whole AO radius at the
 smaller radius; at the larger one the error left is the far field's, beyond 2.5 radii: the
-mean-density pyramid makes proteins too dark (mean error about -0.02) and leaves the granular
+mean-density pyramid makes proteins too dark (mean error about -0.015) and leaves the granular
 drum's largest errors at 0.33. With the near field's 16 rays of the last release (NearFieldRays
 16) il2's and the drum's smaller radius fail the 0.03 bar (0.032, 0.039); without a near field the RMSE is 0.064-0.072 on
 the proteins and 0.11-0.15 on the drum, and every data set fails.
@@ -50,8 +50,8 @@ DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__),
 SIZE = (128, 128)
 RAY_RMSE, RAY_MEAN, COVER = 0.02, 0.01, 0.005
 # (Data set, radius index) -> ConeTraced (RMSE, |mean error|, largest |A - reference| of a pixel)
-# bars. Measured (worst view): il2 0.019 / 0.044 RMSE, adk 0.018 / 0.041, drum 0.022 / 0.049;
-# largest errors il2 0.13 / 0.19, adk 0.13 / 0.23, drum 0.16 / 0.33 (the far field's).
+# bars. Measured (worst view): il2 0.019 / 0.038 RMSE, adk 0.018 / 0.035, drum 0.022 / 0.049;
+# largest errors il2 0.13 / 0.19, adk 0.13 / 0.21, drum 0.16 / 0.33 (the far field's).
 CONE = {("il2", 0): (0.03, 0.02, 0.25), ("il2", 1): (0.06, 0.04, 0.25),
         ("adk", 0): (0.03, 0.02, 0.25), ("adk", 1): (0.06, 0.04, 0.25),
         ("drum", 0): (0.03, 0.02, 0.25), ("drum", 1): (0.06, 0.03, 0.35)}

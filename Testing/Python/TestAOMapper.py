@@ -80,8 +80,10 @@ def form_factor(p, centre, a):
 # Tolerances (|A - exact|), from the measurements in RESULTS.md with a margin.
 RAY_MC = 0.03  # 512 rays x 9 pixels: 4 sigma of the Monte Carlo estimate is below 0.03
 RAY_TOP = 0.01  # a pixel centre lies up to half a pixel from the top point: neighbours graze it
-CONE_OPEN = 0.05  # measured 0.000 (lone sphere), 0.032 (plane) with the near field (cones only: 0.042, 0.089)
-CONE_ANALYTIC = 0.09  # measured at most 0.072 with 6 cones (9: 0.057)
+# ConeTraced, measured with the defaults: 0.000 (lone sphere), 0.020 (plane; 0.048 with the far cones'
+# footprints not lifted off the tangent plane, which fails this bar); cones only: 0.042, 0.089.
+CONE_OPEN = 0.035
+CONE_ANALYTIC = 0.07  # measured at most 0.056 with 6 cones (0.065 with the footprints not lifted)
 CONE_CLOSED = 0.05  # 32 cones, 2 levels finer (measured 0.007); defaults: see case_closed
 
 
@@ -131,7 +133,7 @@ def case_closed():
     check(np.isfinite(A).all(), "RayCast: the shell fills the view")
     # Cone tracing on a mean-density pyramid sees through a shell one sphere thick at coarse
     # levels (documented at SetConeLevelBias): the shell is 4.2 radii away, beyond the exact near
-    # field (NearFieldLength 2.5), so with the defaults A is far from 0 (measured 0.51; cones
+    # field (NearFieldLength 2.5), so with the defaults A is far from 0 (measured 0.53; cones
     # only: 0.70), with 32 cones reading 2 levels finer it is within CONE_CLOSED.
     A = v.render_ao("ConeTraced")
     default = v.around(A, [0, 0, 1.0], 2)
@@ -349,7 +351,7 @@ def case_cone_vs_ray():
     bias = float(np.mean(A[mask] - ref[mask]))
     print(f"ConeTraced vs RayCast: RMSE {rmse:.4f}, mean difference {bias:+.4f}")
     # The accuracy suite's bars (TestAOAccuracy.py: RMSE 0.06, |mean| 0.04 on il2); measured
-    # RMSE 0.044, mean -0.020 (the far field's darkness, see there).
+    # RMSE 0.032, mean -0.008 (the far field's darkness, see there; 0.044, -0.020 with 16 rays).
     check(rmse <= 0.06, f"RMSE {rmse:.4f} <= 0.06")
     check(abs(bias) <= 0.04, f"|mean difference| {abs(bias):.4f} <= 0.04")
 
