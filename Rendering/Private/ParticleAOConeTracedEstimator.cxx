@@ -48,7 +48,9 @@ std::string ConeTracedEstimator::FragmentSource() const
 double ConeTracedEstimator::NearTanHalfWidth(int rays)
 {
   // Thick rays half as wide as a ray's share of the hemisphere (a cone of solid angle
-  // 2 pi / rays): measured on the suite against 0 (binary rays), 0.35, 0.7 and 1.
+  // 2 pi / rays). Measured on the suite: with the linear ramp of old against 0 (binary rays),
+  // 0.35, 0.7 and 1; with the discs' overlap (ParticleAONearFieldCover.h) against the whole
+  // share, which blurs the small radius (il2 / drum worst RMSE 0.019 / 0.022 -> 0.028 / 0.037).
   return 0.5 * std::tan(std::acos(1.0 - 1.0 / rays));
 }
 

@@ -1,8 +1,8 @@
 // Voxel cone tracing on the density pyramid (one mipmapped R32F 3D texture; level L is pyramid
 // level L, see Filters/ParticleAOSceneGPU.h). Scene units are voxels of level 0.
 // Each cone marches front to back from one voxel above the surface: the sample's footprint is
-// the cone's diameter d = max(1, 2 t tan(aperture / 2)), lifted along the normal to clear the
-// tangent plane; it is read at level log2(d) - bias (trilinear
+// the cone's diameter d = max(1, 2 t tan(aperture / 2)) (beyond a near field, lifted along the
+// normal to clear the tangent plane); it is read at level log2(d) - bias (trilinear
 // within a level, linear between levels, by the sampler), so the steps grow with the cone; the
 // density rho (the covered fraction of a voxel of that level, edge 2^L) becomes the opacity of
 // the step length s as 1 - (1 - rho)^(s / 2^L); the march stops at R or at opacity 0.99.
@@ -76,13 +76,16 @@ vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
       float d = max(1.0, 2.0 * t * uTanHalfAperture);
       float step = min(d * uStepFactor, uAORadius - t);
       float lod = clamp(log2(d) - lodBias, 0.0, uMaxLod);
-      // The sample's footprint (a ball of diameter d) is lifted along n until it clears the
-      // tangent plane: a cone near the horizon would otherwise read the density of the surface's
-      // own layer below it (measured: a plane of touching spheres' top points |A - 1| 0.048 ->
-      // 0.020; the accuracy suite's proteins at 10 A 0.044 / 0.041 -> 0.038 / 0.035, the drum
-      // unchanged).
+      // Beyond a near field the sample's footprint (a ball of diameter d) is lifted along n
+      // until it clears the tangent plane: a cone near the horizon would otherwise read the
+      // density of the surface's own layer below it, which the near field has already seen
+      // (measured: a plane of touching spheres' top points |A - 1| 0.048 -> 0.020; the accuracy
+      // suite's proteins at 10 A 0.044 / 0.041 -> 0.038 / 0.035, the drum unchanged). Cones
+      // from the surface are not lifted: their first footprints are all the near field they have
+      // (lifted, rho.pdb's RMSE without a near field 0.082 -> 0.100).
       float tc = t + 0.5 * step;
-      vec3 q = origin + dir * tc + n * max(0.0, 0.5 * d - tc * uConeDirs[i].z);
+      float lift = nearDone ? max(0.0, 0.5 * d - tc * uConeDirs[i].z) : 0.0;
+      vec3 q = origin + dir * tc + n * lift;
       float rho = clamp(textureLod(uPyramid, q * uInvPaddedDims, lod).r, 0.0, 1.0);
       float alpha = 1.0 - pow(1.0 - rho, step / exp2(lod));
       opacity += (1.0 - opacity) * alpha;
