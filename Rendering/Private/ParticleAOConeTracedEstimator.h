@@ -7,7 +7,8 @@
  *
  * Scene coordinates are voxels of level 0 from the voxel grid's corner; the near field works in
  * world units from the hash grid's origin (uVoxelToGrid). One program per number of near-field
- * rays (a #define, so that the shader's loops over them unroll). One draw gives the estimate.
+ * rays (a #define: the rays' share 1/n; the covers come from the table, no loop runs over the
+ * rays). One draw gives the estimate.
  */
 #ifndef ParticleAOConeTracedEstimator_h
 #define ParticleAOConeTracedEstimator_h
