@@ -27,6 +27,7 @@ set(private_sources
   Private/ParticleAOParticles.cxx
   Private/ParticleAOPrefixSum.cxx
   Private/ParticleAOPyramid.cxx
+  Private/ParticleAOPyramidDirectional.cxx
   Private/ParticleAORadiusSplit.cxx
   Private/ParticleAOSceneGPU.cxx
   Private/ParticleAOSoftwareGL.cxx
@@ -62,6 +63,7 @@ set(shaders
   glsl/ParticleAOPrefixSumAddOffsets.glsl
   glsl/ParticleAOPrefixSumBlocks.glsl
   glsl/ParticleAOPyramidDownsample.glsl
+  glsl/ParticleAOPyramidDownsampleDirectional.glsl
   glsl/ParticleAOVoxelizeClamp.glsl
   glsl/ParticleAOVoxelizeGather.glsl
   glsl/ParticleAOVoxelizeScatter.glsl)

@@ -11,6 +11,7 @@
  *     RESULTS.md), clamped; the mip pyramid (only `levels` levels: those the cones can reach).
  *     Under a GL that runs on the CPU (llvmpipe...), the CPU's exact gather on every core and
  *     its pyramid instead (faster there), uploaded; PARTICLEAO_SCENE_VOXELIZER=cpu|gpu chooses;
+ *     Optionally the directional opacity pyramid of the same levels, on the same side;
  *  3. each level copied on the GPU (pixel-unpack from its storage buffer) into mip level L of one
  *     GL_R32F 3D texture. The texture's level 0 is the grid padded with zero voxels to a multiple
  *     of 2^(levels-1) per axis, so that GL's mip dimensions (floor(D / 2^L)) hold the pyramid's
@@ -46,10 +47,11 @@ public:
    * and `levels` (0 = all) are the voxelizer's; `pyramid` false builds only the hash grid (what
    * ray casting needs). Call with a GL 4.3 context current; throws std::runtime_error with the
    * reason (invalid particles, a grid beyond GL limits, a GL error). `gridBounds` (nullptr =
-   * the box of the input's spheres) is the box the voxel grid is laid over.
+   * the box of the input's spheres) is the box the voxel grid is laid over. `directional` adds
+   * the directional opacity pyramid (DirectionalTexture) next to the density's.
    */
   void Build(vtkPointSet* input, const char* radiusArray, double radius, int resolution,
-    int levels, bool pyramid, const double* gridBounds = nullptr);
+    int levels, bool pyramid, const double* gridBounds = nullptr, bool directional = false);
   /// Free every GL object (the context must be current).
   void Release();
 
@@ -69,6 +71,11 @@ public:
   /// The pyramid texture (0 when not built): voxel (0,0,0)'s min corner in world coordinates,
   /// voxel edge h, padded level-0 dimensions D, and the number of levels in it.
   unsigned int PyramidTexture() const;
+  /// The directional opacity pyramid (0 unless Build was asked for it): the same levels and
+  /// sampling as PyramidTexture, GL_RGB16F, each texel the opacity of a traversal of that voxel
+  /// along x, y and z (BuildDirectionalPyramidCPU in ParticleAOVoxelGrid.h; on the GPU
+  /// glsl/ParticleAOPyramidDownsampleDirectional.glsl).
+  unsigned int DirectionalTexture() const;
   const double* VoxelOrigin() const;
   double VoxelSize() const;
   const int* PaddedDims() const;

@@ -42,6 +42,12 @@ PARTICLEAOFILTERS_EXPORT std::vector<float> CropBox(const std::vector<float>& va
 /// CPU pyramid: levels[0] = `level0` (moved in), then each coarser level.
 PARTICLEAOFILTERS_EXPORT std::vector<std::vector<float>> BuildPyramidCPU(std::vector<float> level0, const int dims[3], int levels);
 
+/// CPU directional opacity pyramid: 3 floats per voxel (x fastest), the opacity of a traversal of
+/// the voxel along x, y and z. Level 0 is the density in all three; a coarser voxel's opacity
+/// along axis a is 1 - the mean over its 4 child pairs along a of the pair's transmittance (the
+/// product of the two children's); a child outside the fine level counts 0.
+PARTICLEAOFILTERS_EXPORT std::vector<std::vector<float>> BuildDirectionalPyramidCPU(const std::vector<float>& level0, const int dims[3], int levels);
+
 }
 
 #endif

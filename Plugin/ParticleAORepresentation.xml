@@ -104,6 +104,21 @@
           sample reads. 1 to 2 keep thin closed layers (shells, membranes) opaque to the cones;
           0 is slightly more accurate on compact molecules.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="ConePyramid" label="Cone Pyramid" command="SetConePyramid"
+        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Mean Density"/>
+          <Entry value="1" text="Directional Opacity"/>
+        </EnumerationDomain>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AOMode"
+            value="1"/>
+        </Hints>
+        <Documentation>Cone Traced: what the cones read beyond the near field. Mean Density: the
+          mean density of each coarse voxel. Directional Opacity: each coarse voxel's opacity
+          when crossed along x, y or z, which keeps thin closed layers (shells, membranes) and
+          loose granular packings opaque to the cones, but darkens compact molecules.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="VoxelResolution" label="Voxel Resolution"
         command="SetVoxelResolution" number_of_elements="1" default_values="64"
         panel_visibility="advanced">
@@ -160,6 +175,7 @@
             <Property name="NumberOfCones"/>
             <Property name="ConeAperture" panel_visibility="advanced"/>
             <Property name="ConeLevelBias" panel_visibility="advanced"/>
+            <Property name="ConePyramid" panel_visibility="advanced"/>
             <Property name="NearFieldRays" panel_visibility="advanced"/>
             <Property name="NearFieldLength" panel_visibility="advanced"/>
             <Property name="VoxelResolution" panel_visibility="advanced"/>
@@ -194,6 +210,7 @@
             <Property name="NumberOfCones"/>
             <Property name="ConeAperture" panel_visibility="advanced"/>
             <Property name="ConeLevelBias" panel_visibility="advanced"/>
+            <Property name="ConePyramid" panel_visibility="advanced"/>
             <Property name="NearFieldRays" panel_visibility="advanced"/>
             <Property name="NearFieldLength" panel_visibility="advanced"/>
             <Property name="VoxelResolution" panel_visibility="advanced"/>

@@ -127,6 +127,7 @@ struct vtkParticleAOMapper::Internals
     settings.TanHalfAperture = TanHalfAperture(settings.Cones);
     settings.LevelBias = self.ConeLevelBias;
     settings.NearRays = self.NearFieldRays;
+    settings.Directional = self.ConePyramid == DIRECTIONAL_OPACITY;
     settings.NearLength = std::min(self.AORadiusUsed, self.NearFieldLength * this->LargestRadius);
     this->ConeTraced.SetSettings(settings);
     return this->ConeTraced;
@@ -380,7 +381,7 @@ bool vtkParticleAOMapper::UpdateScene(vtkOpenGLRenderWindow* window, vtkPolyData
   sceneKey.precision(17);
   sceneKey << scene->GetMTime() << ' ' << this->RadiusArrayName << ' ' << this->Radius << ' '
            << sceneRadii << ' ' << (this->AOMode == CONE_TRACED) << ' ' << this->VoxelResolution
-           << ' ' << levels;
+           << ' ' << levels << ' ' << this->ConePyramid;
   if (impl.Occluders)
   {
     for (double v : impl.SceneBounds)
@@ -398,7 +399,8 @@ bool vtkParticleAOMapper::UpdateScene(vtkOpenGLRenderWindow* window, vtkPolyData
   {
     impl.Scene.Build(scene, sceneRadii ? this->RadiusArrayName.c_str() : "", this->Radius,
       this->VoxelResolution, levels, this->AOMode == CONE_TRACED,
-      impl.Occluders ? impl.SceneBounds : nullptr);
+      impl.Occluders ? impl.SceneBounds : nullptr,
+      this->AOMode == CONE_TRACED && this->ConePyramid == DIRECTIONAL_OPACITY);
     impl.SceneBuilt = true;
     impl.SceneError.clear();
     ++this->SceneBuilds;
@@ -770,6 +772,8 @@ void vtkParticleAOMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfCones: " << this->NumberOfCones << "\n";
   os << indent << "ConeAperture: " << this->ConeAperture << "\n";
   os << indent << "ConeLevelBias: " << this->ConeLevelBias << "\n";
+  os << indent << "ConePyramid: "
+     << (this->ConePyramid == DIRECTIONAL_OPACITY ? "DirectionalOpacity" : "MeanDensity") << "\n";
   os << indent << "NearFieldRays: " << this->NearFieldRays << "\n";
   os << indent << "NearFieldLength: " << this->NearFieldLength << "\n";
   os << indent << "SparseEstimate: " << this->SparseEstimate << "\n";

@@ -131,6 +131,38 @@ public:
   vtkGetMacro(ConeLevelBias, double);
   ///@}
 
+  enum ConePyramidKind
+  {
+    MEAN_DENSITY = 0,
+    DIRECTIONAL_OPACITY = 1
+  };
+  ///@{
+  /**
+   * ConeTraced: the pyramid the cones read beyond the near field.
+   *  - MeanDensity (default): each coarser voxel the mean density of its 8 children, read as the
+   *    opacity of one crossing of it (DESIGN.md's pyramid).
+   *  - DirectionalOpacity: a second pyramid of 3 values per voxel, its opacity when crossed along
+   *    x, y and z (1 - the mean over the 4 pairs of children along that axis of the pair's
+   *    transmittance); a cone of direction d reads d_x^2 o_x + d_y^2 o_y + d_z^2 o_z. A layer
+   *    crossed across stays opaque at every level, where the mean dilutes it.
+   * Measured on the accuracy suite (TestAOAccuracy.py, 14 turned views; RESULTS.md, issue 18):
+   * at the small AO radius both give the same worst RMSE (il2 / adk / drum 0.019 / 0.018 /
+   * 0.022); at the large one DirectionalOpacity takes the granular drum from 0.049 (largest error
+   * 0.33) to 0.039 (0.21) and the closed shell of TestAOMapper.py from A = 0.53 to 0.18 inside
+   * (0.03 with 32 cones), but the compact proteins from 0.038 / 0.035 to 0.076 / 0.065, too dark:
+   * a cone multiplies the transmittances of successive coarse voxels, and in a compact molecule
+   * their partial covers are correlated (an open channel stays open). Hence the default
+   * MeanDensity; DirectionalOpacity for shells, membranes, vesicles and loose granular packings.
+   * The frame costs the same (1tii.pdb at 1024²: 625 against 644 ms, the medians of one run).
+   * The scene is rebuilt when this changes; DirectionalOpacity adds 6 bytes per voxel of GPU
+   * memory and one more pyramid pass to the build.
+   */
+  vtkSetClampMacro(ConePyramid, int, MEAN_DENSITY, DIRECTIONAL_OPACITY);
+  vtkGetMacro(ConePyramid, int);
+  void SetConePyramidToMeanDensity() { this->SetConePyramid(MEAN_DENSITY); }
+  void SetConePyramidToDirectionalOpacity() { this->SetConePyramid(DIRECTIONAL_OPACITY); }
+  ///@}
+
   ///@{
   /**
    * ConeTraced: the near field, traced against the spheres. Within NearFieldLength (in units
@@ -340,6 +372,7 @@ protected:
   int NumberOfCones = 6;
   double ConeAperture = 0.0;
   double ConeLevelBias = 0.0;
+  int ConePyramid = MEAN_DENSITY;
   int NearFieldRays = 32;
   double NearFieldLength = 2.5;
   bool SparseEstimate = true;

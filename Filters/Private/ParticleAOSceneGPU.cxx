@@ -25,6 +25,7 @@ struct SceneGPU::Internals
   HashGridLayout Layout;
   VoxelizerGPU Voxelizer;
   GLuint Texture = 0;
+  GLuint DirTexture = 0; // the directional opacity pyramid (GL_RGB16F, same levels), or 0
   std::size_t TextureBytes = 0;
   double VoxelOrigin[3] = { 0, 0, 0 };
   double VoxelSize = 1.0;
@@ -43,6 +44,11 @@ struct SceneGPU::Internals
       glDeleteTextures(1, &this->Texture);
       this->Texture = 0;
       this->TextureBytes = 0;
+    }
+    if (this->DirTexture)
+    {
+      glDeleteTextures(1, &this->DirTexture);
+      this->DirTexture = 0;
     }
     this->Levels = 0;
   }
@@ -77,6 +83,41 @@ int RoundUp(int value, int multiple)
   return ((value + multiple - 1) / multiple) * multiple;
 }
 
+// An empty mipmapped 3D texture for the pyramid: trilinear within and between levels, 0 (empty
+// space) outside.
+GLuint MakePyramidTexture(GLenum internalFormat, int levels, const int padded[3])
+{
+  GLuint texture = 0;
+  glGenTextures(1, &texture);
+  glBindTexture(GL_TEXTURE_3D, texture);
+  glTexStorage3D(GL_TEXTURE_3D, levels, internalFormat, padded[0], padded[1], padded[2]);
+  CheckGL("allocating the density pyramid texture (beyond GL_MAX_3D_TEXTURE_SIZE or memory?)");
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_BASE_LEVEL, 0);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, levels - 1);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+  glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+  const float border[4] = { 0, 0, 0, 0 };
+  glTexParameterfv(GL_TEXTURE_3D, GL_TEXTURE_BORDER_COLOR, border);
+  for (GLenum wrap : { GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R })
+  {
+    glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_BORDER);
+  }
+  return texture;
+}
+
+// Mip level `level` of `texture`: zeros (the padding), then the pyramid level's `dims` voxels
+// (`format`: GL_RED or GL_RGB floats) from storage buffer `buffer` on the GPU, or else from `data`.
+void FillLevel(GLuint texture, int level, GLenum format, const int dims[3], GLuint buffer,
+  const float* data)
+{
+  const float zero[3] = { 0, 0, 0 };
+  glBindTexture(GL_TEXTURE_3D, texture);
+  glClearTexImage(texture, level, format, GL_FLOAT, zero);
+  glBindBuffer(GL_PIXEL_UNPACK_BUFFER, buffer);
+  glTexSubImage3D(
+    GL_TEXTURE_3D, level, 0, 0, 0, dims[0], dims[1], dims[2], format, GL_FLOAT, data);
+}
+
 // Where the density is voxelized: PARTICLEAO_SCENE_VOXELIZER=cpu|gpu, else the CPU under a GL
 // that runs on the CPU itself (Mesa's llvmpipe, softpipe, swrast; SwiftShader), where the CPU
 // kernels (every core, exact coverage by octant volumes) are several times faster than the same
@@ -95,7 +136,7 @@ bool VoxelizeOnCPU(const std::string& renderer)
 }
 
 void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius, int resolution,
-  int levels, bool pyramid, const double* gridBounds)
+  int levels, bool pyramid, const double* gridBounds, bool directional)
 {
   Internals& impl = *this->Impl;
   // VTK's render context: GLX under glvnd shares EGL's dispatch, so the loader as for EGL.
@@ -150,6 +191,7 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
     // buffer): checked before the CPU fills gigabytes for a texture the context cannot take.
     CheckDensityGridFits(4 * voxels.NumberOfVoxels(), maxBlock, voxels);
     std::vector<std::vector<float>> cpuLevels; // the CPU's pyramid, uploaded below
+    std::vector<std::vector<float>> cpuDirectional; // its directional pyramid (when asked for)
     std::vector<std::array<int, 3>> cpuDims;
     if (impl.CPUDensity)
     {
@@ -162,6 +204,10 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
       std::vector<float> level0 = GatherOctantCPU(cpuGrid, frame, nullptr, voxels.Spacing);
       impl.VoxelizeMs = NowMs() - t;
       t = NowMs();
+      if (directional)
+      {
+        cpuDirectional = BuildDirectionalPyramidCPU(level0, voxels.Dims, levels);
+      }
       cpuLevels = BuildPyramidCPU(std::move(level0), voxels.Dims, levels);
       cpuDims = PyramidDims(voxels.Dims, levels);
       impl.PyramidMs = NowMs() - t;
@@ -176,6 +222,10 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
       impl.Voxelizer.Voxelize(impl.Grid, frame, vs, VoxelizerGPU::Method::ScatterSorted,
         atomicFloat, maxBlock, impl.VoxelizeMs);
       impl.Voxelizer.BuildPyramid(levels, impl.PyramidMs);
+      if (directional)
+      {
+        impl.Voxelizer.BuildDirectionalPyramid(impl.PyramidMs);
+      }
     }
 
     // One mipmapped texture holding every level: copied on the GPU from the voxelizer's
@@ -193,18 +243,23 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
     impl.VoxelSize = voxels.Spacing;
     // A texture of the same size (the next frame of a trajectory, say) is filled again, not
     // made again.
-    if (!impl.Texture || impl.Levels != levelCount || !std::equal(padded, padded + 3, impl.Padded))
+    if (!impl.Texture || impl.Levels != levelCount || !std::equal(padded, padded + 3, impl.Padded) ||
+      (directional && !impl.DirTexture))
     {
       impl.ReleaseTexture();
-      glGenTextures(1, &impl.Texture);
-      glBindTexture(GL_TEXTURE_3D, impl.Texture);
-      glTexStorage3D(GL_TEXTURE_3D, levelCount, GL_R32F, padded[0], padded[1], padded[2]);
-      CheckGL("allocating the density pyramid texture (beyond GL_MAX_3D_TEXTURE_SIZE or memory?)");
+      impl.Texture = MakePyramidTexture(GL_R32F, levelCount, padded);
+      if (directional)
+      {
+        impl.DirTexture = MakePyramidTexture(GL_RGB16F, levelCount, padded);
+      }
     }
-    glBindTexture(GL_TEXTURE_3D, impl.Texture);
+    else if (!directional && impl.DirTexture)
+    {
+      glDeleteTextures(1, &impl.DirTexture);
+      impl.DirTexture = 0;
+    }
     impl.Levels = levelCount;
     std::copy(padded, padded + 3, impl.Padded);
-    const float zero = 0.0f;
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, 0);
     glPixelStorei(GL_UNPACK_IMAGE_HEIGHT, 0);
@@ -217,23 +272,20 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
     {
       const int p[3] = { std::max(1, impl.Padded[0] >> l), std::max(1, impl.Padded[1] >> l),
         std::max(1, impl.Padded[2] >> l) };
-      impl.TextureBytes += std::size_t(4) * p[0] * p[1] * p[2];
-      glClearTexImage(impl.Texture, l, GL_RED, GL_FLOAT, &zero);
-      glBindBuffer(GL_PIXEL_UNPACK_BUFFER, impl.CPUDensity ? 0 : impl.Voxelizer.LevelBuffer(l));
-      glTexSubImage3D(GL_TEXTURE_3D, l, 0, 0, 0, dims[l][0], dims[l][1], dims[l][2], GL_RED,
-        GL_FLOAT, impl.CPUDensity ? cpuLevels[l].data() : nullptr);
+      const std::size_t texels = std::size_t(p[0]) * p[1] * p[2];
+      impl.TextureBytes += 4 * texels;
+      FillLevel(impl.Texture, l, GL_RED, dims[l].data(),
+        impl.CPUDensity ? 0 : impl.Voxelizer.LevelBuffer(l),
+        impl.CPUDensity ? cpuLevels[l].data() : nullptr);
+      if (directional)
+      {
+        impl.TextureBytes += 6 * texels;
+        FillLevel(impl.DirTexture, l, GL_RGB, dims[l].data(),
+          impl.CPUDensity ? 0 : impl.Voxelizer.DirectionalLevelBuffer(l),
+          impl.CPUDensity ? cpuDirectional[l].data() : nullptr);
+      }
     }
     glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_BASE_LEVEL, 0);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAX_LEVEL, impl.Levels - 1);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
-    glTexParameteri(GL_TEXTURE_3D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    const float border[4] = { 0, 0, 0, 0 };
-    glTexParameterfv(GL_TEXTURE_3D, GL_TEXTURE_BORDER_COLOR, border);
-    for (GLenum wrap : { GL_TEXTURE_WRAP_S, GL_TEXTURE_WRAP_T, GL_TEXTURE_WRAP_R })
-    {
-      glTexParameteri(GL_TEXTURE_3D, wrap, GL_CLAMP_TO_BORDER);
-    }
     // The storage buffers are no longer needed: the texture holds every level.
     impl.Voxelizer.Release();
     CheckGL("copying the density pyramid into its texture");
@@ -283,6 +335,10 @@ double SceneGPU::MaxRadius() const
 unsigned int SceneGPU::PyramidTexture() const
 {
   return this->Impl->Texture;
+}
+unsigned int SceneGPU::DirectionalTexture() const
+{
+  return this->Impl->DirTexture;
 }
 const double* SceneGPU::VoxelOrigin() const
 {

@@ -6,6 +6,7 @@
 #include "ParticleAOCoverageExact.h"     // embedded glsl/ParticleAOCoverageExact.glsl
 #include "ParticleAOFixedPoint.h"        // embedded glsl/ParticleAOFixedPoint.glsl
 #include "ParticleAOPyramidDownsample.h" // embedded glsl/ParticleAOPyramidDownsample.glsl
+#include "ParticleAOPyramidDownsampleDirectional.h" // glsl/ParticleAOPyramidDownsampleDirectional.glsl
 #include "ParticleAOVoxelizeClamp.h"     // embedded glsl/ParticleAOVoxelizeClamp.glsl
 #include "ParticleAOVoxelizeGather.h"    // embedded glsl/ParticleAOVoxelizeGather.glsl
 #include "ParticleAOVoxelizeScatter.h"   // embedded glsl/ParticleAOVoxelizeScatter.glsl
@@ -25,7 +26,9 @@ struct VoxelizerGPU::Internals
   ComputeProgram ScatterCAS;   // compare-and-swap fallback
   ComputeProgram Clamp;
   ComputeProgram Downsample;
+  ComputeProgram DownsampleDirectional;
   std::vector<GLBuffer> Levels;
+  std::vector<GLBuffer> DirectionalLevels; // 3 floats per voxel
   std::vector<std::array<int, 3>> Dims;
   GLBuffer More;          // gather: set when a voxel has candidates left for another pass
   GLBuffer Progress;      // gather: per voxel, where the next pass starts
@@ -279,6 +282,7 @@ void VoxelizerGPU::BuildPyramid(int levels, double& pyramidMs)
   const int dims0[3] = { impl.Dims[0][0], impl.Dims[0][1], impl.Dims[0][2] };
   impl.Dims = PyramidDims(dims0, levels);
   impl.Levels.resize(impl.Dims.size());
+  impl.DirectionalLevels.clear(); // they were another level 0's
   impl.Downsample.Use();
   for (std::size_t l = 1; l < impl.Dims.size(); ++l)
   {
@@ -296,6 +300,40 @@ void VoxelizerGPU::BuildPyramid(int levels, double& pyramidMs)
   }
   CheckGL("building the density pyramid");
   pyramidMs = FinishAndNowMs() - t0;
+}
+
+void VoxelizerGPU::BuildDirectionalPyramid(double& pyramidMs)
+{
+  Internals& impl = *this->Impl;
+  const double t0 = FinishAndNowMs();
+  ComputeProgram& program = impl.DownsampleDirectional;
+  program.Build("PyramidDownsampleDirectional", { ParticleAOPyramidDownsampleDirectional }, 64);
+  program.Use();
+  impl.DirectionalLevels.resize(impl.Dims.size());
+  for (std::size_t l = 0; l < impl.Dims.size(); ++l)
+  {
+    // Level 0 expands the density into 3 components; each coarser level reads the one before.
+    const std::array<int, 3>& f = impl.Dims[l == 0 ? 0 : l - 1];
+    const std::array<int, 3>& c = impl.Dims[l];
+    const std::size_t count = std::size_t(c[0]) * c[1] * c[2];
+    impl.DirectionalLevels[l].Allocate(12 * count);
+    glUniform1ui(program.Uniform("uCount"), static_cast<GLuint>(count));
+    glUniform3i(program.Uniform("uFineDims"), f[0], f[1], f[2]);
+    glUniform3i(program.Uniform("uCoarseDims"), c[0], c[1], c[2]);
+    glUniform1i(program.Uniform("uFineComponents"), l <= 1 ? 1 : 3);
+    glUniform1i(program.Uniform("uExpand"), l == 0 ? 1 : 0);
+    (l <= 1 ? impl.Levels[0] : impl.DirectionalLevels[l - 1]).Bind(0);
+    impl.DirectionalLevels[l].Bind(1);
+    program.DispatchLinear(count);
+    glMemoryBarrier(GL_SHADER_STORAGE_BARRIER_BIT | GL_BUFFER_UPDATE_BARRIER_BIT);
+  }
+  CheckGL("building the directional opacity pyramid");
+  pyramidMs += FinishAndNowMs() - t0;
+}
+
+unsigned int VoxelizerGPU::DirectionalLevelBuffer(std::size_t i) const
+{
+  return i < this->Impl->DirectionalLevels.size() ? this->Impl->DirectionalLevels[i].Name() : 0;
 }
 
 std::vector<std::vector<float>> VoxelizerGPU::ReadLevels() const
@@ -328,9 +366,12 @@ int VoxelizerGPU::GatherPasses() const
 std::size_t VoxelizerGPU::GPUBytes() const
 {
   std::size_t bytes = 0;
-  for (const GLBuffer& b : this->Impl->Levels)
+  for (const auto* levels : { &this->Impl->Levels, &this->Impl->DirectionalLevels })
   {
-    bytes += b.Bytes();
+    for (const GLBuffer& b : *levels)
+    {
+      bytes += b.Bytes();
+    }
   }
   return bytes;
 }
@@ -338,6 +379,7 @@ std::size_t VoxelizerGPU::GPUBytes() const
 void VoxelizerGPU::Release()
 {
   this->Impl->Levels.clear();
+  this->Impl->DirectionalLevels.clear();
   this->Impl->Dims.clear();
 }
 

@@ -170,6 +170,11 @@ public:
     bool atomicFloat, long long maxBufferBytes, double& voxelizeMs);
   /// The mip levels from level 0, on the GPU.
   void BuildPyramid(int levels, double& pyramidMs);
+  /// After BuildPyramid: the directional opacity pyramid of the same levels (3 floats per voxel,
+  /// as BuildDirectionalPyramidCPU, ParticleAOVoxelGrid.h), on the GPU.
+  void BuildDirectionalPyramid(double& pyramidMs);
+  /// GL buffer of directional level `i` (0 before BuildDirectionalPyramid).
+  unsigned int DirectionalLevelBuffer(std::size_t i) const;
   /// Every level, read back.
   std::vector<std::vector<float>> ReadLevels() const;
   /// Dimensions of each level of the last BuildPyramid.

@@ -287,6 +287,14 @@ void vtkParticleAORepresentation::SetConeLevelBias(double bias)
   }
 }
 
+void vtkParticleAORepresentation::SetConePyramid(int kind)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetConePyramid(kind);
+  }
+}
+
 void vtkParticleAORepresentation::SetNearFieldRays(int rays)
 {
   for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))

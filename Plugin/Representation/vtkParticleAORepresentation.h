@@ -66,6 +66,7 @@ public:
   void SetNumberOfCones(int cones);
   void SetConeAperture(double degrees);
   void SetConeLevelBias(double bias);
+  void SetConePyramid(int kind);
   void SetNearFieldRays(int rays);
   void SetNearFieldLength(double radii);
   void SetVoxelResolution(int resolution);

@@ -41,6 +41,7 @@ std::string ConeTracedEstimator::FragmentSource() const
   return "#define PARTICLEAO_NEAR_RAYS " + std::to_string(this->NearRays) + "\n" +
     "#define PARTICLEAO_NEAR_DIRECTION_BINS " + std::to_string(NearCoverTable::DirectionBins) +
     "\n#define PARTICLEAO_NEAR_SIZE_BINS " + std::to_string(NearCoverTable::SizeBins) + "\n" +
+    "#define PARTICLEAO_DIRECTIONAL " + (this->Settings.Directional ? "1\n" : "0\n") +
     (this->NearRays > 0 ? ParticleAOConeTracedEstimatorNearField : "") +
     ParticleAOConeTracedEstimatorFS;
 }
@@ -89,7 +90,9 @@ void ConeTracedEstimator::Bind(
   const ConeTracedSettings& s = this->Settings;
   this->PyramidUnit = window->GetTextureUnitManager()->Allocate();
   window->GetState()->vtkglActiveTexture(GL_TEXTURE0 + this->PyramidUnit);
-  glBindTexture(GL_TEXTURE_3D, scene.PyramidTexture());
+  // The scene holds the directional pyramid whenever the settings ask for it (the mapper builds
+  // the scene with them); without one the far field would read empty space.
+  glBindTexture(GL_TEXTURE_3D, s.Directional ? scene.DirectionalTexture() : scene.PyramidTexture());
   program->SetUniformi("uPyramid", this->PyramidUnit);
   const int* d = scene.PaddedDims();
   const float inv[3] = { 1.0f / d[0], 1.0f / d[1], 1.0f / d[2] };

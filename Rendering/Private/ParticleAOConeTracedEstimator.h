@@ -8,7 +8,7 @@
  * Scene coordinates are voxels of level 0 from the voxel grid's corner; the near field works in
  * world units from the hash grid's origin (uVoxelToGrid). One program per number of near-field
  * rays (a #define: the rays' share 1/n; the covers come from the table, no loop runs over the
- * rays). One draw gives the estimate.
+ * rays) and pyramid kind. One draw gives the estimate.
  */
 #ifndef ParticleAOConeTracedEstimator_h
 #define ParticleAOConeTracedEstimator_h
@@ -28,6 +28,7 @@ struct ConeTracedSettings
   double LevelBias = 0.0;        ///< pyramid levels finer than each sample's footprint
   int NearRays = 0;              ///< the near field's rays (0...32; 0: none)
   double NearLength = 0.0;       ///< the near field's length in world units (<= R; 0: none)
+  bool Directional = false;      ///< read the scene's directional opacity pyramid, not the mean
 };
 
 class ConeTracedEstimator : public AOEstimator

@@ -7,12 +7,15 @@
 // density rho (the covered fraction of a voxel of that level, edge 2^L) becomes the opacity of
 // the step length s as 1 - (1 - rho)^(s / 2^L); the march stops at R or at opacity 0.99.
 // A = sum_i w_i (1 - opacity_i), with cosine weights w_i that sum to 1.
+// With PARTICLEAO_DIRECTIONAL the texture is the directional opacity pyramid instead (GL_RGB16F:
+// each voxel's opacity when crossed along x, y and z; ParticleAOSceneGPU.h), and rho is the
+// crossing along the cone's direction, the axes' opacities weighted by its squared components.
 // With a near field (PARTICLEAO_NEAR_RAYS > 0, glsl/ParticleAOConeTracedEstimatorNearField.glsl: the rays' cover within
 // uNearLength of the surface, against the spheres, as 4 bit planes), cone i starts at uFarStart (that
 // length, in voxels) from the surface point itself, and w_i is the summed openness of its rays
 // over the number of rays: A = mean over rays of (open near) x (the far transmittance of its cone).
 
-uniform sampler3D uPyramid;
+uniform sampler3D uPyramid; // the density pyramid, or the directional one
 uniform vec3 uInvPaddedDims; // 1 / texture level-0 dimensions
 uniform int uCones;
 uniform vec3 uConeDirs[32];  // in the (b1, b2, n) frame of the surface
@@ -86,7 +89,11 @@ vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
       float tc = t + 0.5 * step;
       float lift = nearDone ? max(0.0, 0.5 * d - tc * uConeDirs[i].z) : 0.0;
       vec3 q = origin + dir * tc + n * lift;
+#if PARTICLEAO_DIRECTIONAL
+      float rho = clamp(dot(dir * dir, textureLod(uPyramid, q * uInvPaddedDims, lod).rgb), 0.0, 1.0);
+#else
       float rho = clamp(textureLod(uPyramid, q * uInvPaddedDims, lod).r, 0.0, 1.0);
+#endif
       float alpha = 1.0 - pow(1.0 - rho, step / exp2(lod));
       opacity += (1.0 - opacity) * alpha;
       t += step;

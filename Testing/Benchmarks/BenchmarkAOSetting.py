@@ -7,9 +7,12 @@ issue 18 bounds, without the references of BenchmarkAO.py (for accuracy, see
         Testing/Benchmarks/BenchmarkAOSetting.py NearFieldRays 0,1,8,16,32 [--size 1024] \\
         [--turns 5] [--data Data/1tii.pdb] [--view 35,25,20]
 
-Each turn renders every value once (the AO recomputed: the mapper is marked modified; the GPU
-scene is built once, before the turns) and SSAO-32 once, each ending with a pixel read; the
-table gives medians over the turns. Values with a "." are floats, else integers.
+Each value has its own mapper and window, its GPU scene built once before the turns (so that a
+setting that rebuilds the scene, ConePyramid or VoxelResolution, is timed by its frames; the
+build, measured with MeasureTimes at the first render, is its own column). Each turn renders
+every value once (the AO recomputed: the mapper is marked modified) and SSAO-32 once, each ending
+with a pixel read; the table gives medians over the turns. Values with a "." are floats, else
+integers.
 """
 import argparse
 import os
@@ -57,35 +60,42 @@ def main():
     args = p.parse_args()
     values = [float(v) if "." in v else int(v) for v in args.values.split(",")]
     poly = ReadPolyData(args.data)
-    mapper = particleao.vtkParticleAOMapper()
-    mapper.SetInputData(poly)
-    mapper.SetAOOnly(True)
-    mapper.SetAOModeToConeTraced()
-    ours = particleao.OffscreenView(mapper, (args.size, args.size), background=(0, 0, 0))
-    ours.turn(*(float(v) for v in args.view.split(",")), zoom=1.4)
-    ours.renderer.ResetCameraClippingRange()
-    setter = getattr(mapper, "Set" + args.setting)
-    for v in values:  # compile every variant's shader before timing
-        setter(v)
-        ours.window.Render()
-    vtk_view, ssao = ssao_view(poly, args.size, ours.renderer.GetActiveCamera(), mapper.GetAORadiusUsed())
+    view = [float(v) for v in args.view.split(",")]
+    ours = {}  # value -> (mapper, view): one per value, each built for its value
+    builds = {}
+    for v in values:  # build every variant's scene and compile its shader before timing
+        mapper = particleao.vtkParticleAOMapper()
+        mapper.SetInputData(poly)
+        mapper.SetAOOnly(True)
+        mapper.SetAOModeToConeTraced()
+        mapper.SetMeasureTimes(True)
+        getattr(mapper, "Set" + args.setting)(v)
+        window = particleao.OffscreenView(mapper, (args.size, args.size), background=(0, 0, 0))
+        window.turn(*view, zoom=1.4)
+        window.renderer.ResetCameraClippingRange()
+        window.window.Render()
+        builds[v] = mapper.GetSceneBuildTime()
+        mapper.SetMeasureTimes(False)
+        ours[v] = (mapper, window)
+    mapper = ours[values[0]][0]
+    vtk_view, ssao = ssao_view(poly, args.size, ours[values[0]][1].renderer.GetActiveCamera(),
+                               mapper.GetAORadiusUsed())
     vtk_view.window.Render()
     times = {v: [] for v in values}
     ssao_times = []
     for _ in range(args.turns):
         for v in values:
-            setter(v)
-            times[v].append(timed(ours.window, mapper.Modified))
+            times[v].append(timed(ours[v][1].window, ours[v][0].Modified))
         ssao_times.append(timed(vtk_view.window, ssao.Modified))
     ssao_ms = statistics.median(ssao_times)
     print(f"# {os.path.basename(args.data)}: {poly.GetNumberOfPoints()} particles, {args.size}x{args.size}, "
           f"view {args.view}, {args.turns} turns, AO radius {mapper.GetAORadiusUsed():.3g}")
-    print(f"| {args.setting} | frame ms (median) | / SSAO-32 |")
-    print("|---|---:|---:|")
+    print(f"| {args.setting} | frame ms (median) | / SSAO-32 | scene build ms (once) |")
+    print("|---|---:|---:|---:|")
     for v in values:
         ms = statistics.median(times[v])
-        print(f"| {v} | {ms:.0f} | {ms / ssao_ms:.2f} |")
-    print(f"| vtkSSAOPass kernel 32 | {ssao_ms:.0f} | 1.00 |")
+        print(f"| {v} | {ms:.0f} | {ms / ssao_ms:.2f} | {builds[v]:.0f} |")
+    print(f"| vtkSSAOPass kernel 32 | {ssao_ms:.0f} | 1.00 | - |")
 
 
 if __name__ == "__main__":

@@ -24,7 +24,7 @@ endfunction ()
 set(filters_deps ParticleAO::Filters ParticleAO::FiltersGL ParticleAO::FiltersIO VTK::IOChemistry VTK::CommonCore VTK::CommonDataModel)
 foreach (exe IN ITEMS TestHashGridBackends TestHashGridScan TestHashGridSizes
                       TestHashGridInvalidInput TestHashGridOutlier TestGLContextFallback
-                      TestVoxelizerMethods TestVoxelizerHandCases)
+                      TestVoxelizerMethods TestVoxelizerHandCases TestDirectionalPyramid)
   particleao_add_test_executable(${exe} ${filters_deps})
 endforeach ()
 particleao_add_test_executable(TestGLContextInsideVTK ${filters_deps}
@@ -58,6 +58,12 @@ foreach (data IN ITEMS drum.lammpstrj rho.pdb data.powerlaw)
 endforeach ()
 foreach (case IN ITEMS centre corner face empty large)
   particleao_add_gl_test(Voxelizer.HandCase.${case} TestVoxelizerHandCases ${case})
+endforeach ()
+
+# No GL (the CPU pyramid); labelled gl so that the sanitizer stage runs it too.
+foreach (case IN ITEMS slab odd clamp random)
+  add_test(NAME Pyramid.Directional.${case} COMMAND TestDirectionalPyramid ${case})
+  set_tests_properties(Pyramid.Directional.${case} PROPERTIES LABELS "gl")
 endforeach ()
 
 add_test(NAME GLContext.FallbackToCPU COMMAND TestGLContextFallback)

@@ -138,6 +138,21 @@ def case_closed():
     A = v.render_ao("ConeTraced")
     default = v.around(A, [0, 0, 1.0], 2)
     check(default < 0.6, f"ConeTraced defaults: A = {default:.4f} inside the shell (known dilution, < 0.6)")
+    # The directional opacity pyramid keeps the crossed shell opaque at coarse levels: with the
+    # other defaults A falls to a third (measured 0.18; the 6 cones' gaps between the shell's
+    # spheres remain), and to 0.03 with 32 cones, without reading finer levels.
+    v.mapper.SetConePyramidToDirectionalOpacity()
+    A = v.render_ao("ConeTraced")
+    directional = v.around(A, [0, 0, 1.0], 2)
+    check(directional <= 0.25 and directional < default - 0.25,
+          f"ConeTraced DirectionalOpacity: A = {directional:.4f} inside the shell (<= 0.25, "
+          f"mean density's {default:.4f} - 0.25)")
+    v.mapper.SetNumberOfCones(32)
+    A = v.render_ao("ConeTraced")
+    centre = v.around(A, [0, 0, 1.0], 2)
+    check(abs(centre) <= CONE_CLOSED,
+          f"ConeTraced DirectionalOpacity, 32 cones: A = {centre:.4f} (exact 0, tolerance {CONE_CLOSED})")
+    v.mapper.SetConePyramidToMeanDensity()
     v.mapper.SetNumberOfCones(32)
     v.mapper.SetConeLevelBias(2.0)
     A = v.render_ao("ConeTraced")
@@ -274,26 +289,38 @@ def case_convergence():
 def case_scene_cpu_gpu():
     """The ConeTraced scene's density voxelized by compute shaders and on the CPU (what a GL that
     runs on the CPU gets by default) gives the same A: the two paths differ by the coverage
-    formula's float rounding only (measured max 2.7e-6 on rho.pdb)."""
-    images = {}
-    for where in ("gpu", "cpu"):
-        os.environ["PARTICLEAO_SCENE_VOXELIZER"] = where  # read at each scene build
-        v, _ = real_view(size=(160, 160))
-        v.camera.Azimuth(35)
-        v.camera.Roll(20)
-        v.renderer.ResetCameraClippingRange()
-        v.mapper.SetAOModeToConeTraced()
-        v.window.Render()
-        check(v.mapper.GetSceneDensityOnCPU() == (where == "cpu"),
-              f"PARTICLEAO_SCENE_VOXELIZER={where}: density on the CPU is {v.mapper.GetSceneDensityOnCPU()}")
-        images[where] = v.image()
-        check(not v.log["errors"] and not v.log["warnings"], f"{where}: no errors or warnings")
-    del os.environ["PARTICLEAO_SCENE_VOXELIZER"]
-    a, b = images["gpu"], images["cpu"]
-    both = np.isfinite(a) & np.isfinite(b)
-    worst = float(np.max(np.abs(a[both] - b[both])))
-    check(both.sum() > 2000 and worst <= 1e-4, f"GPU and CPU scenes: max |A difference| {worst:.2e} <= 1e-4 "
-                                               f"over {both.sum()} pixels")
+    formula's float rounding only (measured max 2.7e-6 on rho.pdb). The same for the directional
+    opacity pyramid (ConePyramid DirectionalOpacity: glsl/ParticleAOPyramidDownsampleDirectional
+    .glsl against BuildDirectionalPyramidCPU; measured max 3.6e-6: its GL_RGB16F texture rounds
+    both to the same half floats)."""
+    by_kind = {}
+    for kind, tolerance in (("MeanDensity", 1e-4), ("DirectionalOpacity", 1e-4)):
+        images = {}
+        for where in ("gpu", "cpu"):
+            os.environ["PARTICLEAO_SCENE_VOXELIZER"] = where  # read at each scene build
+            v, _ = real_view(size=(160, 160))
+            v.camera.Azimuth(35)
+            v.camera.Roll(20)
+            v.renderer.ResetCameraClippingRange()
+            v.mapper.SetAOModeToConeTraced()
+            getattr(v.mapper, "SetConePyramidTo" + kind)()
+            v.window.Render()
+            check(v.mapper.GetSceneDensityOnCPU() == (where == "cpu"),
+                  f"{kind}, PARTICLEAO_SCENE_VOXELIZER={where}: density on the CPU is "
+                  f"{v.mapper.GetSceneDensityOnCPU()}")
+            images[where] = v.image()
+            check(not v.log["errors"] and not v.log["warnings"], f"{kind}, {where}: no errors or warnings")
+        del os.environ["PARTICLEAO_SCENE_VOXELIZER"]
+        a, b = images["gpu"], images["cpu"]
+        both = np.isfinite(a) & np.isfinite(b)
+        worst = float(np.max(np.abs(a[both] - b[both])))
+        check(both.sum() > 2000 and worst <= tolerance,
+              f"{kind}: GPU and CPU scenes: max |A difference| {worst:.2e} <= {tolerance:g} "
+              f"over {both.sum()} pixels")
+        by_kind[kind] = a
+    # The two pyramids give different A (the kind reaches the shader).
+    moved = float(np.nanmean(np.abs(by_kind["MeanDensity"] - by_kind["DirectionalOpacity"])))
+    check(moved > 1e-3, f"MeanDensity and DirectionalOpacity differ (mean |A difference| {moved:.4f})")
     # By default: the CPU under a GL that runs on the CPU (llvmpipe here), else the GPU.
     v, _ = real_view(size=(64, 64))
     v.mapper.SetAOModeToConeTraced()

@@ -92,6 +92,7 @@ defaults = {
     "NumberOfCones": (display.NumberOfCones, fresh.GetNumberOfCones()),
     "ConeAperture": (display.ConeAperture, fresh.GetConeAperture()),
     "ConeLevelBias": (display.ConeLevelBias, fresh.GetConeLevelBias()),
+    "ConePyramid": (display.ConePyramid, "Mean Density" if fresh.GetConePyramid() == 0 else "?"),
     "NearFieldRays": (display.NearFieldRays, fresh.GetNearFieldRays()),
     "NearFieldLength": (display.NearFieldLength, fresh.GetNearFieldLength()),
     "VoxelResolution": (display.VoxelResolution, fresh.GetVoxelResolution()),
@@ -108,6 +109,9 @@ display.NearFieldLength = 3.0
 check(mapper.GetNearFieldRays() == 4 and mapper.GetNearFieldLength() == 3.0,
       "NearFieldRays and NearFieldLength reach the mapper")
 display.NearFieldRays = fresh.GetNearFieldRays()
+display.ConePyramid = "Directional Opacity"
+check(mapper.GetConePyramid() == mapper.DIRECTIONAL_OPACITY, "ConePyramid reaches the mapper")
+display.ConePyramid = "Mean Density"
 display.NearFieldLength = fresh.GetNearFieldLength()
 
 # 1. AO mode None, shaded: as vtkOpenGLSphereMapper, nothing built.
