@@ -2,7 +2,7 @@
 // level L, see Filters/ParticleAOSceneGPU.h). Scene units are voxels of level 0.
 // Each cone marches front to back from one voxel above the surface: the sample's footprint is
 // the cone's diameter d = max(1, 2 t tan(aperture / 2)) (beyond a near field, lifted along the
-// normal to clear the tangent plane); it is read at level log2(d) - bias (trilinear
+// normal to clear the tangent plane by d / 4); it is read at level log2(d) - bias (trilinear
 // within a level, linear between levels, by the sampler), so the steps grow with the cone; the
 // density rho (the covered fraction of a voxel of that level, edge 2^L) becomes the opacity of
 // the step length s as 1 - (1 - rho)^(s / 2^L); the march stops at R or at opacity 0.99.
@@ -80,14 +80,20 @@ vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
       float step = min(d * uStepFactor, uAORadius - t);
       float lod = clamp(log2(d) - lodBias, 0.0, uMaxLod);
       // Beyond a near field the sample's footprint (a ball of diameter d) is lifted along n
-      // until it clears the tangent plane: a cone near the horizon would otherwise read the
-      // density of the surface's own layer below it, which the near field has already seen
-      // (measured: a plane of touching spheres' top points |A - 1| 0.048 -> 0.020; the accuracy
-      // suite's proteins at 10 A 0.044 / 0.041 -> 0.038 / 0.035, the drum unchanged). Cones
-      // from the surface are not lifted: their first footprints are all the near field they have
-      // (lifted, rho.pdb's RMSE without a near field 0.082 -> 0.100).
+      // until it is FOOTPRINT_CLEARANCE d / 2 above the tangent plane: a cone near the horizon
+      // would otherwise read the density of the surface's own layer below it, which the near
+      // field has already seen. The trilinear read reaches a voxel of the level read (d / 2,
+      // one level finer) around the sample, so a ball just clear of the plane (1) still reads
+      // the voxels that hold the surface's own spheres. Measured: a plane of touching spheres'
+      // top points |A - 1| 0.048 (no lift) -> 0.020 (1); the accuracy suite's worst RMSE at
+      // the larger radius, il2 / adk / drum, mean density, for 1, 1.25, 1.5, 1.75, 2: 0.038 /
+      // 0.035 / 0.049, 0.035 / 0.032 / 0.049, 0.033 / 0.029 / 0.050, 0.033 / 0.028 / 0.052,
+      // 0.037 / 0.029 / 0.056; directional opacity: drum 0.039, 0.035, 0.031, 0.030, 0.034.
+      // Cones from the surface are not lifted: their first footprints are all the near field
+      // they have (lifted, rho.pdb's RMSE without a near field 0.082 -> 0.100).
+      const float FOOTPRINT_CLEARANCE = 1.5;
       float tc = t + 0.5 * step;
-      float lift = nearDone ? max(0.0, 0.5 * d - tc * uConeDirs[i].z) : 0.0;
+      float lift = nearDone ? max(0.0, FOOTPRINT_CLEARANCE * 0.5 * d - tc * uConeDirs[i].z) : 0.0;
       vec3 q = origin + dir * tc + n * lift;
 #if PARTICLEAO_DIRECTIONAL
       float rho = clamp(dot(dir * dir, textureLod(uPyramid, q * uInvPaddedDims, lod).rgb), 0.0, 1.0);
