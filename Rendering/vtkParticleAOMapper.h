@@ -147,13 +147,17 @@ public:
    *    crossed across stays opaque at every level, where the mean dilutes it.
    * Measured on the accuracy suite (TestAOAccuracy.py, 14 turned views; RESULTS.md, issue 18):
    * at the small AO radius both give the same worst RMSE (il2 / adk / drum 0.019 / 0.018 /
-   * 0.022); at the large one DirectionalOpacity takes the granular drum from 0.049 (largest error
-   * 0.33) to 0.039 (0.21) and the closed shell of TestAOMapper.py from A = 0.53 to 0.18 inside
-   * (0.03 with 32 cones), but the compact proteins from 0.038 / 0.035 to 0.076 / 0.065, too dark:
-   * a cone multiplies the transmittances of successive coarse voxels, and in a compact molecule
-   * their partial covers are correlated (an open channel stays open). Hence the default
-   * MeanDensity; DirectionalOpacity for shells, membranes, vesicles and loose granular packings.
-   * The frame costs the same (1tii.pdb at 1024²: 625 against 644 ms, the medians of one run).
+   * 0.022: the near field covers it); at the large one DirectionalOpacity takes the granular
+   * drum from 0.050 (largest error 0.31) to 0.031 (0.18) and the closed shell of TestAOMapper.py
+   * from A = 0.52 to 0.19 inside (0.03 with 32 cones), but the compact proteins from 0.033 / 0.029
+   * to 0.060 / 0.053, too dark: coarse voxels that hold the molecule's own surface below a
+   * cone read as opaque to any crossing, and a cone multiplies the transmittances of successive
+   * voxels whose partial covers are correlated in a compact molecule. Weighting the directional
+   * values towards the mean where a voxel's children differ evens the three out (0.035 / 0.033 /
+   * 0.035) but gives the shell back (A = 0.43): locally a layer and a molecule's surface are the
+   * same. Hence the default MeanDensity; DirectionalOpacity for shells, membranes, vesicles and
+   * loose granular packings. The frame costs the same (1tii.pdb at 1024²: 625 against 644 ms,
+   * the medians of one run).
    * The scene is rebuilt when this changes; DirectionalOpacity adds 6 bytes per voxel of GPU
    * memory and one more pyramid pass to the build.
    */

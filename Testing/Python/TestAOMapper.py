@@ -133,13 +133,13 @@ def case_closed():
     check(np.isfinite(A).all(), "RayCast: the shell fills the view")
     # Cone tracing on a mean-density pyramid sees through a shell one sphere thick at coarse
     # levels (documented at SetConeLevelBias): the shell is 4.2 radii away, beyond the exact near
-    # field (NearFieldLength 2.5), so with the defaults A is far from 0 (measured 0.53; cones
+    # field (NearFieldLength 2.5), so with the defaults A is far from 0 (measured 0.52; cones
     # only: 0.70), with 32 cones reading 2 levels finer it is within CONE_CLOSED.
     A = v.render_ao("ConeTraced")
     default = v.around(A, [0, 0, 1.0], 2)
     check(default < 0.6, f"ConeTraced defaults: A = {default:.4f} inside the shell (known dilution, < 0.6)")
     # The directional opacity pyramid keeps the crossed shell opaque at coarse levels: with the
-    # other defaults A falls to a third (measured 0.18; the 6 cones' gaps between the shell's
+    # other defaults A falls to a third (measured 0.19; the 6 cones' gaps between the shell's
     # spheres remain), and to 0.03 with 32 cones, without reading finer levels.
     v.mapper.SetConePyramidToDirectionalOpacity()
     A = v.render_ao("ConeTraced")
