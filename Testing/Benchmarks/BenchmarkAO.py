@@ -4,7 +4,7 @@ Embree reference (Testing/Reference), on one turned view of real data.
 
     PYTHONPATH=build/lib/python3/dist-packages Utilities/with-xvfb.sh /usr/bin/python3 \\
         Testing/Benchmarks/BenchmarkAO.py [--size 1024] [--ref-rays 1024] [--runs 5] \\
-        [--data Data/1tii.pdb] [--view 35,25,20] [--near 32/2.5,0/0] \\
+        [--data Data/1tii.pdb] [--view 35,25,20] [--near 32/2.5,0/0] [--pyramids 0,1] \\
         [--reference build/bin/ParticleAOReferenceAO] \\
         [--plots Testing/Benchmarks]
 
@@ -115,6 +115,9 @@ def main():
                    help="near fields, rays/length in largest radii (0/0 = none; the first is pictured)")
     p.add_argument("--ray-counts", default="1,4,16,64",
                    help="RayCast rays per pixel to time against the reference (one render each)")
+    p.add_argument("--pyramids", default="0",
+                   help="ConePyramid values (0 = MeanDensity, the default; 1 = DirectionalOpacity; "
+                        "each rebuilds the scene before its rows)")
     p.add_argument("--sparse", default="1",
                    help="SparseEstimate values to time (1 = on, the default; 0 = every pixel estimates)")
     p.add_argument("--plots", default=None, help="folder for the plot and the pictures")
@@ -198,20 +201,25 @@ def main():
     pictured = None
     m.SetAOModeToConeTraced()
     ours.window.Render()
-    build_ms = m.GetSceneBuildTime()
+    builds = {0: m.GetSceneBuildTime()}  # per ConePyramid: the scene build of its first render
     nears = [tuple(float(v) for v in n.split("/")) for n in args.near.split(",")]
     sparses = [bool(int(v)) for v in args.sparse.split(",")]
-    for (near_rays, near_length), cones, sparse in itertools.product(
-            nears, [int(c) for c in args.cones.split(",")], sparses):
+    pyramids = [int(v) for v in args.pyramids.split(",")]
+    for pyramid, (near_rays, near_length), cones, sparse in itertools.product(
+            pyramids, nears, [int(c) for c in args.cones.split(",")], sparses):
+        m.SetConePyramid(pyramid)
         m.SetNearFieldRays(int(near_rays))
         m.SetNearFieldLength(near_length)
         m.SetSparseEstimate(sparse)
         near = f", near {int(near_rays)} rays {near_length:g} r" if near_rays > 0 else ", no near field"
         near += "" if sparse else ", every pixel"
+        near += ", directional opacity" if pyramid == 1 else ""
         for aperture in [float(a) for a in args.apertures.split(",")]:
             m.SetNumberOfCones(cones)
             m.SetConeAperture(aperture)
             ours.window.Render()  # a new aperture may need other pyramid levels: build them first
+            if pyramid not in builds:
+                builds[pyramid] = m.GetSceneBuildTime()
             times, passes = [], []
             for _ in range(args.runs):
                 times.append(ours.timed_render(m.Modified))
@@ -221,10 +229,12 @@ def main():
             split = [statistics.median(p[i] for p in passes) for i in range(3)]
             label = (f"ConeTraced {cones} cones, aperture {'auto' if aperture == 0 else f'{aperture:g} deg'}"
                      + near)
-            key = f"{cones}/{aperture:g}" + (f" n{int(near_rays)}/{near_length:g}" if near_rays > 0 else " n0")
+            key = (f"{cones}/{aperture:g}" + (f" n{int(near_rays)}/{near_length:g}" if near_rays > 0 else " n0")
+                   + (" dir" if pyramid == 1 else ""))
             rows.append((label, statistics.median(times), split, rmse, rmse_c, worst, key + ("" if sparse else " e"),
                          ex_rmse, ex_mean))
-            if args.plots and cones == default_cones and aperture == 0 and sparse and pictured is None:
+            if (args.plots and cones == default_cones and aperture == 0 and sparse and pyramid == 0
+                    and pictured is None):
                 ours.window.Render()
                 ours.png(os.path.join(args.plots, "ao-conetraced.png"))
                 pictured = label
@@ -265,7 +275,8 @@ def main():
         e = (f"{rmse:.4f} | {rmse_c:.4f} | {worst:.3f}") if rmse is not None else "- | - | -"
         x = f"{ex[1]:.4f} | {ex[2]:+.4f}" if len(ex) == 3 else "- | -"
         print(f"| {label} | {ms:.0f} | {s} | {e} | {x} |")
-    print(f"\nConeTraced scene build (hash grid + pyramid, once per data change): {build_ms:.0f} ms")
+    print("\nConeTraced scene build (hash grid + pyramid, once per data change): " + ", ".join(
+        f"{'directional opacity' if k == 1 else 'mean density'} {v:.0f} ms" for k, v in sorted(builds.items())))
     ssao128 = [r for r in rows if r[0] == "vtkSSAOPass kernel 128"][0]
     ssao32 = [r for r in rows if r[0] == "vtkSSAOPass kernel 32"][0]
     cones = [r for r in rows if r[0].startswith("ConeTraced")]
