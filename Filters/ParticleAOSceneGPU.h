@@ -34,6 +34,16 @@ class vtkPointSet;
 namespace particleao
 {
 
+/// Which pyramids SceneGPU::Build makes: the mean density's always; the directional opacity's
+/// too for Directional, and for Automatic when the spheres hardly overlap (a packing:
+/// UsesDirectional below).
+enum class PyramidKind
+{
+  Mean,
+  Directional,
+  Automatic
+};
+
 class PARTICLEAOFILTERS_EXPORT SceneGPU
 {
 public:
@@ -47,11 +57,12 @@ public:
    * and `levels` (0 = all) are the voxelizer's; `pyramid` false builds only the hash grid (what
    * ray casting needs). Call with a GL 4.3 context current; throws std::runtime_error with the
    * reason (invalid particles, a grid beyond GL limits, a GL error). `gridBounds` (nullptr =
-   * the box of the input's spheres) is the box the voxel grid is laid over. `directional` adds
-   * the directional opacity pyramid (DirectionalTexture) next to the density's.
+   * the box of the input's spheres) is the box the voxel grid is laid over. `kind` says whether
+   * the directional opacity pyramid (DirectionalTexture) is built next to the density's.
    */
   void Build(vtkPointSet* input, const char* radiusArray, double radius, int resolution,
-    int levels, bool pyramid, const double* gridBounds = nullptr, bool directional = false);
+    int levels, bool pyramid, const double* gridBounds = nullptr,
+    PyramidKind kind = PyramidKind::Mean);
   /// Free every GL object (the context must be current).
   void Release();
 
@@ -76,6 +87,18 @@ public:
   /// along x, y and z (BuildDirectionalPyramidCPU in ParticleAOVoxelGrid.h; on the GPU
   /// glsl/ParticleAOPyramidDownsampleDirectional.glsl).
   unsigned int DirectionalTexture() const;
+  /// The last pyramid's union fraction: the clamped level-0 density's volume (sum of min(1, d)
+  /// times h^3: the spheres' union, but for voxels they cover partly, where overlaps still add
+  /// up) over the sum of the spheres' volumes; 1 when no two overlap, about 0.4-0.8 for
+  /// molecules (atoms overlap their bonded neighbours). Computed for Automatic only (else -1).
+  double UnionFraction() const;
+  /// Automatic's rule: the directional pyramid for spheres whose union fraction is at least
+  /// this (spheres that hardly overlap: a granular or colloidal packing, porous at the scale of
+  /// a few spheres, where a crossing's opacity compounds; the mean density for molecules, whose
+  /// overlapping atoms make a solid with a surface). Measured: il2, adk, 1tii, rho.pdb,
+  /// adk_oplsaa.gro 0.41-0.76; the drum 1.00.
+  static constexpr double DirectionalUnionFraction = 0.9;
+  static bool UsesDirectional(PyramidKind kind, double unionFraction);
   const double* VoxelOrigin() const;
   double VoxelSize() const;
   const int* PaddedDims() const;

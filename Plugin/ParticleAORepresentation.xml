@@ -52,7 +52,7 @@
           data's units. 0 = 4 times the largest particle radius.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="NumberOfCones" label="Number Of Cones" command="SetNumberOfCones"
-        number_of_elements="1" default_values="6">
+        number_of_elements="1" default_values="9">
         <IntRangeDomain name="range" min="1" max="32"/>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AOMode"
@@ -105,10 +105,11 @@
           0 is slightly more accurate on compact molecules.</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="ConePyramid" label="Cone Pyramid" command="SetConePyramid"
-        number_of_elements="1" default_values="0" panel_visibility="advanced">
+        number_of_elements="1" default_values="2" panel_visibility="advanced">
         <EnumerationDomain name="enum">
           <Entry value="0" text="Mean Density"/>
           <Entry value="1" text="Directional Opacity"/>
+          <Entry value="2" text="Automatic"/>
         </EnumerationDomain>
         <Hints>
           <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AOMode"
@@ -117,7 +118,9 @@
         <Documentation>Cone Traced: what the cones read beyond the near field. Mean Density: the
           mean density of each coarse voxel. Directional Opacity: each coarse voxel's opacity
           when crossed along x, y or z, which keeps thin closed layers (shells, membranes) and
-          loose granular packings opaque to the cones, but darkens compact molecules.</Documentation>
+          loose granular packings opaque to the cones, but darkens compact molecules. Automatic
+          (default): Directional Opacity when the spheres hardly overlap (a granular packing),
+          else Mean Density (molecules).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="VoxelResolution" label="Voxel Resolution"
         command="SetVoxelResolution" number_of_elements="1" default_values="64"

@@ -127,7 +127,7 @@ struct vtkParticleAOMapper::Internals
     settings.TanHalfAperture = TanHalfAperture(settings.Cones);
     settings.LevelBias = self.ConeLevelBias;
     settings.NearRays = self.NearFieldRays;
-    settings.Directional = self.ConePyramid == DIRECTIONAL_OPACITY;
+    settings.Directional = this->Scene.DirectionalTexture() != 0; // the scene's choice
     settings.NearLength = std::min(self.AORadiusUsed, self.NearFieldLength * this->LargestRadius);
     this->ConeTraced.SetSettings(settings);
     return this->ConeTraced;
@@ -213,6 +213,21 @@ void vtkParticleAOMapper::SetAOScene(vtkPointSet* occluders, const double gridBo
   std::copy(gridBounds, gridBounds + 6, impl.SceneBounds);
   impl.SceneMaxRadius = maxRadius;
   this->Modified();
+}
+
+int vtkParticleAOMapper::GetConePyramidUsed() const
+{
+  const Internals& impl = *this->Impl;
+  if (!impl.SceneBuilt || !impl.Scene.PyramidTexture())
+  {
+    return -1;
+  }
+  return impl.Scene.DirectionalTexture() ? DIRECTIONAL_OPACITY : MEAN_DENSITY;
+}
+
+double vtkParticleAOMapper::GetSceneUnionFraction() const
+{
+  return this->Impl->SceneBuilt ? this->Impl->Scene.UnionFraction() : -1.0;
 }
 
 void vtkParticleAOMapper::ClearAOScene()
@@ -400,7 +415,10 @@ bool vtkParticleAOMapper::UpdateScene(vtkOpenGLRenderWindow* window, vtkPolyData
     impl.Scene.Build(scene, sceneRadii ? this->RadiusArrayName.c_str() : "", this->Radius,
       this->VoxelResolution, levels, this->AOMode == CONE_TRACED,
       impl.Occluders ? impl.SceneBounds : nullptr,
-      this->AOMode == CONE_TRACED && this->ConePyramid == DIRECTIONAL_OPACITY);
+      this->AOMode != CONE_TRACED        ? particleao::PyramidKind::Mean
+        : this->ConePyramid == AUTOMATIC ? particleao::PyramidKind::Automatic
+        : this->ConePyramid == DIRECTIONAL_OPACITY ? particleao::PyramidKind::Directional
+                                                   : particleao::PyramidKind::Mean);
     impl.SceneBuilt = true;
     impl.SceneError.clear();
     ++this->SceneBuilds;
@@ -773,7 +791,10 @@ void vtkParticleAOMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "ConeAperture: " << this->ConeAperture << "\n";
   os << indent << "ConeLevelBias: " << this->ConeLevelBias << "\n";
   os << indent << "ConePyramid: "
-     << (this->ConePyramid == DIRECTIONAL_OPACITY ? "DirectionalOpacity" : "MeanDensity") << "\n";
+     << (this->ConePyramid == AUTOMATIC         ? "Automatic"
+          : this->ConePyramid == DIRECTIONAL_OPACITY ? "DirectionalOpacity"
+                                                     : "MeanDensity")
+     << " (used: " << this->GetConePyramidUsed() << ")\n";
   os << indent << "NearFieldRays: " << this->NearFieldRays << "\n";
   os << indent << "NearFieldLength: " << this->NearFieldLength << "\n";
   os << indent << "SparseEstimate: " << this->SparseEstimate << "\n";

@@ -107,9 +107,13 @@ public:
 
   ///@{
   /**
-   * ConeTraced: number of cones (1...32, default 6: RESULTS.md, 9 or 16 are hardly more exact and
-   * 1.5 or 2.2 times slower) and each cone's full opening angle in
+   * ConeTraced: number of cones (1...32, default 9) and each cone's full opening angle in
    * degrees (0 = automatic, default: cones of equal solid angle 2 pi / n; at most 160).
+   * Why 9: on the AO accuracy suite (TestAOAccuracy.py, 14 views of il2, adk and the drum) at the
+   * larger radius the worst view's RMSE is 0.033 / 0.029 / 0.031 with 6 cones and 0.029 / 0.028 /
+   * 0.028 with 9 (largest errors 0.20 -> 0.17), for +5 % frame at 1024^2 (BenchmarkAOSetting
+   * NumberOfCones 6,9: 565 -> 591 ms); at the smaller radius the near field covers R and the
+   * cones change nothing. A near field of 3 radii instead is as exact for +11 % (RESULTS.md).
    */
   vtkSetClampMacro(NumberOfCones, int, 1, 32);
   vtkGetMacro(NumberOfCones, int);
@@ -134,17 +138,23 @@ public:
   enum ConePyramidKind
   {
     MEAN_DENSITY = 0,
-    DIRECTIONAL_OPACITY = 1
+    DIRECTIONAL_OPACITY = 1,
+    AUTOMATIC = 2
   };
   ///@{
   /**
    * ConeTraced: the pyramid the cones read beyond the near field.
-   *  - MeanDensity (default): each coarser voxel the mean density of its 8 children, read as the
-   *    opacity of one crossing of it (DESIGN.md's pyramid).
+   *  - MeanDensity: each coarser voxel the mean density of its 8 children, read as the opacity
+   *    of one crossing of it (DESIGN.md's pyramid).
    *  - DirectionalOpacity: a second pyramid of 3 values per voxel, its opacity when crossed along
    *    x, y and z (1 - the mean over the 4 pairs of children along that axis of the pair's
    *    transmittance); a cone of direction d reads d_x^2 o_x + d_y^2 o_y + d_z^2 o_z. A layer
    *    crossed across stays opaque at every level, where the mean dilutes it.
+   *  - Automatic (default): DirectionalOpacity when the spheres hardly overlap (the volume of
+   *    their union, as the clamped density sees it, at least 0.9 of the sum of their volumes:
+   *    a granular or colloidal packing),
+   *    else MeanDensity (molecules: 0.4-0.8, their bonded atoms overlap). GetConePyramidUsed()
+   *    says which the last scene build chose.
    * Measured on the accuracy suite (TestAOAccuracy.py, 14 turned views; RESULTS.md, issue 18):
    * at the small AO radius both give the same worst RMSE (il2 / adk / drum 0.019 / 0.018 /
    * 0.022: the near field covers it); at the large one DirectionalOpacity takes the granular
@@ -155,16 +165,34 @@ public:
    * voxels whose partial covers are correlated in a compact molecule. Weighting the directional
    * values towards the mean where a voxel's children differ evens the three out (0.035 / 0.033 /
    * 0.035) but gives the shell back (A = 0.43): locally a layer and a molecule's surface are the
-   * same. Hence the default MeanDensity; DirectionalOpacity for shells, membranes, vesicles and
-   * loose granular packings. The frame costs the same (1tii.pdb at 1024²: 625 against 644 ms,
-   * the medians of one run).
+   * same. Hence Automatic, which picks by what tells the two apart over the whole scene (suite
+   * at the large radius with it: 0.033 / 0.029 / 0.031 with 6 cones, largest errors 0.20 / 0.16 /
+   * 0.18; 0.029 / 0.028 / 0.028 with the default 9, largest errors 0.15 / 0.14 / 0.17; the
+   * numbers before this paragraph are 6 cones'). Where it errs: a lone large sphere above a
+   * plane of small disjoint ones (TestAOMapper.py's analytic case) is directional, and 0.044-0.092
+   * too dark under it, where MeanDensity is within 0.043 (one solid sphere's crossed opacity is
+   * counted again at each overlapping step of a cone).
+   * Checked on scenes that did not choose the rule (BenchmarkConePyramid.py, worst RMSE mean /
+   * directional): RSA packings of disjoint spheres 0.075 / 0.069 (monodisperse) and 0.051 /
+   * 0.029 (polydisperse), directional chosen; 1tii.pdb 0.032 / 0.055 and rho.pdb 0.031 / 0.042,
+   * mean chosen. A shell of overlapping spheres (a vesicle, a membrane) gets MeanDensity:
+   * DirectionalOpacity must be asked for. The frame costs the same (1tii.pdb at 1024²: 625
+   * against 644 ms, the medians of one run); Automatic reads level 0 back once per build where
+   * the GPU voxelizes it.
    * The scene is rebuilt when this changes; DirectionalOpacity adds 6 bytes per voxel of GPU
    * memory and one more pyramid pass to the build.
    */
-  vtkSetClampMacro(ConePyramid, int, MEAN_DENSITY, DIRECTIONAL_OPACITY);
+  vtkSetClampMacro(ConePyramid, int, MEAN_DENSITY, AUTOMATIC);
   vtkGetMacro(ConePyramid, int);
   void SetConePyramidToMeanDensity() { this->SetConePyramid(MEAN_DENSITY); }
   void SetConePyramidToDirectionalOpacity() { this->SetConePyramid(DIRECTIONAL_OPACITY); }
+  void SetConePyramidToAutomatic() { this->SetConePyramid(AUTOMATIC); }
+  /// MEAN_DENSITY or DIRECTIONAL_OPACITY: what the last ConeTraced scene build used (-1 before).
+  int GetConePyramidUsed() const;
+  /// Automatic's measure of the last scene build: the clamped level-0 density's volume (the
+  /// spheres' union, but for partly covered voxels) over the sum of the spheres' volumes (1: no
+  /// two overlap; -1 when not Automatic or before a build).
+  double GetSceneUnionFraction() const;
   ///@}
 
   ///@{
@@ -373,10 +401,10 @@ protected:
   int AOMode = NONE;
   double AORadius = 0.0;
   double AORadiusUsed = 0.0;
-  int NumberOfCones = 6;
+  int NumberOfCones = 9;
   double ConeAperture = 0.0;
   double ConeLevelBias = 0.0;
-  int ConePyramid = MEAN_DENSITY;
+  int ConePyramid = AUTOMATIC;
   int NearFieldRays = 32;
   double NearFieldLength = 2.5;
   bool SparseEstimate = true;

@@ -36,6 +36,7 @@ struct SceneGPU::Internals
   double GridMs = 0, VoxelizeMs = 0, PyramidMs = 0;
   std::string Renderer;
   bool CPUDensity = false; // the last pyramid was voxelized on the CPU
+  double UnionFraction = -1.0;
 
   void ReleaseTexture()
   {
@@ -118,6 +119,23 @@ void FillLevel(GLuint texture, int level, GLenum format, const int dims[3], GLui
     GL_TEXTURE_3D, level, 0, 0, 0, dims[0], dims[1], dims[2], format, GL_FLOAT, data);
 }
 
+// The spheres' union volume (the clamped level-0 density summed) over the sum of their volumes.
+double UnionFractionOf(const std::vector<float>& level0, double spacing, const ParticleSet& particles)
+{
+  double covered = 0.0, spheres = 0.0;
+  for (float d : level0)
+  {
+    covered += std::min(1.0f, std::max(0.0f, d));
+  }
+  for (std::size_t i = 0; i < particles.Count; ++i)
+  {
+    const double r = particles.XYZR[4 * i + 3];
+    spheres += r * r * r;
+  }
+  spheres *= 4.0 / 3.0 * 3.14159265358979323846;
+  return spheres > 0.0 ? covered * spacing * spacing * spacing / spheres : 1.0;
+}
+
 // Where the density is voxelized: PARTICLEAO_SCENE_VOXELIZER=cpu|gpu, else the CPU under a GL
 // that runs on the CPU itself (Mesa's llvmpipe, softpipe, swrast; SwiftShader), where the CPU
 // kernels (every core, exact coverage by octant volumes) are several times faster than the same
@@ -136,7 +154,7 @@ bool VoxelizeOnCPU(const std::string& renderer)
 }
 
 void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius, int resolution,
-  int levels, bool pyramid, const double* gridBounds, bool directional)
+  int levels, bool pyramid, const double* gridBounds, PyramidKind kind)
 {
   Internals& impl = *this->Impl;
   // VTK's render context: GLX under glvnd shares EGL's dispatch, so the loader as for EGL.
@@ -178,6 +196,8 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
   impl.Grid.Build(particles.XYZR.data(), particles.Count, impl.Layout, maxBlock, times);
   impl.GridMs = times.Total();
   impl.VoxelizeMs = impl.PyramidMs = 0.0;
+  impl.UnionFraction = -1.0;
+  bool directional = kind == PyramidKind::Directional;
   if (!pyramid)
   {
     impl.ReleaseTexture();
@@ -204,6 +224,11 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
       std::vector<float> level0 = GatherOctantCPU(cpuGrid, frame, nullptr, voxels.Spacing);
       impl.VoxelizeMs = NowMs() - t;
       t = NowMs();
+      if (kind == PyramidKind::Automatic)
+      {
+        impl.UnionFraction = UnionFractionOf(level0, voxels.Spacing, particles);
+        directional = UsesDirectional(kind, impl.UnionFraction);
+      }
       if (directional)
       {
         cpuDirectional = BuildDirectionalPyramidCPU(level0, voxels.Dims, levels);
@@ -222,6 +247,12 @@ void SceneGPU::Build(vtkPointSet* input, const char* radiusArray, double radius,
       impl.Voxelizer.Voxelize(impl.Grid, frame, vs, VoxelizerGPU::Method::ScatterSorted,
         atomicFloat, maxBlock, impl.VoxelizeMs);
       impl.Voxelizer.BuildPyramid(levels, impl.PyramidMs);
+      if (kind == PyramidKind::Automatic)
+      {
+        impl.UnionFraction =
+          UnionFractionOf(impl.Voxelizer.ReadLevel(0), voxels.Spacing, particles);
+        directional = UsesDirectional(kind, impl.UnionFraction);
+      }
       if (directional)
       {
         impl.Voxelizer.BuildDirectionalPyramid(impl.PyramidMs);
@@ -339,6 +370,15 @@ unsigned int SceneGPU::PyramidTexture() const
 unsigned int SceneGPU::DirectionalTexture() const
 {
   return this->Impl->DirTexture;
+}
+double SceneGPU::UnionFraction() const
+{
+  return this->Impl->UnionFraction;
+}
+bool SceneGPU::UsesDirectional(PyramidKind kind, double unionFraction)
+{
+  return kind == PyramidKind::Directional ||
+    (kind == PyramidKind::Automatic && unionFraction >= DirectionalUnionFraction);
 }
 const double* SceneGPU::VoxelOrigin() const
 {

@@ -341,10 +341,16 @@ std::vector<std::vector<float>> VoxelizerGPU::ReadLevels() const
   std::vector<std::vector<float>> out;
   for (std::size_t l = 0; l < this->Impl->Levels.size(); ++l)
   {
-    const std::array<int, 3>& d = this->Impl->Dims[l];
-    out.emplace_back(std::size_t(d[0]) * d[1] * d[2]);
-    this->Impl->Levels[l].Read(out.back().data(), 4 * out.back().size());
+    out.push_back(this->ReadLevel(l));
   }
+  return out;
+}
+
+std::vector<float> VoxelizerGPU::ReadLevel(std::size_t i) const
+{
+  const std::array<int, 3>& d = this->Impl->Dims[i];
+  std::vector<float> out(std::size_t(d[0]) * d[1] * d[2]);
+  this->Impl->Levels[i].Read(out.data(), 4 * out.size());
   return out;
 }
 

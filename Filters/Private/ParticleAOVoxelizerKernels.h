@@ -177,6 +177,8 @@ public:
   unsigned int DirectionalLevelBuffer(std::size_t i) const;
   /// Every level, read back.
   std::vector<std::vector<float>> ReadLevels() const;
+  /// Level `i`, read back.
+  std::vector<float> ReadLevel(std::size_t i) const;
   /// Dimensions of each level of the last BuildPyramid.
   const std::vector<std::array<int, 3>>& LevelDims() const;
   /// GL buffer of level `i` (float per voxel) for kernels that read it (the AO mapper).

@@ -132,7 +132,8 @@ set_tests_properties(Python.CommandLine PROPERTIES ENVIRONMENT "${python_env}" L
 # shell, sphere above a plane), against a CPU ray caster on real data, 1/sqrt(rays), rebuild
 # counts. Rendering: run under Xvfb (Utilities/test.sh does).
 particleao_python_cases(AO. TestAOMapper.py
-  CASES open closed analytic cpu_reference convergence rebuilds scene_cpu_gpu cone_vs_ray compose
+  CASES open closed analytic cpu_reference convergence rebuilds scene_cpu_gpu pyramid_automatic
+        cone_vs_ray compose
   LABELS ao x FAIL ${fail_on_vtk_messages})
 
 # The mapper under stress (label stress as well): repeated renders with changing data (no GPU or

@@ -13,13 +13,14 @@ Per view, over the pixels both images cover:
                                        90 % of the suite's time, so not on all 14)
 and the two images cover the same pixels (at most 0.5 % of them differ, silhouettes only).
 The ConeTraced bars are per data set and AO radius (CONE, CONE_MAX): at the smaller radius
-issue 18's (RMSE 0.03, largest error 0.25) on every view; at the larger one issue 13's RMSE 0.06
-(issue 18's 0.03 is not met there yet). The mean-error bars are the present estimator's with a
-margin. The near field (the mapper's NearFieldRays, NearFieldLength: 32 thick rays against the
+issue 18's (RMSE 0.03, largest error 0.25) on every view, at both radii (the larger radius holds
+it with the mapper's 9 cones: 0.028-0.029; with 6 cones 0.029-0.033 fails it). The mean-error bars are
+the present estimator's with a margin. The near field (the mapper's NearFieldRays, NearFieldLength: 32 thick rays against the
 spheres within 2.5 radii, whose covers come from a table) reaches the whole AO radius at the
-smaller radius; at the larger one the error left is the far field's, beyond 2.5 radii: the
-mean-density pyramid leaves the granular drum too bright (mean error +0.02 to +0.03, largest
-errors 0.31) and the proteins' RMSE at 0.029-0.033. With the near field's 16 rays of the last release (NearFieldRays
+smaller radius; at the larger one the error left is the far field's, beyond 2.5 radii: with the
+mapper's ConePyramid Automatic the proteins read the mean-density pyramid and the granular drum
+the directional opacity pyramid (the mean density left it too bright, RMSE 0.050, largest
+errors 0.31). With the near field's 16 rays of the last release (NearFieldRays
 16) il2's and the drum's smaller radius fail the 0.03 bar (0.032, 0.039); without a near field the RMSE is 0.064-0.072 on
 the proteins and 0.11-0.15 on the drum, and every data set fails.
 The reference uses 32 x 32 stratified cosine-weighted rays per pixel (its own error is far below
@@ -50,14 +51,17 @@ DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__),
 SIZE = (128, 128)
 RAY_RMSE, RAY_MEAN, COVER = 0.02, 0.01, 0.005
 # (Data set, radius index) -> ConeTraced (RMSE, |mean error|, largest |A - reference| of a pixel)
-# bars. Measured (worst view): il2 0.019 / 0.033 RMSE, adk 0.018 / 0.029, drum 0.022 / 0.050;
-# largest errors il2 0.13 / 0.20, adk 0.13 / 0.16, drum 0.16 / 0.31 (the far field's); mean error
-# of the worst view at the larger radius il2 -0.006, adk -0.009, drum +0.031 (the far footprints'
-# clearance of the tangent plane, glsl/ParticleAOConeTracedEstimatorFS.glsl, took the proteins'
-# from -0.019 / -0.018 and the drum's from +0.026: its bar 0.03 -> 0.035).
-CONE = {("il2", 0): (0.03, 0.02, 0.25), ("il2", 1): (0.06, 0.04, 0.25),
-        ("adk", 0): (0.03, 0.02, 0.25), ("adk", 1): (0.06, 0.04, 0.25),
-        ("drum", 0): (0.03, 0.02, 0.25), ("drum", 1): (0.06, 0.035, 0.35)}
+# bars: issue 18's RMSE 0.03 and largest error 0.25 everywhere. Measured (worst view, the
+# defaults: 9 cones, ConePyramid Automatic): il2 0.019 / 0.029 RMSE, adk 0.018 / 0.028, drum
+# 0.022 / 0.028; largest errors il2 0.13 / 0.15, adk 0.13 / 0.14, drum 0.16 / 0.17 (the far
+# field's); mean error of the worst view at the larger radius il2 -0.010, adk -0.012, drum
+# -0.013. With 6 cones the larger radius is 0.033 / 0.029 / 0.031 (il2 and the drum fail). The
+# drum's larger radius is Automatic's DirectionalOpacity (its spheres do not overlap); with the
+# mean density (6 cones) it is 0.050 / 0.31 / +0.031 and fails. The proteins' mean errors were
+# -0.019 / -0.018 before the far footprints cleared the tangent plane by a quarter footprint.
+CONE = {("il2", 0): (0.03, 0.02, 0.25), ("il2", 1): (0.03, 0.02, 0.25),
+        ("adk", 0): (0.03, 0.02, 0.25), ("adk", 1): (0.03, 0.02, 0.25),
+        ("drum", 0): (0.03, 0.02, 0.25), ("drum", 1): (0.03, 0.02, 0.25)}
 RAYS, RAYS_PER_FRAME, REFERENCE_RAYS_SQRT = 1024, 16, 32
 RAY_VIEWS = ("default", "random0", "random1", "actor-rotated", "actor-scaled")
 

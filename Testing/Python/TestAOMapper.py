@@ -83,7 +83,11 @@ RAY_TOP = 0.01  # a pixel centre lies up to half a pixel from the top point: nei
 # ConeTraced, measured with the defaults: 0.000 (lone sphere), 0.020 (plane; 0.048 with the far cones'
 # footprints not lifted off the tangent plane, which fails this bar); cones only: 0.042, 0.089.
 CONE_OPEN = 0.035
-CONE_ANALYTIC = 0.07  # measured at most 0.056 with 6 cones (0.065 with the footprints not lifted)
+CONE_ANALYTIC = 0.07  # MeanDensity: measured at most 0.043 (9 cones; 0.065 with the footprints not lifted)
+# DirectionalOpacity (what Automatic picks here: the spheres do not overlap) is darker by 0.044 to
+# 0.092 under the floating sphere (6 or 9 cones): a solid sphere's crossed opacity counted again at
+# each overlapping step of a cone, where the step correction assumes an uncorrelated medium.
+CONE_ANALYTIC_DIRECTIONAL = 0.10
 CONE_CLOSED = 0.05  # 32 cones, 2 levels finer (measured 0.007); defaults: see case_closed
 
 
@@ -133,20 +137,24 @@ def case_closed():
     check(np.isfinite(A).all(), "RayCast: the shell fills the view")
     # Cone tracing on a mean-density pyramid sees through a shell one sphere thick at coarse
     # levels (documented at SetConeLevelBias): the shell is 4.2 radii away, beyond the exact near
-    # field (NearFieldLength 2.5), so with the defaults A is far from 0 (measured 0.52; cones
-    # only: 0.70), with 32 cones reading 2 levels finer it is within CONE_CLOSED.
+    # field (NearFieldLength 2.5), so with the defaults A is far from 0 (measured 0.38 with
+    # 9 cones, 0.52 with 6; cones only: 0.70): the shell's spheres overlap, so Automatic reads the
+    # mean density, which dilutes the layer. With 32 cones reading 2 levels finer it is within
+    # CONE_CLOSED.
     A = v.render_ao("ConeTraced")
     default = v.around(A, [0, 0, 1.0], 2)
     check(default < 0.6, f"ConeTraced defaults: A = {default:.4f} inside the shell (known dilution, < 0.6)")
+    check(v.mapper.GetConePyramidUsed() == v.mapper.MEAN_DENSITY, "Automatic: MeanDensity (overlapping spheres)")
     # The directional opacity pyramid keeps the crossed shell opaque at coarse levels: with the
-    # other defaults A falls to a third (measured 0.19; the 6 cones' gaps between the shell's
-    # spheres remain), and to 0.03 with 32 cones, without reading finer levels.
+    # other defaults A falls to a quarter (measured 0.089 with 9 cones, 0.19 with 6: the cones'
+    # gaps between the shell's spheres remain), and to 0.03 with 32 cones, without reading finer
+    # levels.
     v.mapper.SetConePyramidToDirectionalOpacity()
     A = v.render_ao("ConeTraced")
     directional = v.around(A, [0, 0, 1.0], 2)
-    check(directional <= 0.25 and directional < default - 0.25,
-          f"ConeTraced DirectionalOpacity: A = {directional:.4f} inside the shell (<= 0.25, "
-          f"mean density's {default:.4f} - 0.25)")
+    check(directional <= 0.15 and directional < default - 0.2,
+          f"ConeTraced DirectionalOpacity: A = {directional:.4f} inside the shell (<= 0.15, "
+          f"mean density's {default:.4f} - 0.2)")
     v.mapper.SetNumberOfCones(32)
     A = v.render_ao("ConeTraced")
     centre = v.around(A, [0, 0, 1.0], 2)
@@ -173,11 +181,16 @@ def case_analytic():
     v.mapper.SetAORadius(9.0)
     points = [[x, y, r] for x, y in [(3, 0), (0, 4), (-5, 0), (3, 3), (0, -6)]]
     exact = [1.0 - form_factor(p, big, a) for p in points]
-    for mode, tol in (("RayCast", RAY_MC), ("ConeTraced", CONE_ANALYTIC)):
+    for mode, kind, tol in (("RayCast", "", RAY_MC), ("ConeTraced", "MeanDensity", CONE_ANALYTIC),
+                            ("ConeTraced", "DirectionalOpacity", CONE_ANALYTIC_DIRECTIONAL),
+                            ("ConeTraced", "Automatic", CONE_ANALYTIC_DIRECTIONAL)):
+        if kind:
+            getattr(v.mapper, "SetConePyramidTo" + kind)()
         A = v.render_ao(mode, rays=512, per_frame=4)
         got = [v.around(A, p, 1) for p in points]
         for p, e, g in zip(points, exact, got):
-            check(abs(g - e) <= tol, f"{mode}: top point {p[:2]}: A = {g:.4f}, exact {e:.4f} (tolerance {tol})")
+            check(abs(g - e) <= tol, f"{mode} {kind}: top point {p[:2]}: A = {g:.4f}, exact {e:.4f} (tolerance {tol})")
+    check(v.mapper.GetConePyramidUsed() == 1, "Automatic picks DirectionalOpacity (disjoint spheres)")
     check(not v.log["warnings"], "no warnings (loop budget)")
 
 
@@ -330,6 +343,62 @@ def case_scene_cpu_gpu():
     check(v.mapper.GetSceneDensityOnCPU() == software,
           f"default ({renderer[0].split(':')[-1].strip()}): density on the CPU is "
           f"{v.mapper.GetSceneDensityOnCPU()}")
+
+
+def case_pyramid_automatic():
+    """ConePyramid Automatic picks the directional opacity pyramid for spheres that hardly
+    overlap and the mean density for overlapping ones, by the union fraction (the clamped level-0
+    density's volume over the sum of the spheres' volumes): a lattice of disjoint spheres has
+    exactly 1 (exact coverage); the same lattice with every sphere twice sum(min(1, 2 d)) /
+    (2 sum(d)) over the single lattice's level 0 d (vtkParticleVoxelizer on the same grid; 1/2
+    but for the voxels the spheres cover partly); il2.pdb's atoms 0.535, the granular drum 1.000.
+    On both scene paths (the GPU's level 0 is read back for it). The explicit kinds are kept as
+    asked."""
+    g = np.arange(6) * 2.5
+    lattice = np.array(np.meshgrid(g, g, g, indexing="ij")).reshape(3, -1).T
+    drum = particleao.vtkParticleLAMMPSDumpReader()
+    drum.SetFileName(os.path.join(DATA, "drum.lammpstrj"))
+    drum.UpdateInformation()
+    drum.UpdateTimeStep(drum.GetOutputInformation(0).Get(vtk.vtkStreamingDemandDrivenPipeline.TIME_STEPS())[-1])
+    reader = particleao.vtkParticlePDBReader()
+    reader.SetFileName(os.path.join(DATA, "il2.pdb"))
+    reader.Update()
+    il2 = reader.GetOutput()
+    single = spheres(lattice, np.ones(len(lattice)))
+    voxelizer = particleao.vtkParticleVoxelizer()
+    voxelizer.SetInputData(single)
+    voxelizer.SetResolution(64)  # the mapper's VoxelResolution, over the same bounds
+    voxelizer.SetBackendToCPU()  # no GL context of its own next to the windows
+    voxelizer.Update()
+    d = vtk_to_numpy(voxelizer.GetOutput().GetPointData().GetArray("density")).astype(np.float64)
+    twice = float(np.minimum(1.0, 2.0 * d).sum() / (2.0 * d.sum()))
+    scenes = [("disjoint lattice", single, 1.0, 1e-4, 1),
+              ("lattice twice", spheres(np.vstack([lattice, lattice]), np.ones(2 * len(lattice))), twice, 1e-4, 0),
+              ("il2.pdb", il2, 0.535, 0.005, 0),
+              ("drum", drum.GetOutput(), 1.0, 1e-3, 1)]
+    v = View(single, size=(64, 64))  # one window, its input swapped: as a user loads new data
+    v.mapper.SetAOModeToConeTraced()
+    check(v.mapper.GetConePyramid() == v.mapper.AUTOMATIC, "ConePyramid defaults to Automatic")
+    for where in ("gpu", "cpu"):
+        os.environ["PARTICLEAO_SCENE_VOXELIZER"] = where  # read at each scene build
+        for name, poly, union, tolerance, used in scenes:
+            v.mapper.SetInputData(poly)
+            v.mapper.SetConePyramidToAutomatic()
+            v.renderer.ResetCamera()
+            v.window.Render()
+            got = v.mapper.GetSceneUnionFraction()
+            check(abs(got - union) <= tolerance, f"{where}, {name}: union fraction {got:.5f} ({union} +- {tolerance})")
+            check(v.mapper.GetConePyramidUsed() == used,
+                  f"{where}, {name}: Automatic uses {['MeanDensity', 'DirectionalOpacity'][used]} "
+                  f"(got {v.mapper.GetConePyramidUsed()})")
+            for kind, expected in (("MeanDensity", 0), ("DirectionalOpacity", 1)):
+                getattr(v.mapper, "SetConePyramidTo" + kind)()
+                v.window.Render()
+                check(v.mapper.GetConePyramidUsed() == expected and v.mapper.GetSceneUnionFraction() == -1.0,
+                      f"{where}, {name}: {kind} as asked (used {v.mapper.GetConePyramidUsed()}, "
+                      f"union {v.mapper.GetSceneUnionFraction()})")
+            check(not v.log["errors"] and not v.log["warnings"], f"{where}, {name}: no errors or warnings")
+    del os.environ["PARTICLEAO_SCENE_VOXELIZER"]
 
 
 def case_rebuilds():

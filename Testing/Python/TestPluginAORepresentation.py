@@ -92,7 +92,8 @@ defaults = {
     "NumberOfCones": (display.NumberOfCones, fresh.GetNumberOfCones()),
     "ConeAperture": (display.ConeAperture, fresh.GetConeAperture()),
     "ConeLevelBias": (display.ConeLevelBias, fresh.GetConeLevelBias()),
-    "ConePyramid": (display.ConePyramid, "Mean Density" if fresh.GetConePyramid() == 0 else "?"),
+    "ConePyramid": (display.ConePyramid, {0: "Mean Density", 1: "Directional Opacity",
+                                          2: "Automatic"}[fresh.GetConePyramid()]),
     "NearFieldRays": (display.NearFieldRays, fresh.GetNearFieldRays()),
     "NearFieldLength": (display.NearFieldLength, fresh.GetNearFieldLength()),
     "VoxelResolution": (display.VoxelResolution, fresh.GetVoxelResolution()),
@@ -111,7 +112,7 @@ check(mapper.GetNearFieldRays() == 4 and mapper.GetNearFieldLength() == 3.0,
 display.NearFieldRays = fresh.GetNearFieldRays()
 display.ConePyramid = "Directional Opacity"
 check(mapper.GetConePyramid() == mapper.DIRECTIONAL_OPACITY, "ConePyramid reaches the mapper")
-display.ConePyramid = "Mean Density"
+display.ConePyramid = "Automatic"
 display.NearFieldLength = fresh.GetNearFieldLength()
 
 # 1. AO mode None, shaded: as vtkOpenGLSphereMapper, nothing built.

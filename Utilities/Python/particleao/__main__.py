@@ -481,7 +481,7 @@ def main(argv=None):
                         "(the ground truth); none: no occlusion (default cone)")
     p.add_argument("--ao-radius", type=float, default=0.0, metavar="R",
                    help="only spheres within R occlude (default: 4 x the largest radius)")
-    p.add_argument("--cones", type=int, default=6, help="cones per pixel for --ao cone (1-32, default 6)")
+    p.add_argument("--cones", type=int, default=9, help="cones per pixel for --ao cone (1-32, default 9, the mapper's)")
     p.add_argument("--rays", type=int, default=256, help="rays per pixel for --ao ray (default 256)")
     p.add_argument("--ao-only", action="store_true", help="draw the accessibility as grey, no colours")
     p.add_argument("--color-by", default=None, metavar="ARRAY",
