@@ -134,7 +134,7 @@ def ao_demo(path, out, size):
         print("  skipped: rendering needs an X display (Utilities/demo.sh starts Xvfb)")
         return
     result = subprocess.run([sys.executable, bench, "--data", path, "--size", str(size),
-                             "--ref-rays", "256", "--runs", "3", "--cones", "3,6,16",
+                             "--ref-rays", "256", "--runs", "3", "--cones", "6,9,16",
                              "--apertures", "0", "--plots", out],
                             capture_output=True, text=True)
     lines = [l for l in result.stdout.splitlines() if not l.startswith("plot:")]

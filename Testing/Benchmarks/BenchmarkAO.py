@@ -115,9 +115,9 @@ def main():
                    help="near fields, rays/length in largest radii (0/0 = none; the first is pictured)")
     p.add_argument("--ray-counts", default="1,4,16,64",
                    help="RayCast rays per pixel to time against the reference (one render each)")
-    p.add_argument("--pyramids", default="0",
-                   help="ConePyramid values (0 = MeanDensity, the default; 1 = DirectionalOpacity; "
-                        "each rebuilds the scene before its rows)")
+    p.add_argument("--pyramids", default="2",
+                   help="ConePyramid values (0 = MeanDensity; 1 = DirectionalOpacity; 2 = Automatic, "
+                        "the default; each rebuilds the scene before its rows)")
     p.add_argument("--sparse", default="1",
                    help="SparseEstimate values to time (1 = on, the default; 0 = every pixel estimates)")
     p.add_argument("--plots", default=None, help="folder for the plot and the pictures")
@@ -198,10 +198,11 @@ def main():
 
     # ConeTraced configurations; the picture is of the default cone count (else the last row).
     default_cones = particleao.vtkParticleAOMapper().GetNumberOfCones()
+    default_pyramid = particleao.vtkParticleAOMapper().GetConePyramid()
     pictured = None
     m.SetAOModeToConeTraced()
     ours.window.Render()
-    builds = {0: m.GetSceneBuildTime()}  # per ConePyramid: the scene build of its first render
+    builds = {m.GetConePyramid(): m.GetSceneBuildTime()}  # per ConePyramid: its first scene build
     nears = [tuple(float(v) for v in n.split("/")) for n in args.near.split(",")]
     sparses = [bool(int(v)) for v in args.sparse.split(",")]
     pyramids = [int(v) for v in args.pyramids.split(",")]
@@ -213,11 +214,12 @@ def main():
         m.SetSparseEstimate(sparse)
         near = f", near {int(near_rays)} rays {near_length:g} r" if near_rays > 0 else ", no near field"
         near += "" if sparse else ", every pixel"
-        near += ", directional opacity" if pyramid == 1 else ""
         for aperture in [float(a) for a in args.apertures.split(",")]:
             m.SetNumberOfCones(cones)
             m.SetConeAperture(aperture)
             ours.window.Render()  # a new aperture may need other pyramid levels: build them first
+            used = ["mean density", "directional opacity"][m.GetConePyramidUsed()]
+            kind = f", automatic: {used}" if pyramid == 2 else f", {used}"
             if pyramid not in builds:
                 builds[pyramid] = m.GetSceneBuildTime()
             times, passes = [], []
@@ -228,12 +230,12 @@ def main():
             rmse, rmse_c, worst, ex_rmse, ex_mean = errors(A, ref, mask, args.ref_rays, exact)
             split = [statistics.median(p[i] for p in passes) for i in range(3)]
             label = (f"ConeTraced {cones} cones, aperture {'auto' if aperture == 0 else f'{aperture:g} deg'}"
-                     + near)
+                     + near + kind)
             key = (f"{cones}/{aperture:g}" + (f" n{int(near_rays)}/{near_length:g}" if near_rays > 0 else " n0")
-                   + (" dir" if pyramid == 1 else ""))
+                   + ({0: " mean", 1: " dir", 2: ""}[pyramid]))
             rows.append((label, statistics.median(times), split, rmse, rmse_c, worst, key + ("" if sparse else " e"),
                          ex_rmse, ex_mean))
-            if (args.plots and cones == default_cones and aperture == 0 and sparse and pyramid == 0
+            if (args.plots and cones == default_cones and aperture == 0 and sparse and pyramid == default_pyramid
                     and pictured is None):
                 ours.window.Render()
                 ours.png(os.path.join(args.plots, "ao-conetraced.png"))
@@ -276,7 +278,7 @@ def main():
         x = f"{ex[1]:.4f} | {ex[2]:+.4f}" if len(ex) == 3 else "- | -"
         print(f"| {label} | {ms:.0f} | {s} | {e} | {x} |")
     print("\nConeTraced scene build (hash grid + pyramid, once per data change): " + ", ".join(
-        f"{'directional opacity' if k == 1 else 'mean density'} {v:.0f} ms" for k, v in sorted(builds.items())))
+        f"{['mean density', 'directional opacity', 'automatic'][k]} {v:.0f} ms" for k, v in sorted(builds.items())))
     ssao128 = [r for r in rows if r[0] == "vtkSSAOPass kernel 128"][0]
     ssao32 = [r for r in rows if r[0] == "vtkSSAOPass kernel 32"][0]
     cones = [r for r in rows if r[0].startswith("ConeTraced")]
