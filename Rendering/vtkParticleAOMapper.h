@@ -180,7 +180,10 @@ public:
    * against 644 ms, the medians of one run); Automatic reads level 0 back once per build where
    * the GPU voxelizes it.
    * The scene is rebuilt when this changes; DirectionalOpacity adds 6 bytes per voxel of GPU
-   * memory and one more pyramid pass to the build.
+   * memory and one more pyramid pass to the build. Under MPI (vtkParticleAORepresentation) each
+   * rank's Automatic decides from its own scene (its particles and the occluders it received):
+   * for data whose union fraction lies near 0.9 the ranks may choose differently, so set the
+   * kind explicitly there.
    */
   vtkSetClampMacro(ConePyramid, int, MEAN_DENSITY, AUTOMATIC);
   vtkGetMacro(ConePyramid, int);
