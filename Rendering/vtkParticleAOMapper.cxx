@@ -65,6 +65,24 @@ double TanHalfAperture(const particleao::ConeSet& cones)
 {
   return std::tan(0.5 * cones.ApertureDegrees * 3.14159265358979323846 / 180.0);
 }
+
+// The pyramids the scene builds for AOMode `mode` and ConePyramid `kind` (ray casting reads none).
+particleao::PyramidKind ScenePyramidKind(int mode, int kind)
+{
+  if (mode != vtkParticleAOMapper::CONE_TRACED)
+  {
+    return particleao::PyramidKind::Mean;
+  }
+  switch (kind)
+  {
+    case vtkParticleAOMapper::AUTOMATIC:
+      return particleao::PyramidKind::Automatic;
+    case vtkParticleAOMapper::DIRECTIONAL_OPACITY:
+      return particleao::PyramidKind::Directional;
+    default:
+      return particleao::PyramidKind::Mean;
+  }
+}
 }
 
 struct vtkParticleAOMapper::Internals
@@ -414,11 +432,7 @@ bool vtkParticleAOMapper::UpdateScene(vtkOpenGLRenderWindow* window, vtkPolyData
   {
     impl.Scene.Build(scene, sceneRadii ? this->RadiusArrayName.c_str() : "", this->Radius,
       this->VoxelResolution, levels, this->AOMode == CONE_TRACED,
-      impl.Occluders ? impl.SceneBounds : nullptr,
-      this->AOMode != CONE_TRACED        ? particleao::PyramidKind::Mean
-        : this->ConePyramid == AUTOMATIC ? particleao::PyramidKind::Automatic
-        : this->ConePyramid == DIRECTIONAL_OPACITY ? particleao::PyramidKind::Directional
-                                                   : particleao::PyramidKind::Mean);
+      impl.Occluders ? impl.SceneBounds : nullptr, ScenePyramidKind(this->AOMode, this->ConePyramid));
     impl.SceneBuilt = true;
     impl.SceneError.clear();
     ++this->SceneBuilds;

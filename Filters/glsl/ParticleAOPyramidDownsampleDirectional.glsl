@@ -1,5 +1,5 @@
 // One level of the directional opacity pyramid (the CPU version is BuildDirectionalPyramidCPU,
-// ParticleAOPyramid.cxx): 3 floats per coarse voxel, its opacity when crossed along x, y and z.
+// Private/ParticleAOPyramidDirectional.cxx): 3 floats per coarse voxel, its opacity when crossed along x, y and z.
 // Crossing a coarse voxel along axis a crosses one of its 4 pairs of children along a; the pair
 // lets through the product of the two children's transmittances, and the coarse voxel the mean
 // over the 4 pairs. A child outside the fine level (odd dimension) is empty.
