@@ -11,7 +11,8 @@ set(private_sources
   Private/ParticleAOEstimatePass.cxx
   Private/ParticleAONearFieldCover.cxx
   Private/ParticleAOFrameBuffers.cxx
-  Private/ParticleAORayCastEstimator.cxx)
+  Private/ParticleAORayCastEstimator.cxx
+  Private/ParticleAOSurfaceCache.cxx)
 set(private_headers
   Private/ParticleAOConeSet.h
   Private/ParticleAOConeTracedEstimator.h
@@ -19,7 +20,8 @@ set(private_headers
   Private/ParticleAOEstimator.h
   Private/ParticleAONearFieldCover.h
   Private/ParticleAOFrameBuffers.h
-  Private/ParticleAORayCastEstimator.h)
+  Private/ParticleAORayCastEstimator.h
+  Private/ParticleAOSurfaceCache.h)
 
 # Each named after the class that uses it (glsl/<Class><Stage>.glsl); embedded as the C string of
 # that name.
@@ -31,6 +33,7 @@ set(shaders
   glsl/ParticleAOFrameBuffersCompositeFS.glsl
   glsl/ParticleAORayCastEstimatorFS.glsl
   glsl/ParticleAOSceneGPUHashGrid.glsl
+  glsl/ParticleAOSurfaceCacheMap.glsl
   glsl/vtkParticleAOMapperShadeDec.glsl
   glsl/vtkParticleAOMapperShadeImpl.glsl)
 particleao_embed_shaders(shader_files ${shaders})

@@ -8,6 +8,7 @@
 #include "ParticleAOConeSet.h"
 #include "ParticleAOConeTracedEstimator.h"
 #include "ParticleAOEstimatePass.h"
+#include "ParticleAOSurfaceCache.h"
 #include "ParticleAOFrameBuffers.h"
 #include "ParticleAOParticles.h"
 #include "ParticleAORayCastEstimator.h"
@@ -95,6 +96,8 @@ struct vtkParticleAOMapper::Internals
   particleao::EstimatePass Estimate;
   particleao::ConeTracedEstimator ConeTraced; // the estimators: AOMode picks one
   particleao::RayCastEstimator RayCast;
+  particleao::SurfaceCache Cache;
+  bool CacheUsed = false; // the last cone-traced frame read the cache
   std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
   bool OverBudgetReported = false;
   std::string ViewKey;        // what must match exactly for the AO estimate to go on
@@ -160,6 +163,7 @@ struct vtkParticleAOMapper::Internals
       this->Estimate.Release(this->Window);
       this->RayCast.Release(this->Window);
       this->ConeTraced.Release(this->Window);
+      this->Cache.Release(true);
       this->Buffers.Release(this->Window);
       if (this->CompositeQuad)
       {
@@ -169,6 +173,7 @@ struct vtkParticleAOMapper::Internals
     this->Estimate.Release(nullptr);
     this->RayCast.Release(nullptr);
     this->ConeTraced.Release(nullptr);
+    this->Cache.Release(false);
     this->CompositeQuad.reset();
     this->SceneBuilt = false;
     this->SceneKey.clear();
@@ -356,6 +361,7 @@ void vtkParticleAOMapper::StartAOFrame(vtkOpenGLRenderWindow* window)
   }
   impl.LapStart = vtkTimerLog::GetUniversalTime();
   std::fill(this->Times, this->Times + 4, 0.0);
+  impl.Cache.SetLastEstimated(0); // this render's count, if it estimates
 }
 
 void vtkParticleAOMapper::RenderWithoutAO(vtkRenderer* ren, vtkActor* act)
@@ -515,6 +521,8 @@ bool vtkParticleAOMapper::EstimateAO(
     particleao::SparseSettings sparse;
     sparse.Enabled = this->SparseEstimate;
     sparse.LargestRadius = impl.LargestRadius;
+    sparse.Cache = this->PrepareSurfaceCache(estimator) ? &impl.Cache : nullptr;
+    sparse.CacheLeastWeight = this->SurfaceCacheLeastWeight;
     if (!impl.Estimate.Draw(window, ren, act, impl.Scene, impl.Buffers, estimator,
           this->AORadiusUsed, clear, sparse, error))
     {
@@ -540,6 +548,39 @@ bool vtkParticleAOMapper::EstimateAO(
   }
   impl.HaveImage = true;
   return true;
+}
+
+bool vtkParticleAOMapper::PrepareSurfaceCache(particleao::AOEstimator& estimator)
+{
+  Internals& impl = *this->Impl;
+  impl.CacheUsed = false;
+  if (this->AOMode != CONE_TRACED || this->SurfaceCacheResolution <= 0 || !this->CurrentInput)
+  {
+    return false;
+  }
+  // Cleared when the scene, a setting (the mapper's time) or the drawn spheres change.
+  std::ostringstream key;
+  key.precision(17);
+  key << impl.SceneKey << ' ' << this->GetMTime() << ' ' << this->CurrentInput->GetMTime() << ' '
+      << this->AORadiusUsed;
+  const double* origin = nullptr;
+  double scale = 1.0;
+  estimator.SceneFrame(impl.Scene, origin, scale);
+  vtkPolyData* input = this->CurrentInput;
+  const bool radii = input->GetPointData()->GetArray(this->RadiusArrayName.c_str()) != nullptr;
+  impl.CacheUsed = impl.Cache.Prepare(key.str(), input, radii ? this->RadiusArrayName.c_str() : "",
+    this->Radius, origin, scale, this->SurfaceCacheResolution);
+  return impl.CacheUsed;
+}
+
+bool vtkParticleAOMapper::GetSurfaceCacheUsed() const
+{
+  return this->Impl->CacheUsed;
+}
+
+vtkIdType vtkParticleAOMapper::GetSurfaceCacheTexelsEstimated() const
+{
+  return this->Impl->CacheUsed ? static_cast<vtkIdType>(this->Impl->Cache.LastEstimated()) : 0;
 }
 
 void vtkParticleAOMapper::ShadeWithAO(vtkOpenGLRenderWindow* window, vtkRenderer* ren,
@@ -728,12 +769,23 @@ void vtkParticleAOMapper::ReplaceShaderValues(
   // The actor's scale applies to the radii too (VTK's sphere mapper leaves them in model units,
   // so a scaled actor would draw spheres that do not match its AO scene).
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  // The point id (gl_VertexID: one point per impostor, in point order) goes on to the G-buffer
+  // through the geometry shader (the surface cache's key).
   if (vtkShaderProgram::Substitute(vs, "radiusVCVSOutput = radiusMC;",
-        "radiusVCVSOutput = radiusMC * particleAORadiusScale;"))
+        "radiusVCVSOutput = radiusMC * particleAORadiusScale;\n"
+        "  particleAOIdVSOutput = gl_VertexID;"))
   {
-    vtkShaderProgram::Substitute(
-      vs, "//VTK::Camera::Dec", "uniform float particleAORadiusScale;\n//VTK::Camera::Dec");
+    vtkShaderProgram::Substitute(vs, "//VTK::Camera::Dec",
+      "uniform float particleAORadiusScale;\nflat out int particleAOIdVSOutput;\n//VTK::Camera::Dec");
     shaders[vtkShader::Vertex]->SetSource(vs);
+  }
+  std::string gs = shaders[vtkShader::Geometry]->GetSource();
+  if (vtkShaderProgram::Substitute(gs, "radiusVCGSOutput = radiusVCVSOutput[0];",
+        "radiusVCGSOutput = radiusVCVSOutput[0];\n  particleAOIdGSOutput = particleAOIdVSOutput[0];"))
+  {
+    vtkShaderProgram::Substitute(gs, "in float radiusVCVSOutput[];",
+      "in float radiusVCVSOutput[];\nflat in int particleAOIdVSOutput[];\nflat out int particleAOIdGSOutput;");
+    shaders[vtkShader::Geometry]->SetSource(gs);
   }
   if (this->Impl->WantAO)
   {
@@ -772,7 +824,8 @@ bool vtkParticleAOMapper::GetSceneDensityOnCPU() const
 
 vtkIdType vtkParticleAOMapper::GetGPUBytes() const
 {
-  return static_cast<vtkIdType>(this->Impl->Scene.GPUBytes() + this->Impl->Buffers.GPUBytes());
+  return static_cast<vtkIdType>(this->Impl->Scene.GPUBytes() + this->Impl->Buffers.GPUBytes() +
+    this->Impl->Cache.GPUBytes());
 }
 
 bool vtkParticleAOMapper::GetAOImage(vtkFloatArray* out, int size[2])
@@ -812,6 +865,8 @@ void vtkParticleAOMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NearFieldRays: " << this->NearFieldRays << "\n";
   os << indent << "NearFieldLength: " << this->NearFieldLength << "\n";
   os << indent << "SparseEstimate: " << this->SparseEstimate << "\n";
+  os << indent << "SurfaceCacheResolution: " << this->SurfaceCacheResolution << "\n";
+  os << indent << "SurfaceCacheLeastWeight: " << this->SurfaceCacheLeastWeight << "\n";
   os << indent << "VoxelResolution: " << this->VoxelResolution << "\n";
   os << indent << "RaysPerFrame: " << this->RaysPerFrame << "\n";
   os << indent << "TotalRays: " << this->TotalRays << "\n";

@@ -56,6 +56,10 @@
 #include <string> // For ivars
 
 class vtkFloatArray;
+namespace particleao
+{
+class AOEstimator;
+}
 class vtkOpenGLRenderWindow;
 class vtkPointSet;
 
@@ -262,6 +266,29 @@ public:
 
   ///@{
   /**
+   * ConeTraced: keep A over the whole surface of every sphere across frames, at
+   * SurfaceCacheResolution^2 texels per sphere (an octahedral map of its directions, plus a
+   * border of one texel; default 32; 0: no cache). A at a point of a sphere depends on the scene and these
+   * settings, not on the camera, so a frame estimates only the texels that its pixels need and
+   * that no frame before it estimated (a turned camera: those newly in view), and every pixel
+   * takes the bilinear mean of its four texels, over those that are not buried inside another
+   * sphere (where their weight is under SurfaceCacheLeastWeight, the pixel estimates for itself).
+   * The cache is cleared when the scene or a setting changes. A cache takes
+   * 4 (SurfaceCacheResolution + 2)^2 bytes per sphere; scenes that would need more than 256 MiB
+   * (or 2^24 spheres) are drawn without it (GetSurfaceCacheUsed). With the cache on,
+   * SparseEstimate has no effect. GetSurfaceCacheTexelsEstimated: the texels that the last
+   * render estimated (0 when its view and settings were the frame's before).
+   */
+  vtkSetClampMacro(SurfaceCacheResolution, int, 0, 128);
+  vtkGetMacro(SurfaceCacheResolution, int);
+  vtkSetClampMacro(SurfaceCacheLeastWeight, double, 0.0, 1.0);
+  vtkGetMacro(SurfaceCacheLeastWeight, double);
+  bool GetSurfaceCacheUsed() const;
+  vtkIdType GetSurfaceCacheTexelsEstimated() const;
+  ///@}
+
+  ///@{
+  /**
    * ConeTraced: voxels along the longest edge of the particles' bounds (default 64).
    */
   vtkSetClampMacro(VoxelResolution, int, 1, 2048);
@@ -411,6 +438,8 @@ protected:
   int NearFieldRays = 32;
   double NearFieldLength = 2.5;
   bool SparseEstimate = true;
+  int SurfaceCacheResolution = 32;
+  double SurfaceCacheLeastWeight = 0.25;
   int VoxelResolution = 64;
   int RaysPerFrame = 4;
   int TotalRays = 256;
@@ -448,6 +477,9 @@ private:
   /// ConvergeInOneRender), from scratch when `reset`. False when the estimator cannot run.
   bool EstimateAO(
     vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act, bool reset, int rays);
+  /// ConeTraced with SurfaceCacheResolution: the surface cache ready for this frame (cleared
+  /// when its key changed). False when there is none (off, RayCast, or the scene does not fit).
+  bool PrepareSurfaceCache(particleao::AOEstimator& estimator);
   /// The final colour: the G-buffer's times A composited over the viewport, or, inside the
   /// actor's render passes, the impostors drawn again and shaded with A.
   void ShadeWithAO(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act,

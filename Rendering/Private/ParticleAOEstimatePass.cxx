@@ -3,11 +3,13 @@
 #include "ParticleAOEstimator.h"
 #include "ParticleAOFrameBuffers.h"
 #include "ParticleAOSceneGPU.h"
+#include "ParticleAOSurfaceCache.h"
 
 // The shaders, embedded from glsl/<name>.glsl.
 #include "ParticleAOEstimatePassCommon.h"
 #include "ParticleAOEstimatePassFS.h"
 #include "ParticleAOSceneGPUHashGrid.h"
+#include "ParticleAOSurfaceCacheMap.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -108,16 +110,19 @@ bool EstimatePass::Draw(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActo
   bool clear, const SparseSettings& sparse, std::string& error)
 {
   const Frame frame{ window, ren, act, scene, buffers, estimator, aoRadius, sparse, error };
-  return sparse.Enabled && !estimator.Accumulates() ? this->DrawSparse(frame, clear)
-                                                   : this->DrawPass(0, frame, clear);
+  if (estimator.Accumulates())
+  {
+    return this->DrawPass(0, frame, clear);
+  }
+  if (sparse.Cache)
+  {
+    return this->DrawCached(frame, clear);
+  }
+  return sparse.Enabled ? this->DrawSparse(frame, clear) : this->DrawPass(0, frame, clear);
 }
 
-bool EstimatePass::DrawSparse(const Frame& frame, bool clear)
+void EstimatePass::BindList(const Frame& frame)
 {
-  if (!this->DrawPass(1, frame, true))
-  {
-    return false;
-  }
   // The list: a count, then at most one entry per pixel of the viewport.
   int size[2], origin[2];
   frame.Renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
@@ -136,18 +141,57 @@ bool EstimatePass::DrawSparse(const Frame& frame, bool clear)
   glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(count), &count);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, this->List);
-  bool ok = this->DrawPass(2, frame, clear);
+}
+
+bool EstimatePass::DrawList(const Frame& frame)
+{
+  // The count (4 bytes back) sizes pass 3; the framebuffer writes and the list's stores before it
+  // are done before pass 3 reads the list and stores into the AO texture.
+  glMemoryBarrier(GL_ALL_BARRIER_BITS);
+  GLuint count = 0;
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->List);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(count), &count);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  const bool ok = count == 0 || this->DrawPass(3, frame, false, count);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
+  return ok;
+}
+
+bool EstimatePass::DrawSparse(const Frame& frame, bool clear)
+{
+  if (!this->DrawPass(1, frame, true))
+  {
+    return false;
+  }
+  this->BindList(frame);
+  const bool filled = this->DrawPass(2, frame, clear);
+  const bool listed = filled && this->DrawList(frame);
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
+  return listed;
+}
+
+bool EstimatePass::DrawCached(const Frame& frame, bool clear)
+{
+  SurfaceCache& cache = *frame.Sparse.Cache;
+  int size[2], origin[2];
+  frame.Renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+  cache.ReserveList(std::size_t(size[0]) * size[1]);
+  cache.Bind();
+  bool ok = this->DrawPass(4, frame, false);
+  const unsigned int texels = ok ? cache.ListCount() : 0;
+  cache.SetLastEstimated(texels);
+  if (texels > 0)
+  {
+    ok = this->DrawPass(5, frame, false, texels);
+    glMemoryBarrier(GL_ALL_BARRIER_BITS);
+  }
   if (ok)
   {
-    // The count (4 bytes back) sizes pass 3; the fill's framebuffer writes and the list's
-    // stores are done before pass 3 reads the list and stores into the AO texture.
-    glMemoryBarrier(GL_ALL_BARRIER_BITS);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->List);
-    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(count), &count);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-    ok = count == 0 || this->DrawPass(3, frame, false, count);
+    this->BindList(frame);
+    ok = this->DrawPass(6, frame, clear) && this->DrawList(frame);
+    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
   }
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
+  cache.Unbind();
   return ok;
 }
 
@@ -163,9 +207,11 @@ bool EstimatePass::DrawPass(int pass, const Frame& frame, bool clear, unsigned i
   std::unique_ptr<vtkOpenGLQuadHelper>& quad = this->Quads[pass];
   if (!quad || this->Sources[pass] != source)
   {
-    const std::string fs = std::string(ParticleAOEstimatePassCommon) +
-      ParticleAOSceneGPUHashGrid + source + "#define PARTICLEAO_PASS " + std::to_string(pass) +
-      "\n" + ParticleAOEstimatePassFS;
+    // The pass's #define first: the near field reads PARTICLEAO_NEAR_INSIDE (pass 5).
+    const std::string fs = std::string(ParticleAOEstimatePassCommon) + "#define PARTICLEAO_PASS " +
+      std::to_string(pass) + "\n" + (pass == 5 ? "#define PARTICLEAO_NEAR_INSIDE\n" : "") +
+      ParticleAOSceneGPUHashGrid + (pass >= 4 ? ParticleAOSurfaceCacheMap : "") + source +
+      ParticleAOEstimatePassFS;
     quad.reset(new vtkOpenGLQuadHelper(window,
       vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
     this->Sources[pass] = source;
@@ -177,7 +223,9 @@ bool EstimatePass::DrawPass(int pass, const Frame& frame, bool clear, unsigned i
   vtkShaderProgram* program = quad->Program;
   if (!program || !program->GetCompiled())
   {
-    const char* passes[4] = { "", " (sparse pass)", " (fill pass)", " (list pass)" };
+    const char* passes[Passes] = { "", " (sparse pass)", " (fill pass)", " (list pass)",
+      " (surface cache: request pass)", " (surface cache: estimate pass)",
+      " (surface cache: lookup pass)" };
     frame.Error = std::string("Cannot compile the ") + estimator.Name() + " AO shader" +
       passes[pass] + ".";
     return false;
@@ -214,11 +262,17 @@ bool EstimatePass::DrawPass(int pass, const Frame& frame, bool clear, unsigned i
     program->SetUniformf("uLeastPixels2", 8.0f * 8.0f);
     program->SetUniformf("uRadius2", static_cast<float>(radius * radius));
   }
+  if (pass >= 4)
+  {
+    glUniform1i(program->FindUniform("uTileEdge"), frame.Sparse.Cache->Edge());
+    // Measured on the accuracy suite (TestAOAccuracy.py --set SurfaceCacheLeastWeight=...).
+    program->SetUniformf("uLeastWeight", static_cast<float>(frame.Sparse.CacheLeastWeight));
+  }
   if (pass == 1)
   {
     buffers.DrawSparseEstimate(window, quad.get());
   }
-  else if (pass == 3)
+  else if (pass == 3 || pass == 5)
   {
     buffers.DrawPacked(window, quad.get(), listCount,
       [program](unsigned int offset, unsigned int width) {
@@ -245,7 +299,7 @@ bool EstimatePass::DrawPass(int pass, const Frame& frame, bool clear, unsigned i
 
 void EstimatePass::Release(vtkOpenGLRenderWindow* window)
 {
-  for (int pass = 0; pass < 4; ++pass)
+  for (int pass = 0; pass < Passes; ++pass)
   {
     if (window && this->Quads[pass])
     {

@@ -30,6 +30,7 @@ namespace particleao
 class AOEstimator;
 class FrameBuffers;
 class SceneGPU;
+class SurfaceCache;
 
 /// Column-major floats of a row-major VTK matrix, for glUniformMatrix*fv(..., GL_FALSE, ...).
 void ColumnMajor(vtkMatrix4x4* m, float out[16]);
@@ -41,6 +42,12 @@ struct SparseSettings
 {
   bool Enabled = false;
   double LargestRadius = 0.0; ///< the spheres' largest radius, in the input's units
+  /// The surface cache (ParticleAOSurfaceCache.h, prepared for this frame), or nullptr: when set
+  /// (and the estimator does not accumulate), pixels read A from it instead of the sparse estimate.
+  SurfaceCache* Cache = nullptr;
+  /// The least bilinear weight of a pixel's cache texels that hold A (the others are buried under
+  /// other spheres) to take A from them; below it the pixel estimates for itself.
+  double CacheLeastWeight = 0.25;
 };
 
 class EstimatePass
@@ -62,14 +69,22 @@ public:
 
 private:
   struct Frame; // one Draw's arguments
+  static constexpr int Passes = 7;
   // One pass of glsl/ParticleAOEstimatePassFS.glsl (PARTICLEAO_PASS `pass`: 0 every pixel,
-  // 1 sparse, 2 fill, 3 the fill's list of `listCount` pixels).
+  // 1 sparse, 2 fill, 3 the fill's list of `listCount` pixels; with the surface cache 4 request,
+  // 5 the cache's list of `listCount` texels, 6 lookup).
   bool DrawPass(int pass, const Frame& frame, bool clear, unsigned int listCount = 0);
   // Sparse, fill, then the fill's list.
   bool DrawSparse(const Frame& frame, bool clear);
+  // Request, the requested texels, lookup, then the lookup's list.
+  bool DrawCached(const Frame& frame, bool clear);
+  // The pixel list (pass 3's) sized for the viewport, emptied and bound (binding 3).
+  void BindList(const Frame& frame);
+  // Pass 3 over the list's pixels (its count read back), then the list unbound.
+  bool DrawList(const Frame& frame);
 
-  std::unique_ptr<vtkOpenGLQuadHelper> Quads[4]; // per pass
-  std::string Sources[4]; // the estimator's part of each program
+  std::unique_ptr<vtkOpenGLQuadHelper> Quads[Passes]; // per pass
+  std::string Sources[Passes]; // the estimator's part of each program
   unsigned int List = 0;  // storage buffer: the fill's list of pixels to estimate (pass 3)
   std::size_t ListBytes = 0;
 };

@@ -92,7 +92,8 @@ void FrameBuffers::Resize(vtkOpenGLRenderWindow* window, int width, int height)
     return;
   }
   AllocateFloat(this->Colour, window, width, height, GL_RGBA8, GL_RGBA, 4, VTK_UNSIGNED_CHAR);
-  AllocateFloat(this->Normals, window, width, height, GL_RGBA16F, GL_RGBA, 4, VTK_FLOAT);
+  // xyz the normal, w the point id + 1 (exact in float32 below 2^24: the surface cache's key).
+  AllocateFloat(this->Normals, window, width, height, GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT);
   AllocateFloat(this->AO, window, width, height, GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT);
   AllocateFloat(
     this->Sparse, window, (width + 1) / 2, (height + 1) / 2, GL_RGBA32F, GL_RGBA, 4, VTK_FLOAT);
@@ -276,7 +277,7 @@ std::vector<float> FrameBuffers::ReadAOTexture(vtkOpenGLRenderWindow* window, in
 
 std::size_t FrameBuffers::GPUBytes() const
 {
-  return std::size_t(32) * this->Size[0] * this->Size[1] +
+  return std::size_t(40) * this->Size[0] * this->Size[1] +
     std::size_t(16) * ((this->Size[0] + 1) / 2) * ((this->Size[1] + 1) / 2);
 }
 

@@ -3,8 +3,8 @@
  * @brief vtkParticleAOMapper's off-screen buffers: the G-buffer and the AO estimate.
  *
  * G-buffer (one framebuffer of the viewport's size): colour 0 = the shaded impostors (RGBA8),
- * 1 = view-space normal (RGBA16F), and depth (32F, 1 where no particle is), from which the
- * estimators rebuild each surface point (16 bytes per pixel). AO estimate: RGBA32F, per pixel (sum
+ * 1 = view-space normal and the point id + 1 (RGBA32F), and depth (32F, 1 where no particle is),
+ * from which the estimators rebuild each surface point (24 bytes per pixel). AO estimate: RGBA32F, per pixel (sum
  * of A estimates, their count), filled by the estimator's full-screen pass, with additive blending
  * when rays accumulate over frames. Sparse estimate: RGBA32F, one texel per 2 x 2 pixels (A, 1,
  * which pixel of the block, 0), that a cone-traced frame estimates first (glsl/ParticleAOEstimatePassFS.glsl).
@@ -72,7 +72,7 @@ public:
   /// The AO texture read back: 4 floats per pixel (sum, count, 0, 0), row by row from the bottom.
   std::vector<float> ReadAOTexture(vtkOpenGLRenderWindow* window, int size[2]);
   void Release(vtkWindow* window);
-  /// Bytes of the textures (colour 4, normals 8, depth 4, AO 16 per pixel, the sparse estimate
+  /// Bytes of the textures (colour 4, normals 16, depth 4, AO 16 per pixel, the sparse estimate
   /// 16 per 2 x 2 pixels).
   std::size_t GPUBytes() const;
 

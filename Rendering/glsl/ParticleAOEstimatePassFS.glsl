@@ -18,6 +18,14 @@
 //     whole block of pixels shaded with it.
 // A is smooth within one surface (it changes over the scale of a sphere), so the pixels that take
 // it from their neighbours are close to their own estimate.
+// With the surface cache (glsl/ParticleAOSurfaceCacheMap.glsl, included before this file):
+//  4: request: every covered pixel marks the four cache texels around its normal on its sphere
+//     (the G-buffer's normal.w is its point id + 1) that are still unknown, and lists them;
+//  5: the listed texels estimated, one fragment each (packed as in pass 3), into the cache, or
+//     marked buried;
+//  6: lookup (every pixel, into the AO texture): the bilinear mean of the pixel's four texels
+//     over those that hold A, or, where they weigh under uLeastWeight, the pixel goes to pass 3's
+//     list and estimates for itself.
 #ifndef PARTICLEAO_PASS
 #define PARTICLEAO_PASS 0
 #endif
@@ -52,7 +60,7 @@ bool ParticleAOSurface(ivec2 pixel, out vec3 p, out vec3 n)
   return true;
 }
 
-#if PARTICLEAO_PASS >= 2
+#if PARTICLEAO_PASS == 2 || PARTICLEAO_PASS == 3 || PARTICLEAO_PASS == 6
 // The fill's list: the pixels that estimate in pass 3, (x | y << 16).
 layout(std430, binding = 3) buffer ParticleAOEstimateList { uint listCount; uint listPixels[]; };
 #endif
@@ -67,10 +75,35 @@ ivec2 ParticleAOBlockPixel(ivec2 block, int k)
 }
 #endif
 
-#if PARTICLEAO_PASS == 3
-layout(rgba32f, binding = 0) writeonly uniform image2D uAOImage;
+#if PARTICLEAO_PASS == 3 || PARTICLEAO_PASS == 5
 uniform uint uListOffset;
 uniform uint uListWidth;
+// Entry uListOffset + i of a packed list, for fragment i of a uListWidth-wide viewport.
+uint ParticleAOPackedEntry()
+{
+  return uListOffset + uint(gl_FragCoord.y) * uListWidth + uint(gl_FragCoord.x);
+}
+#endif
+
+#if PARTICLEAO_PASS == 4 || PARTICLEAO_PASS == 6
+uniform float uLeastWeight; // pass 6: the least weight of a pixel's texels that hold A
+// The pixel's point id (the G-buffer's normal.w - 1) and its normal in scene coordinates; false
+// where no particle is.
+bool ParticleAOCachePixel(ivec2 pixel, out uint id, out vec3 n)
+{
+  if (texelFetch(uGDepth, pixel, 0).r >= 1.0)
+  {
+    return false;
+  }
+  vec4 normal = texelFetch(uGNormal, pixel, 0);
+  id = uint(max(normal.w - 1.0, 0.0) + 0.5);
+  n = normalize(uNormalToScene * normal.xyz);
+  return normal.w >= 1.0;
+}
+#endif
+
+#if PARTICLEAO_PASS == 3
+layout(rgba32f, binding = 0) writeonly uniform image2D uAOImage;
 #endif
 
 #if PARTICLEAO_PASS == 2
@@ -154,8 +187,72 @@ void main()
     discard; // never: keeps VTK's quad attribute alive (its VAO binds it)
   }
   vec3 p, n;
-#if PARTICLEAO_PASS == 3
-  uint entry = uListOffset + uint(gl_FragCoord.y) * uListWidth + uint(gl_FragCoord.x);
+#if PARTICLEAO_PASS == 4
+  uint id;
+  if (ParticleAOCachePixel(ivec2(gl_FragCoord.xy), id, n))
+  {
+    uint t[4];
+    vec4 w;
+    ParticleAOCacheTexels(id, n, t, w);
+    for (int k = 0; k < 4; ++k)
+    {
+      if (cacheTexels[t[k]] == PARTICLEAO_CACHE_UNKNOWN &&
+        atomicCompSwap(cacheTexels[t[k]], PARTICLEAO_CACHE_UNKNOWN, PARTICLEAO_CACHE_REQUESTED) ==
+          PARTICLEAO_CACHE_UNKNOWN)
+      {
+        cacheList[atomicAdd(cacheCount, 1u)] = t[k];
+      }
+    }
+  }
+  discard; // nothing drawn
+#elif PARTICLEAO_PASS == 5
+  uint entry = ParticleAOPackedEntry();
+  if (entry >= cacheCount)
+  {
+    return;
+  }
+  uint texel = cacheList[entry];
+  uint side = uint(ParticleAOTileSide());
+  uint id = texel / (side * side);
+  uint at = texel - id * side * side;
+  n = ParticleAOCacheDirection(ivec2(int(at % side), int(at / side)));
+  vec4 sphere = cacheSpheres[id];
+  float A = ParticleAOEstimate(sphere.xyz + sphere.w * n, n, ivec2(0)).r;
+#ifdef PARTICLEAO_NEAR_INSIDE
+  cacheTexels[texel] = particleAONearInside ? PARTICLEAO_CACHE_BURIED : floatBitsToUint(max(A, 0.0));
+#else
+  cacheTexels[texel] = floatBitsToUint(max(A, 0.0));
+#endif
+#elif PARTICLEAO_PASS == 6
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  uint id;
+  if (!ParticleAOCachePixel(pixel, id, n))
+  {
+    gl_FragData[0] = vec4(0.0);
+    return;
+  }
+  uint t[4];
+  vec4 w;
+  ParticleAOCacheTexels(id, n, t, w);
+  float weights = 0.0, sum = 0.0;
+  for (int k = 0; k < 4; ++k)
+  {
+    uint v = cacheTexels[t[k]];
+    if (ParticleAOCacheHasA(v))
+    {
+      weights += w[k];
+      sum += w[k] * uintBitsToFloat(v);
+    }
+  }
+  if (weights >= uLeastWeight)
+  {
+    gl_FragData[0] = vec4(sum / weights, 1.0, 0.0, 0.0);
+    return;
+  }
+  listPixels[atomicAdd(listCount, 1u)] = uint(pixel.x) | (uint(pixel.y) << 16);
+  discard; // pass 3 writes it
+#elif PARTICLEAO_PASS == 3
+  uint entry = ParticleAOPackedEntry();
   if (entry >= listCount)
   {
     return;

@@ -1,6 +1,6 @@
   // vtkParticleAOMapper (before the depth-peeling tag): the shaded colour times A, or A as
-  // grey. The G-buffer's second output is the normal; in the other draws the second and third
-  // are the surface point and the normal, as vtkSSAOPass writes them.
+  // grey. The G-buffer's second output is the normal and the point id + 1; in the other draws
+  // the second and third are the surface point and the normal, as vtkSSAOPass writes them.
   if (particleAOGBuffer == 0)
   {
     vec2 particleAOSum = texelFetch(particleAOTexture, ivec2(gl_FragCoord.xy) - particleAOOrigin, 0).rg;
@@ -16,7 +16,7 @@
   }
   if (particleAOGBuffer != 0)
   {
-    gl_FragData[1] = vec4(normalVCVSOutput, 1.0);
+    gl_FragData[1] = vec4(normalVCVSOutput, float(particleAOIdVSOutput) + 1.0);
   }
   else
   {

@@ -164,6 +164,15 @@ add_test(NAME AO.sparse
 set_tests_properties(AO.sparse PROPERTIES ENVIRONMENT "${python_env}"
   LABELS "ao;x" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 
+# The surface cache (vtkParticleAOMapper::SurfaceCacheResolution) as a user turning the camera uses
+# it: warm frames against cold ones bit for bit and against the Embree reference, a screenshot,
+# a changed setting and changed data, a scene too large for it.
+add_test(NAME AO.surface_cache
+  COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestAOSurfaceCache.py"
+          $<TARGET_FILE:ParticleAOReferenceAO>)
+set_tests_properties(AO.surface_cache PROPERTIES ENVIRONMENT "${python_env}"
+  LABELS "ao;x" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+
 # ParaView over MPI (ctest -L mpi): TestParallel.py under `mpiexec -n 2` and `-n 3`
 # `pvbatch --symmetric`, against one process: the voxelizer's pieces bit for bit (Gather), the
 # .vdb and .pvti written from the distributed image, collective errors, and IceT-composited

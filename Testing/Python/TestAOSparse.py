@@ -54,6 +54,7 @@ def main():
         m.SetAOModeToConeTraced()
         images = {}
         for sparse in (True, False):
+            m.SetSurfaceCacheResolution(0)  # the cache has its own test (AO.surface_cache)
             m.SetSparseEstimate(sparse)
             scene.window.Render()
             images[sparse] = ao_image(m)

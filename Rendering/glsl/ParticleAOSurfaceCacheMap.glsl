@@ -1,0 +1,78 @@
+// The surface cache's map (Private/ParticleAOSurfaceCache.h): A over the whole surface of every
+// sphere the mapper draws, kept across frames. A at a surface point depends on the scene alone,
+// not on the camera, so a frame estimates only the texels its pixels newly need.
+// Each sphere has a tile of uTileSide^2 texels: an octahedral map of its directions, uTileEdge^2
+// texels, inside a border of one texel whose directions continue across the map's folds, so that
+// the four texels around any direction lie in the tile. Texel (x, y) holds A at the sphere's
+// point of direction ParticleAOCacheDirection(x, y), or a state: unknown, requested (in this
+// frame's list), buried (the point lies inside another sphere: never seen, and no sample to
+// interpolate). A >= 0 is stored as its float bits, which are never one of the states.
+
+layout(std430, binding = 4) buffer ParticleAOSurfaceCacheTexels { uint cacheTexels[]; };
+// The drawn spheres in the estimator's scene coordinates (centre, radius), by point id.
+layout(std430, binding = 5) readonly buffer ParticleAOSurfaceCacheSpheres { vec4 cacheSpheres[]; };
+// The texels to estimate this frame.
+layout(std430, binding = 6) buffer ParticleAOSurfaceCacheList { uint cacheCount; uint cacheList[]; };
+
+uniform int uTileEdge;
+
+const uint PARTICLEAO_CACHE_UNKNOWN = 0xffffffffu;
+const uint PARTICLEAO_CACHE_REQUESTED = 0xfffffffeu;
+const uint PARTICLEAO_CACHE_BURIED = 0xfffffffdu;
+
+vec2 ParticleAOSignNotZero(vec2 v)
+{
+  return vec2(v.x >= 0.0 ? 1.0 : -1.0, v.y >= 0.0 ? 1.0 : -1.0);
+}
+
+// The octahedral map: unit d -> [-1, 1]^2.
+vec2 ParticleAOOctahedral(vec3 d)
+{
+  vec2 q = d.xy / (abs(d.x) + abs(d.y) + abs(d.z));
+  return d.z < 0.0 ? (1.0 - abs(q.yx)) * ParticleAOSignNotZero(q) : q;
+}
+
+// Its inverse, for q up to a texel outside the square: a point beyond an edge is the one
+// mirrored across the fold there (the edge x = 1 folds (1, y) onto (1, -y)).
+vec3 ParticleAOOctahedralDirection(vec2 q)
+{
+  q = q.x > 1.0 ? vec2(2.0 - q.x, -q.y) : (q.x < -1.0 ? vec2(-2.0 - q.x, -q.y) : q);
+  q = q.y > 1.0 ? vec2(-q.x, 2.0 - q.y) : (q.y < -1.0 ? vec2(-q.x, -2.0 - q.y) : q);
+  vec3 d = vec3(q, 1.0 - abs(q.x) - abs(q.y));
+  if (d.z < 0.0)
+  {
+    d.xy = (1.0 - abs(d.yx)) * ParticleAOSignNotZero(d.xy);
+  }
+  return normalize(d);
+}
+
+int ParticleAOTileSide()
+{
+  return uTileEdge + 2;
+}
+
+// The direction of texel (x, y) of a tile (0 ... uTileEdge + 1; 0 and uTileEdge + 1: the border).
+vec3 ParticleAOCacheDirection(ivec2 texel)
+{
+  return ParticleAOOctahedralDirection((vec2(texel) - 0.5) / float(uTileEdge) * 2.0 - 1.0);
+}
+
+// The four texels around direction d of sphere `id` (t[0] + (0,0), (1,0), (0,1), (1,1) of the
+// tile) and their bilinear weights.
+void ParticleAOCacheTexels(uint id, vec3 d, out uint t[4], out vec4 w)
+{
+  // Texel x's centre lies at (x - 1/2) / uTileEdge of the square's width.
+  vec2 c = (ParticleAOOctahedral(d) * 0.5 + 0.5) * float(uTileEdge) + 0.5;
+  ivec2 c0 = clamp(ivec2(floor(c)), ivec2(0), ivec2(uTileEdge));
+  vec2 f = clamp(c - vec2(c0), 0.0, 1.0);
+  uint side = uint(ParticleAOTileSide());
+  uint base = id * side * side + uint(c0.y) * side + uint(c0.x);
+  t = uint[4](base, base + 1u, base + side, base + side + 1u);
+  w = vec4((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y);
+}
+
+// Whether a texel holds A (not a state).
+bool ParticleAOCacheHasA(uint v)
+{
+  return v < PARTICLEAO_CACHE_BURIED;
+}

@@ -1,0 +1,183 @@
+"""vtkParticleAOMapper's surface cache (SurfaceCacheResolution, ConeTraced; ctest AO.surface_cache):
+A over every sphere's surface kept across frames, as a user turning the camera uses it. il2.pdb at
+320^2 (atoms 12-25 pixels in radius), three windows on one camera: "warm" keeps its cache while the
+camera turns (with roll) and the actor rotates, "cold" clears its cache before every frame (marked
+modified), "off" has no cache (the sparse estimate).
+  - A warm frame estimates fewer texels than a cold one (the cache is reused), and its A is the
+    cold frame's bit for bit: what a texel holds does not depend on the frames before it.
+  - Against the independent Embree reference, the cache's RMSE is within CACHE_RMSE of "off"'s and
+    its mean A within CACHE_MEAN; where spheres meet or at silhouettes (a neighbour pixel on
+    another sphere: the texels around such pixels are partly buried) within EDGE_RMSE.
+  - A screenshot (vtkWindowToImageFilter) estimates nothing more and matches the window.
+  - A changed setting (NumberOfCones) or changed data (the points moved) clear the cache: the warm
+    window's A is then the cold one's.
+  - A scene whose cache would not fit is drawn without it (GetSurfaceCacheUsed), as "off" draws it.
+Usage: TestAOSurfaceCache.py <reference executable>
+"""
+import sys
+
+import numpy as np
+import vtk
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
+
+from TestAOAccuracy import Scene, compare, random_rotation, read_il2, report
+from TestAOSparse import edges
+from particleao_testing import ao_image, spheres
+from reference_ao import camera_of, reference_image  # on the path through TestAOAccuracy
+
+SIZE = (320, 320)
+# Measured (turned frames 0-3): RMSE +0.000...+0.002 over "off"'s, mean A within 0.002, edges
+# within +0.004.
+CACHE_RMSE, CACHE_MEAN, EDGE_RMSE = 0.004, 0.004, 0.008
+REFERENCE_RAYS_SQRT = 24
+ZOOM = 2.5
+TURNS = 4
+
+
+def windows(poly, camera):
+    """The three scenes (warm, cold, off) on one camera."""
+    out = {}
+    for name, resolution in (("warm", 32), ("cold", 32), ("off", 0)):
+        s = Scene(poly, 6.0)
+        s.window.SetSize(*SIZE)
+        s.renderer.SetActiveCamera(camera)
+        s.mapper.SetAOModeToConeTraced()
+        s.mapper.SetSurfaceCacheResolution(resolution)
+        out[name] = s
+    return out
+
+
+def render(scenes):
+    """Each window rendered once (the cold one's cache cleared first); A and the texels each
+    estimated in this frame."""
+    images, texels = {}, {}
+    for name, s in scenes.items():
+        if name == "cold":
+            s.mapper.Modified()
+        s.renderer.ResetCameraClippingRange()
+        s.window.Render()
+        texels[name] = s.mapper.GetSurfaceCacheTexelsEstimated()
+        images[name] = ao_image(s.mapper)
+    return images, texels
+
+
+def same(a, b):
+    both = np.isfinite(a) & np.isfinite(b)
+    return bool(np.array_equal(np.isfinite(a), np.isfinite(b)) and np.array_equal(a[both], b[both]))
+
+
+def main():
+    exe = sys.argv[1]
+    poly = read_il2()
+    failures = []
+    rng = np.random.default_rng(1818)
+    camera = vtk.vtkCamera()
+    scenes = windows(poly, camera)
+    warm = scenes["warm"]
+    rotation = random_rotation(rng)
+    camera.SetFocalPoint(0, 0, 0)
+    camera.SetPosition(*rotation[:, 2])
+    camera.SetViewUp(*rotation[:, 1])
+    warm.renderer.ResetCamera()
+    camera.Zoom(ZOOM)
+    first = None
+    for turn in range(TURNS):
+        if turn > 0:  # the user turns the view, and turns the actor once
+            camera.Azimuth(4.0)
+            camera.Elevation(2.0)
+            camera.Roll(3.0)
+            camera.OrthogonalizeViewUp()
+            if turn == 2:
+                for s in scenes.values():
+                    s.actor.SetOrientation(10, -15, 20)
+        images, texels = render(scenes)
+        spheres_world, scale = warm.world_spheres()
+        ref, _, ids = reference_image(exe, spheres_world, camera_of(camera), SIZE, 6.0 * scale,
+                                      REFERENCE_RAYS_SQRT)
+        ref = ref.astype(np.float64)
+        c, off = compare(images["warm"], ref), compare(images["off"], ref)
+        edge = edges(ids) & np.isfinite(images["warm"]) & np.isfinite(images["off"]) & np.isfinite(ref)
+        e_c = float(np.sqrt(np.mean((images["warm"][edge] - ref[edge]) ** 2)))
+        e_off = float(np.sqrt(np.mean((images["off"][edge] - ref[edge]) ** 2)))
+        print(f"turn {turn}: cache RMSE {c['rmse']:.4f} mean {c['mean']:+.4f}, off {off['rmse']:.4f} "
+              f"{off['mean']:+.4f}; edges ({int(edge.sum())} px) {e_c:.4f} vs {e_off:.4f}; texels "
+              f"warm {texels['warm']:.0f}, cold {texels['cold']:.0f}", flush=True)
+        checks = [
+            (warm.mapper.GetSurfaceCacheUsed(), "the cache is used"),
+            (same(images["warm"], images["cold"]), "the warm frame's A is the cold frame's, bit for bit"),
+            (c["rmse"] <= off["rmse"] + CACHE_RMSE,
+             f"cache RMSE {c['rmse']:.4f} <= off's {off['rmse']:.4f} + {CACHE_RMSE}"),
+            (abs(c["mean"] - off["mean"]) <= CACHE_MEAN,
+             f"cache mean error {c['mean']:+.4f} within {CACHE_MEAN} of off's {off['mean']:+.4f}"),
+            (e_c <= e_off + EDGE_RMSE, f"edge RMSE {e_c:.4f} <= off's {e_off:.4f} + {EDGE_RMSE}"),
+            (edge.sum() > 1000, f"{int(edge.sum())} edge pixels (> 1000)")]
+        if turn == 0:
+            first = texels["cold"]
+            checks.append((texels["warm"] == texels["cold"] > 0,
+                           f"the first frame estimates as a cold one ({texels['warm']:.0f}, {texels['cold']:.0f})"))
+        else:
+            checks.append((texels["warm"] < 0.5 * texels["cold"],
+                           f"a turned frame estimates {texels['warm']:.0f} texels (< half the cold "
+                           f"frame's {texels['cold']:.0f})"))
+        for ok, what in checks:
+            print(("ok   " if ok else "FAIL ") + f"turn {turn}: {what}", flush=True)
+            if not ok:
+                failures.append(f"turn {turn}: {what}")
+
+    def expect(ok, what):
+        print(("ok   " if ok else "FAIL ") + what, flush=True)
+        if not ok:
+            failures.append(what)
+
+    # A screenshot renders through a copy of the camera: no texel estimated, the same picture.
+    shown = vtk.vtkUnsignedCharArray()
+    warm.window.GetPixelData(0, 0, SIZE[0] - 1, SIZE[1] - 1, 0, shown, 0)
+    grab = vtk.vtkWindowToImageFilter()
+    grab.SetInput(warm.window)
+    grab.SetInputBufferTypeToRGB()
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    shot = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(-1)
+    expect(warm.mapper.GetSurfaceCacheTexelsEstimated() == 0, "a screenshot estimates no texel")
+    expect(np.array_equal(shot, vtk_to_numpy(shown).reshape(-1)), "the screenshot is the window's picture")
+
+    # A setting changed, then the data: the warm window starts again, as the cold one does.
+    for s in scenes.values():
+        s.mapper.SetNumberOfCones(16)
+    images, _ = render(scenes)
+    expect(same(images["warm"], images["cold"]), "after SetNumberOfCones(16) the warm A is the cold A")
+    points = vtk_to_numpy(poly.GetPoints().GetData()).copy()
+    points[: len(points) // 2] += np.array([0.8, -0.5, 0.3])  # half the atoms move
+    moved = vtk.vtkPolyData()
+    moved.DeepCopy(poly)
+    moved.GetPoints().SetData(numpy_to_vtk(points, deep=True))
+    for s in scenes.values():
+        s.mapper.SetInputData(moved)
+    images, texels = render(scenes)
+    expect(same(images["warm"], images["cold"]), "after the points moved the warm A is the cold A")
+    expect(texels["warm"] == texels["cold"], f"and it estimated as a cold frame ({texels['warm']:.0f}, "
+           f"{texels['cold']:.0f})")
+
+    # A scene too large for the cache at this resolution (4 x 130^2 bytes per sphere): drawn
+    # without it, as the mapper without a cache draws it.
+    side = 17
+    g = np.stack(np.meshgrid(*[np.arange(side)] * 3, indexing="ij"), -1).reshape(-1, 3) * 2.2
+    lattice = spheres(g, 1.0)
+    big = Scene(lattice, 4.0)
+    big.window.SetSize(96, 96)
+    big.mapper.SetAOModeToConeTraced()
+    big.mapper.SetSurfaceCacheResolution(128)
+    big.window.Render()
+    a_big = ao_image(big.mapper)
+    expect(not big.mapper.GetSurfaceCacheUsed(), f"{side ** 3} spheres at resolution 128 are not cached")
+    big.mapper.SetSurfaceCacheResolution(0)
+    big.window.Render()
+    expect(same(a_big, ao_image(big.mapper)), "and drawn as without a cache")
+    for s in list(scenes.values()) + [big]:
+        if s.log["errors"] or s.log["warnings"]:
+            failures.append(f"mapper messages: {s.log}")
+    return report(failures)
+
+
+if __name__ == "__main__":
+    sys.exit(main())
