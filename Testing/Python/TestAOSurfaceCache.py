@@ -10,7 +10,7 @@ modified), "off" has no cache (the sparse estimate).
     another sphere: the texels around such pixels are partly buried) within EDGE_RMSE.
   - A screenshot (vtkWindowToImageFilter) estimates nothing more and matches the window.
   - A changed setting (NumberOfCones) or changed data (the points moved) clear the cache: the warm
-    window's A is then the cold one's.
+    window's A is then a new mapper's.
   - A scene whose cache would not fit is drawn without it (GetSurfaceCacheUsed), as "off" draws it.
 Usage: TestAOSurfaceCache.py <reference executable>
 """
@@ -141,11 +141,22 @@ def main():
     expect(warm.mapper.GetSurfaceCacheTexelsEstimated() == 0, "a screenshot estimates no texel")
     expect(np.array_equal(shot, vtk_to_numpy(shown).reshape(-1)), "the screenshot is the window's picture")
 
-    # A setting changed, then the data: the warm window starts again, as the cold one does.
+    def fresh(data):
+        """A new mapper and window (no frame before it) on the same view, 16 cones."""
+        s = Scene(data, 6.0)
+        s.window.SetSize(*SIZE)
+        s.renderer.SetActiveCamera(camera)
+        s.actor.SetOrientation(warm.actor.GetOrientation())
+        s.mapper.SetAOModeToConeTraced()
+        s.mapper.SetNumberOfCones(16)
+        s.window.Render()
+        return ao_image(s.mapper)
+
+    # A setting changed, then the data: the warm window starts again, as a new mapper does.
     for s in scenes.values():
         s.mapper.SetNumberOfCones(16)
     images, _ = render(scenes)
-    expect(same(images["warm"], images["cold"]), "after SetNumberOfCones(16) the warm A is the cold A")
+    expect(same(images["warm"], fresh(poly)), "after SetNumberOfCones(16) the warm A is a new mapper's")
     points = vtk_to_numpy(poly.GetPoints().GetData()).copy()
     points[: len(points) // 2] += np.array([0.8, -0.5, 0.3])  # half the atoms move
     moved = vtk.vtkPolyData()
@@ -154,7 +165,7 @@ def main():
     for s in scenes.values():
         s.mapper.SetInputData(moved)
     images, texels = render(scenes)
-    expect(same(images["warm"], images["cold"]), "after the points moved the warm A is the cold A")
+    expect(same(images["warm"], fresh(moved)), "after the points moved the warm A is a new mapper's")
     expect(texels["warm"] == texels["cold"], f"and it estimated as a cold frame ({texels['warm']:.0f}, "
            f"{texels['cold']:.0f})")
 
