@@ -276,7 +276,12 @@ public:
    * The cache is cleared when the scene or a setting changes. A cache takes
    * 4 (SurfaceCacheResolution + 2)^2 bytes per sphere; scenes that would need more than 256 MiB
    * (or 2^24 spheres) are drawn without it (GetSurfaceCacheUsed). With the cache on,
-   * SparseEstimate has no effect. GetSurfaceCacheTexelsEstimated: the texels that the last
+   * SparseEstimate has no effect. Why 32: at 16 the proteins' small visible patches between
+   * creases are interpolated too coarsely (il2: RMSE 0.037, largest error 0.36, against the
+   * suite's 0.03 / 0.25); at 32 the accuracy suite is as without the cache. On 1tii at 1024² a
+   * turning camera's frames take 1.1-1.5 x vtkSSAOPass-32's; a cold frame (new data or settings)
+   * 2.9 x, against 2.4 x without the cache (RESULTS.md, "The surface cache"). For animations,
+   * where every frame is new, 0 is faster. GetSurfaceCacheTexelsEstimated: the texels that the last
    * render estimated (0 when its view and settings were the frame's before).
    */
   vtkSetClampMacro(SurfaceCacheResolution, int, 0, 128);
