@@ -82,33 +82,27 @@ def main():
     warm = {(e, s): [] for e in resolutions for s in steps}
     texels = {(e, s): [] for e in resolutions for s in steps}
     ssao_ms = {s: [] for s in steps}
+    def turn_and_time(s):
+        """The camera turned by step s; every window rendered once (a warm frame), then SSAO-32."""
+        camera.Azimuth(s)
+        camera.Elevation(0.5 * s)
+        camera.OrthogonalizeViewUp()
+        for e in resolutions:
+            mapper, window = ours[e]
+            window.renderer.ResetCameraClippingRange()
+            warm[(e, s)].append(timed(window.window))
+            texels[(e, s)].append(mapper.GetSurfaceCacheTexelsEstimated())
+        ssao_view.renderer.ResetCameraClippingRange()
+        ssao_ms[s].append(timed(ssao_view.window, ssao.Modified))
+
     for s in steps:
-        for _ in range(args.frames):
+        for _ in range(args.frames):  # a cold frame, then a turn: a cache one frame old
             for e in resolutions:
                 mapper, window = ours[e]
                 cold[e].append(timed(window.window, mapper.Modified))
-            camera.Azimuth(s)
-            camera.Elevation(0.5 * s)
-            camera.OrthogonalizeViewUp()
-            for e in resolutions:
-                mapper, window = ours[e]
-                window.renderer.ResetCameraClippingRange()
-                warm[(e, s)].append(timed(window.window))
-                texels[(e, s)].append(mapper.GetSurfaceCacheTexelsEstimated())
-            ssao_view.renderer.ResetCameraClippingRange()
-            ssao_ms[s].append(timed(ssao_view.window, ssao.Modified))
-        # the warm frames go on turning from the cold frame's view: a cache that is a frame old
-        for _ in range(args.frames):
-            camera.Azimuth(s)
-            camera.Elevation(0.5 * s)
-            camera.OrthogonalizeViewUp()
-            for e in resolutions:
-                mapper, window = ours[e]
-                window.renderer.ResetCameraClippingRange()
-                warm[(e, s)].append(timed(window.window))
-                texels[(e, s)].append(mapper.GetSurfaceCacheTexelsEstimated())
-            ssao_view.renderer.ResetCameraClippingRange()
-            ssao_ms[s].append(timed(ssao_view.window, ssao.Modified))
+            turn_and_time(s)
+        for _ in range(args.frames):  # then turns in a row
+            turn_and_time(s)
     ssao_all = statistics.median([t for s in steps for t in ssao_ms[s]])
     print(f"# {os.path.basename(args.data)}: {poly.GetNumberOfPoints()} particles, {args.size}x{args.size}, "
           f"view {args.view}, {args.frames} frames per row, AO radius {radius:.3g}; "
