@@ -522,7 +522,6 @@ bool vtkParticleAOMapper::EstimateAO(
     sparse.Enabled = this->SparseEstimate;
     sparse.LargestRadius = impl.LargestRadius;
     sparse.Cache = this->PrepareSurfaceCache(estimator) ? &impl.Cache : nullptr;
-    sparse.CacheLeastWeight = this->SurfaceCacheLeastWeight;
     if (!impl.Estimate.Draw(window, ren, act, impl.Scene, impl.Buffers, estimator,
           this->AORadiusUsed, clear, sparse, error))
     {
@@ -866,7 +865,6 @@ void vtkParticleAOMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NearFieldLength: " << this->NearFieldLength << "\n";
   os << indent << "SparseEstimate: " << this->SparseEstimate << "\n";
   os << indent << "SurfaceCacheResolution: " << this->SurfaceCacheResolution << "\n";
-  os << indent << "SurfaceCacheLeastWeight: " << this->SurfaceCacheLeastWeight << "\n";
   os << indent << "VoxelResolution: " << this->VoxelResolution << "\n";
   os << indent << "RaysPerFrame: " << this->RaysPerFrame << "\n";
   os << indent << "TotalRays: " << this->TotalRays << "\n";

@@ -271,23 +271,22 @@ public:
    * border of one texel; default 32; 0: no cache). A at a point of a sphere depends on the scene and these
    * settings, not on the camera, so a frame estimates only the texels that its pixels need and
    * that no frame before it estimated (a turned camera: those newly in view), and every pixel
-   * takes the bilinear mean of its four texels, over those that are not buried inside another
-   * sphere (where their weight is under SurfaceCacheLeastWeight, the pixel estimates for itself).
+   * takes the bilinear mean of its four texels (a texel inside another sphere holds the
+   * estimator's A there too: near creases that interpolates best).
    * The cache is cleared when the scene or a setting changes. A cache takes
    * 4 (SurfaceCacheResolution + 2)^2 bytes per sphere; scenes that would need more than 256 MiB
    * (or 2^24 spheres) are drawn without it (GetSurfaceCacheUsed). With the cache on,
    * SparseEstimate has no effect. Why 32: at 16 the proteins' small visible patches between
    * creases are interpolated too coarsely (il2: RMSE 0.037, largest error 0.36, against the
-   * suite's 0.03 / 0.25); at 32 the accuracy suite is as without the cache. On 1tii at 1024² a
-   * turning camera's frames take 1.1-1.5 x vtkSSAOPass-32's; a cold frame (new data or settings)
-   * 2.9 x, against 2.4 x without the cache (RESULTS.md, "The surface cache"). For animations,
+   * suite's 0.03 / 0.25; at 24 0.0299); at 32 the accuracy suite is as without the cache or
+   * better. On 1tii at 1024² a turning camera's frames take 1.1-1.4 x vtkSSAOPass-32's; a cold
+   * frame (new data or settings) 2.8 x, against 2.5 x without the cache (RESULTS.md, "The surface
+   * cache"). For animations,
    * where every frame is new, 0 is faster. GetSurfaceCacheTexelsEstimated: the texels that the last
    * render estimated (0 when its view and settings were the frame's before).
    */
   vtkSetClampMacro(SurfaceCacheResolution, int, 0, 128);
   vtkGetMacro(SurfaceCacheResolution, int);
-  vtkSetClampMacro(SurfaceCacheLeastWeight, double, 0.0, 1.0);
-  vtkGetMacro(SurfaceCacheLeastWeight, double);
   bool GetSurfaceCacheUsed() const;
   vtkIdType GetSurfaceCacheTexelsEstimated() const;
   ///@}
@@ -444,7 +443,6 @@ protected:
   double NearFieldLength = 2.5;
   bool SparseEstimate = true;
   int SurfaceCacheResolution = 32;
-  double SurfaceCacheLeastWeight = 0.25;
   int VoxelResolution = 64;
   int RaysPerFrame = 4;
   int TotalRays = 256;

@@ -121,8 +121,12 @@ bool EstimatePass::Draw(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActo
   return sparse.Enabled ? this->DrawSparse(frame, clear) : this->DrawPass(0, frame, clear);
 }
 
-void EstimatePass::BindList(const Frame& frame)
+bool EstimatePass::DrawSparse(const Frame& frame, bool clear)
 {
+  if (!this->DrawPass(1, frame, true))
+  {
+    return false;
+  }
   // The list: a count, then at most one entry per pixel of the viewport.
   int size[2], origin[2];
   frame.Renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
@@ -141,33 +145,19 @@ void EstimatePass::BindList(const Frame& frame)
   glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(count), &count);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, this->List);
-}
-
-bool EstimatePass::DrawList(const Frame& frame)
-{
-  // The count (4 bytes back) sizes pass 3; the framebuffer writes and the list's stores before it
-  // are done before pass 3 reads the list and stores into the AO texture.
-  glMemoryBarrier(GL_ALL_BARRIER_BITS);
-  GLuint count = 0;
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->List);
-  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(count), &count);
-  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-  const bool ok = count == 0 || this->DrawPass(3, frame, false, count);
+  bool ok = this->DrawPass(2, frame, clear);
+  if (ok)
+  {
+    // The count (4 bytes back) sizes pass 3; the fill's framebuffer writes and the list's
+    // stores are done before pass 3 reads the list and stores into the AO texture.
+    glMemoryBarrier(GL_ALL_BARRIER_BITS);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->List);
+    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(count), &count);
+    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+    ok = count == 0 || this->DrawPass(3, frame, false, count);
+  }
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
   return ok;
-}
-
-bool EstimatePass::DrawSparse(const Frame& frame, bool clear)
-{
-  if (!this->DrawPass(1, frame, true))
-  {
-    return false;
-  }
-  this->BindList(frame);
-  const bool filled = this->DrawPass(2, frame, clear);
-  const bool listed = filled && this->DrawList(frame);
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
-  return listed;
 }
 
 bool EstimatePass::DrawCached(const Frame& frame, bool clear)
@@ -185,12 +175,7 @@ bool EstimatePass::DrawCached(const Frame& frame, bool clear)
     ok = this->DrawPass(5, frame, false, texels);
     glMemoryBarrier(GL_ALL_BARRIER_BITS);
   }
-  if (ok)
-  {
-    this->BindList(frame);
-    ok = this->DrawPass(6, frame, clear) && this->DrawList(frame);
-    glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
-  }
+  ok = ok && this->DrawPass(6, frame, clear);
   cache.Unbind();
   return ok;
 }
@@ -207,11 +192,9 @@ bool EstimatePass::DrawPass(int pass, const Frame& frame, bool clear, unsigned i
   std::unique_ptr<vtkOpenGLQuadHelper>& quad = this->Quads[pass];
   if (!quad || this->Sources[pass] != source)
   {
-    // The pass's #define first: the near field reads PARTICLEAO_NEAR_INSIDE (pass 5).
-    const std::string fs = std::string(ParticleAOEstimatePassCommon) + "#define PARTICLEAO_PASS " +
-      std::to_string(pass) + "\n" + (pass == 5 ? "#define PARTICLEAO_NEAR_INSIDE\n" : "") +
+    const std::string fs = std::string(ParticleAOEstimatePassCommon) +
       ParticleAOSceneGPUHashGrid + (pass >= 4 ? ParticleAOSurfaceCacheMap : "") + source +
-      ParticleAOEstimatePassFS;
+      "#define PARTICLEAO_PASS " + std::to_string(pass) + "\n" + ParticleAOEstimatePassFS;
     quad.reset(new vtkOpenGLQuadHelper(window,
       vtkOpenGLRenderUtilities::GetFullScreenQuadVertexShader().c_str(), fs.c_str(), ""));
     this->Sources[pass] = source;
@@ -265,8 +248,6 @@ bool EstimatePass::DrawPass(int pass, const Frame& frame, bool clear, unsigned i
   if (pass >= 4)
   {
     glUniform1i(program->FindUniform("uTileEdge"), frame.Sparse.Cache->Edge());
-    // Measured on the accuracy suite (TestAOAccuracy.py --set SurfaceCacheLeastWeight=...).
-    program->SetUniformf("uLeastWeight", static_cast<float>(frame.Sparse.CacheLeastWeight));
   }
   if (pass == 1)
   {

@@ -45,9 +45,6 @@ struct SparseSettings
   /// The surface cache (ParticleAOSurfaceCache.h, prepared for this frame), or nullptr: when set
   /// (and the estimator does not accumulate), pixels read A from it instead of the sparse estimate.
   SurfaceCache* Cache = nullptr;
-  /// The least bilinear weight of a pixel's cache texels that hold A (the others are buried under
-  /// other spheres) to take A from them; below it the pixel estimates for itself.
-  double CacheLeastWeight = 0.25;
 };
 
 class EstimatePass
@@ -76,12 +73,8 @@ private:
   bool DrawPass(int pass, const Frame& frame, bool clear, unsigned int listCount = 0);
   // Sparse, fill, then the fill's list.
   bool DrawSparse(const Frame& frame, bool clear);
-  // Request, the requested texels, lookup, then the lookup's list.
+  // Request, the requested texels, then lookup.
   bool DrawCached(const Frame& frame, bool clear);
-  // The pixel list (pass 3's) sized for the viewport, emptied and bound (binding 3).
-  void BindList(const Frame& frame);
-  // Pass 3 over the list's pixels (its count read back), then the list unbound.
-  bool DrawList(const Frame& frame);
 
   std::unique_ptr<vtkOpenGLQuadHelper> Quads[Passes]; // per pass
   std::string Sources[Passes]; // the estimator's part of each program

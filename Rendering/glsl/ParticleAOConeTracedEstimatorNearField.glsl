@@ -16,10 +16,6 @@
 
 uniform highp usampler3D uNearCover;
 uniform float uNearLength;
-#ifdef PARTICLEAO_NEAR_INSIDE
-// Set when p lies inside one of the spheres met (the surface cache's buried texels).
-bool particleAONearInside = false;
-#endif
 
 // The table's cell of the unit direction w (NearCoverDirectionBin, NearCoverSizeBin).
 ivec3 ParticleAONearCoverCell(vec3 w, float s)
@@ -116,9 +112,6 @@ bool ParticleAONearField(vec3 p, vec3 n, vec3 b1, vec3 b2, out uvec4 closed)
         {
           continue;
         }
-#ifdef PARTICLEAO_NEAR_INSIDE
-        particleAONearInside = particleAONearInside || oc2 < r2;
-#endif
         // The sphere's direction from p in the surface frame, and the sine s of the angular
         // radius of its part that a ray enters within uNearLength: its whole silhouette (r / d)
         // when the tangent rays' length sqrt(d^2 - r^2) is within, else the circle where the

@@ -21,11 +21,9 @@
 // With the surface cache (glsl/ParticleAOSurfaceCacheMap.glsl, included before this file):
 //  4: request: every covered pixel marks the four cache texels around its normal on its sphere
 //     (the G-buffer's normal.w is its point id + 1) that are still unknown, and lists them;
-//  5: the listed texels estimated, one fragment each (packed as in pass 3), into the cache, or
-//     marked buried;
+//  5: the listed texels estimated, one fragment each (packed as in pass 3), into the cache;
 //  6: lookup (every pixel, into the AO texture): the bilinear mean of the pixel's four texels
-//     over those that hold A, or, where they weigh under uLeastWeight, the pixel goes to pass 3's
-//     list and estimates for itself.
+//     (all hold A after pass 5).
 #ifndef PARTICLEAO_PASS
 #define PARTICLEAO_PASS 0
 #endif
@@ -60,7 +58,7 @@ bool ParticleAOSurface(ivec2 pixel, out vec3 p, out vec3 n)
   return true;
 }
 
-#if PARTICLEAO_PASS == 2 || PARTICLEAO_PASS == 3 || PARTICLEAO_PASS == 6
+#if PARTICLEAO_PASS == 2 || PARTICLEAO_PASS == 3
 // The fill's list: the pixels that estimate in pass 3, (x | y << 16).
 layout(std430, binding = 3) buffer ParticleAOEstimateList { uint listCount; uint listPixels[]; };
 #endif
@@ -86,7 +84,6 @@ uint ParticleAOPackedEntry()
 #endif
 
 #if PARTICLEAO_PASS == 4 || PARTICLEAO_PASS == 6
-uniform float uLeastWeight; // pass 6: the least weight of a pixel's texels that hold A
 // The pixel's point id (the G-buffer's normal.w - 1) and its normal in scene coordinates; false
 // where no particle is.
 bool ParticleAOCachePixel(ivec2 pixel, out uint id, out vec3 n)
@@ -218,11 +215,7 @@ void main()
   n = ParticleAOCacheDirection(ivec2(int(at % side), int(at / side)));
   vec4 sphere = cacheSpheres[id];
   float A = ParticleAOEstimate(sphere.xyz + sphere.w * n, n, ivec2(0)).r;
-#ifdef PARTICLEAO_NEAR_INSIDE
-  cacheTexels[texel] = particleAONearInside ? PARTICLEAO_CACHE_BURIED : floatBitsToUint(max(A, 0.0));
-#else
   cacheTexels[texel] = floatBitsToUint(max(A, 0.0));
-#endif
 #elif PARTICLEAO_PASS == 6
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   uint id;
@@ -234,23 +227,12 @@ void main()
   uint t[4];
   vec4 w;
   ParticleAOCacheTexels(id, n, t, w);
-  float weights = 0.0, sum = 0.0;
+  float A = 0.0;
   for (int k = 0; k < 4; ++k)
   {
-    uint v = cacheTexels[t[k]];
-    if (ParticleAOCacheHasA(v))
-    {
-      weights += w[k];
-      sum += w[k] * uintBitsToFloat(v);
-    }
+    A += w[k] * uintBitsToFloat(cacheTexels[t[k]]);
   }
-  if (weights >= uLeastWeight)
-  {
-    gl_FragData[0] = vec4(sum / weights, 1.0, 0.0, 0.0);
-    return;
-  }
-  listPixels[atomicAdd(listCount, 1u)] = uint(pixel.x) | (uint(pixel.y) << 16);
-  discard; // pass 3 writes it
+  gl_FragData[0] = vec4(A, 1.0, 0.0, 0.0);
 #elif PARTICLEAO_PASS == 3
   uint entry = ParticleAOPackedEntry();
   if (entry >= listCount)

@@ -4,9 +4,11 @@
 // Each sphere has a tile of uTileSide^2 texels: an octahedral map of its directions, uTileEdge^2
 // texels, inside a border of one texel whose directions continue across the map's folds, so that
 // the four texels around any direction lie in the tile. Texel (x, y) holds A at the sphere's
-// point of direction ParticleAOCacheDirection(x, y), or a state: unknown, requested (in this
-// frame's list), buried (the point lies inside another sphere: never seen, and no sample to
-// interpolate). A >= 0 is stored as its float bits, which are never one of the states.
+// point of direction ParticleAOCacheDirection(x, y), or a state: unknown, or requested (in this
+// frame's list). A >= 0 is stored as its float bits, which are never one of the states. A texel
+// whose point lies inside another sphere (never seen) holds the estimator's A there all the
+// same: near a crease, where A falls steeply, it is what the interpolation needs (leaving such
+// texels out and renormalising the weights was measured worse: RESULTS.md, "The surface cache").
 
 layout(std430, binding = 4) buffer ParticleAOSurfaceCacheTexels { uint cacheTexels[]; };
 // The drawn spheres in the estimator's scene coordinates (centre, radius), by point id.
@@ -18,7 +20,6 @@ uniform int uTileEdge;
 
 const uint PARTICLEAO_CACHE_UNKNOWN = 0xffffffffu;
 const uint PARTICLEAO_CACHE_REQUESTED = 0xfffffffeu;
-const uint PARTICLEAO_CACHE_BURIED = 0xfffffffdu;
 
 vec2 ParticleAOSignNotZero(vec2 v)
 {
@@ -69,10 +70,4 @@ void ParticleAOCacheTexels(uint id, vec3 d, out uint t[4], out vec4 w)
   uint base = id * side * side + uint(c0.y) * side + uint(c0.x);
   t = uint[4](base, base + 1u, base + side, base + side + 1u);
   w = vec4((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y);
-}
-
-// Whether a texel holds A (not a state).
-bool ParticleAOCacheHasA(uint v)
-{
-  return v < PARTICLEAO_CACHE_BURIED;
 }

@@ -7,7 +7,7 @@ modified), "off" has no cache (the sparse estimate).
     cold frame's bit for bit: what a texel holds does not depend on the frames before it.
   - Against the independent Embree reference, the cache's RMSE is within CACHE_RMSE of "off"'s and
     its mean A within CACHE_MEAN; where spheres meet or at silhouettes (a neighbour pixel on
-    another sphere: the texels around such pixels are partly buried) within EDGE_RMSE.
+    another sphere: some texels around such pixels lie inside the other sphere) within EDGE_RMSE.
   - A screenshot (vtkWindowToImageFilter) estimates nothing more and matches the window.
   - A changed setting (NumberOfCones) or changed data (the points moved) clear the cache: the warm
     window's A is then a new mapper's.
@@ -26,8 +26,9 @@ from particleao_testing import ao_image, spheres
 from reference_ao import camera_of, reference_image  # on the path through TestAOAccuracy
 
 SIZE = (320, 320)
-# Measured (turned frames 0-3): RMSE +0.000...+0.002 over "off"'s, mean A within 0.002, edges
-# within +0.004.
+# Measured (turned frames 0-3): RMSE 0.0211-0.0212 against "off"'s 0.0223-0.0225, mean A within
+# 0.0003 of off's, edges 0.0235-0.0237 against 0.0245-0.0249. With the texels inside other spheres
+# left out of the interpolation (an earlier version): RMSE 0.0224-0.0226, edges 0.028-0.029.
 CACHE_RMSE, CACHE_MEAN, EDGE_RMSE = 0.004, 0.004, 0.008
 REFERENCE_RAYS_SQRT = 24
 ZOOM = 2.5
