@@ -81,6 +81,18 @@
           point, before the cones take over (0 = cones only: faster, less exact; see
           vtkParticleAOMapper::SetNearFieldRays).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SurfaceCacheResolution" label="Surface Cache Resolution"
+        command="SetSurfaceCacheResolution" number_of_elements="1" default_values="32"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="128"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AOMode"
+            value="1"/>
+        </Hints>
+        <Documentation>Cone Traced: texels per sphere edge of the cache that keeps A over every
+          sphere's surface while the camera turns (0 = no cache: faster when every frame is a new
+          time step; see vtkParticleAOMapper::SetSurfaceCacheResolution).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="NearFieldLength" label="Near Field Length"
         command="SetNearFieldLength" number_of_elements="1" default_values="2.5"
         panel_visibility="advanced">
@@ -181,6 +193,7 @@
             <Property name="ConePyramid" panel_visibility="advanced"/>
             <Property name="NearFieldRays" panel_visibility="advanced"/>
             <Property name="NearFieldLength" panel_visibility="advanced"/>
+            <Property name="SurfaceCacheResolution" panel_visibility="advanced"/>
             <Property name="VoxelResolution" panel_visibility="advanced"/>
             <Property name="RaysPerFrame" panel_visibility="advanced"/>
             <Property name="TotalRays"/>

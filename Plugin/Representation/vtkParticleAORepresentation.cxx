@@ -303,6 +303,14 @@ void vtkParticleAORepresentation::SetNearFieldRays(int rays)
   }
 }
 
+void vtkParticleAORepresentation::SetSurfaceCacheResolution(int resolution)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetSurfaceCacheResolution(resolution);
+  }
+}
+
 void vtkParticleAORepresentation::SetNearFieldLength(double radii)
 {
   for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))

@@ -69,6 +69,7 @@ public:
   void SetConePyramid(int kind);
   void SetNearFieldRays(int rays);
   void SetNearFieldLength(double radii);
+  void SetSurfaceCacheResolution(int resolution);
   void SetVoxelResolution(int resolution);
   void SetRaysPerFrame(int rays);
   void SetTotalRays(int rays);

@@ -96,6 +96,7 @@ defaults = {
                                           2: "Automatic"}[fresh.GetConePyramid()]),
     "NearFieldRays": (display.NearFieldRays, fresh.GetNearFieldRays()),
     "NearFieldLength": (display.NearFieldLength, fresh.GetNearFieldLength()),
+    "SurfaceCacheResolution": (display.SurfaceCacheResolution, fresh.GetSurfaceCacheResolution()),
     "VoxelResolution": (display.VoxelResolution, fresh.GetVoxelResolution()),
     "RaysPerFrame": (display.RaysPerFrame, fresh.GetRaysPerFrame()),
     "TotalRays": (display.TotalRays, fresh.GetTotalRays()),
@@ -154,6 +155,20 @@ diff = np.abs(cone_shaded[lit] - predicted)
 print(f"shaded AO - shaded None x A: mean {diff.mean():.2f}, 99th percentile {np.percentile(diff, 99):.2f} (of 255)")
 check(np.percentile(diff, 99) <= 3.0, "shaded Cone Traced = shaded None x A")
 check(cone_shaded[covered].mean() < 0.9 * none_shaded[covered].mean(), "AO darkens the shaded image")
+
+# 3b. The surface cache as a user turning the view uses it: a turned camera estimates only the
+# texels newly in view (ParaView's representation must not clear the cache at every render).
+display.SurfaceCacheResolution = 24
+Render(view)
+cold = mapper.GetSurfaceCacheTexelsEstimated()
+check(mapper.GetSurfaceCacheResolution() == 24 and mapper.GetSurfaceCacheUsed() and cold > 0,
+      f"SurfaceCacheResolution reaches the mapper; a cold frame estimates {cold} texels")
+view.GetActiveCamera().Azimuth(3.0)
+Render(view)
+warm = mapper.GetSurfaceCacheTexelsEstimated()
+check(0 < warm < 0.5 * cold, f"a turned camera estimates {warm} texels (< half the cold frame's {cold})")
+display.SurfaceCacheResolution = fresh.GetSurfaceCacheResolution()
+view.GetActiveCamera().Azimuth(-3.0)
 
 # 4. Ray Cast: 32 rays per pixel in one render give about the same A; then progressively.
 display.AOMode = "Ray Cast"
