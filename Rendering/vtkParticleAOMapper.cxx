@@ -208,7 +208,15 @@ const char* vtkParticleAOMapper::GetAOModeAsString()
 
 bool vtkParticleAOMapper::IsConverged() const
 {
-  return this->AOMode == RAY_CAST && this->AccumulatedRays >= this->TotalRays;
+  switch (this->AOMode)
+  {
+    case RAY_CAST:
+      return this->AccumulatedRays >= this->TotalRays;
+    case CONE_TRACED:
+      return this->Impl->HaveImage && !(this->Impl->CacheUsed && this->Impl->Cache.Pending());
+    default:
+      return false;
+  }
 }
 
 void vtkParticleAOMapper::ReleaseGraphicsResources(vtkWindow* window)
@@ -302,7 +310,11 @@ void vtkParticleAOMapper::RenderPiece(vtkRenderer* ren, vtkActor* act)
   // 2. Has the view changed since the AO of the last frame? Then start again.
   const bool reset = this->ViewChanged(ren, act, size);
   const int rays = this->AOMode == RAY_CAST ? this->RaysStillMissing() : 0;
-  const bool estimate = reset || rays > 0;
+  // The surface cache's texels that an interactive render left for later are estimated by the
+  // next render, the view unchanged.
+  const bool refine =
+    this->AOMode == CONE_TRACED && this->Impl->CacheUsed && this->Impl->Cache.Pending();
+  const bool estimate = reset || rays > 0 || refine;
   this->Impl->WantAO = true;
   // Render passes around this actor (vtkSSAOPass...) hook into its draws and their own
   // framebuffers; the G-buffer draw is the mapper's own, so it goes without them, and the final
@@ -361,7 +373,7 @@ void vtkParticleAOMapper::StartAOFrame(vtkOpenGLRenderWindow* window)
   }
   impl.LapStart = vtkTimerLog::GetUniversalTime();
   std::fill(this->Times, this->Times + 4, 0.0);
-  impl.Cache.SetLastEstimated(0); // this render's count, if it estimates
+  impl.Cache.SetLastFrame(0, impl.Cache.Pending()); // this render's count, if it estimates
 }
 
 void vtkParticleAOMapper::RenderWithoutAO(vtkRenderer* ren, vtkActor* act)
@@ -510,9 +522,11 @@ bool vtkParticleAOMapper::EstimateAO(
   // TotalRays.
   Internals& impl = *this->Impl;
   particleao::AOEstimator& estimator = impl.ChooseEstimator(*this);
-  bool clear = reset;
-  for (int passRays = rays; clear || passRays > 0; clear = false)
+  // At least one pass (ConeTraced: a view that changed, or the surface cache's waiting texels).
+  bool first = true;
+  for (int passRays = rays; first || passRays > 0; first = false)
   {
+    const bool clear = first && reset;
     particleao::RayCastSettings raySettings;
     raySettings.Rays = passRays;
     raySettings.Frame = impl.Frame++; // every pass counts, in both modes
@@ -522,6 +536,7 @@ bool vtkParticleAOMapper::EstimateAO(
     sparse.Enabled = this->SparseEstimate;
     sparse.LargestRadius = impl.LargestRadius;
     sparse.Cache = this->PrepareSurfaceCache(estimator) ? &impl.Cache : nullptr;
+    sparse.FineBudget = this->InteractiveBudget(window);
     if (!impl.Estimate.Draw(window, ren, act, impl.Scene, impl.Buffers, estimator,
           this->AORadiusUsed, clear, sparse, error))
     {
@@ -570,6 +585,17 @@ bool vtkParticleAOMapper::PrepareSurfaceCache(particleao::AOEstimator& estimator
   impl.CacheUsed = impl.Cache.Prepare(key.str(), input, radii ? this->RadiusArrayName.c_str() : "",
     this->Radius, origin, scale, this->SurfaceCacheResolution);
   return impl.CacheUsed;
+}
+
+unsigned int vtkParticleAOMapper::InteractiveBudget(vtkOpenGLRenderWindow* window) const
+{
+  // Interactive as for vtkSmartVolumeMapper: the window asks for at least one frame a second
+  // (vtkInteractorStyle sets the interactor's DesiredUpdateRate, 15, while the user drags, and
+  // the still rate, 0.0001, for the render that ends the interaction).
+  const bool interactive = window->GetDesiredUpdateRate() >= 1.0;
+  return interactive && !this->ConvergeInOneRender
+    ? static_cast<unsigned int>(this->SurfaceCacheInteractiveTexels)
+    : 0u;
 }
 
 bool vtkParticleAOMapper::GetSurfaceCacheUsed() const
@@ -865,6 +891,7 @@ void vtkParticleAOMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NearFieldLength: " << this->NearFieldLength << "\n";
   os << indent << "SparseEstimate: " << this->SparseEstimate << "\n";
   os << indent << "SurfaceCacheResolution: " << this->SurfaceCacheResolution << "\n";
+  os << indent << "SurfaceCacheInteractiveTexels: " << this->SurfaceCacheInteractiveTexels << "\n";
   os << indent << "VoxelResolution: " << this->VoxelResolution << "\n";
   os << indent << "RaysPerFrame: " << this->RaysPerFrame << "\n";
   os << indent << "TotalRays: " << this->TotalRays << "\n";

@@ -33,7 +33,8 @@
  *  - RayCast: cosine-weighted rays through the GPU hash grid with exact ray-sphere tests (the
  *    ground truth). Progressive: RaysPerFrame rays per pixel are added at each render while the
  *    camera, the window, the data and the settings stay the same, up to TotalRays; any change
- *    starts again. To render until converged, render until IsConverged() is true:
+ *    starts again. To render until converged, render until IsConverged() is true (for
+ *    ConeTraced that matters only after interactive renders: SurfaceCacheInteractiveTexels):
  *    @code{.py}
  *    while not mapper.IsConverged():
  *        window.Render()
@@ -274,7 +275,8 @@ public:
    * takes the bilinear mean of its four texels (a texel inside another sphere holds the
    * estimator's A there too: near creases that interpolates best).
    * The cache is cleared when the scene or a setting changes. A cache takes
-   * 4 (SurfaceCacheResolution + 2)^2 bytes per sphere; scenes that would need more than 256 MiB
+   * 4 ((SurfaceCacheResolution + 2)^2 + (SurfaceCacheResolution / 2 + 2)^2) bytes per sphere
+   * (with the coarse map of SurfaceCacheInteractiveTexels); scenes that would need more than 256 MiB
    * (or 2^24 spheres) are drawn without it (GetSurfaceCacheUsed). With the cache on,
    * SparseEstimate has no effect. Why 32: at 16 the proteins' small visible patches between
    * creases are interpolated too coarsely (il2: RMSE 0.037, largest error 0.36, against the
@@ -282,13 +284,36 @@ public:
    * better. On 1tii at 1024² a turning camera's frames take 1.1-1.4 x vtkSSAOPass-32's; a cold
    * frame (new data or settings) 2.8 x, against 2.5 x without the cache (RESULTS.md, "The surface
    * cache"). For animations,
-   * where every frame is new, 0 is faster. GetSurfaceCacheTexelsEstimated: the texels that the last
-   * render estimated (0 when its view and settings were the frame's before).
+   * where every frame is new, 0 is faster (or interactive renders: SurfaceCacheInteractiveTexels).
+   * GetSurfaceCacheTexelsEstimated: the texels (of both maps) that the last render estimated (0
+   * when its view and settings were the frame's before and nothing waited).
    */
   vtkSetClampMacro(SurfaceCacheResolution, int, 0, 128);
   vtkGetMacro(SurfaceCacheResolution, int);
   bool GetSurfaceCacheUsed() const;
   vtkIdType GetSurfaceCacheTexelsEstimated() const;
+  ///@}
+
+  ///@{
+  /**
+   * ConeTraced with the surface cache: the most texels of the cache's maps (of edge
+   * SurfaceCacheResolution) that one interactive render estimates (default 16384; 0: no limit).
+   * A render is interactive when the window's DesiredUpdateRate is at least 1 frame a second,
+   * as vtkRenderWindowInteractor sets it while the user drags (vtkSmartVolumeMapper's rule), and
+   * ConvergeInOneRender is off. Each sphere also has a coarse map of half the edge: the pixels
+   * whose texels must wait read it (all its texels they need are estimated in the same render),
+   * and later renders, even of an unchanged view, estimate the waiting texels until
+   * IsConverged() is true. A still render (the one that ends an interaction, a script's Render,
+   * a screenshot) estimates everything it needs; the converged A is a still render's, bit for
+   * bit. So an interactive frame after new data costs the coarse map and the budget instead of
+   * the whole fine map: on 1tii at 1024², 2.9 x vtkSSAOPass-32's frame -> 1.95 x (its A within
+   * RMS 0.009 of the converged one), the rest filled over 14 renders. Why 16384: 32768 fills
+   * it in 7, but a camera turning 10 degrees a frame then takes 1.5 x instead of 1.4 x. The
+   * coarse map costs 4 (SurfaceCacheResolution / 2 + 2)^2 bytes a sphere more (RESULTS.md, "The
+   * surface cache in interactive renders").
+   */
+  vtkSetClampMacro(SurfaceCacheInteractiveTexels, int, 0, VTK_INT_MAX);
+  vtkGetMacro(SurfaceCacheInteractiveTexels, int);
   ///@}
 
   ///@{
@@ -336,7 +361,9 @@ public:
 
   /**
    * RayCast: rays per pixel accumulated so far in the current view (0 before the first AO render
-   * and in the other modes), and whether that has reached TotalRays.
+   * and in the other modes), and whether that has reached TotalRays. IsConverged() is also true
+   * for ConeTraced once a render drew A and left no surface-cache texel for later (an
+   * interactive render may: SurfaceCacheInteractiveTexels); false for None.
    */
   int GetNumberOfAccumulatedRays() const { return this->AccumulatedRays; }
   bool IsConverged() const;
@@ -443,6 +470,7 @@ protected:
   double NearFieldLength = 2.5;
   bool SparseEstimate = true;
   int SurfaceCacheResolution = 32;
+  int SurfaceCacheInteractiveTexels = 16384;
   int VoxelResolution = 64;
   int RaysPerFrame = 4;
   int TotalRays = 256;
@@ -466,6 +494,9 @@ private:
   /// A frame with AO begins: in this window (the GPU resources of another are dropped), the
   /// pass times start.
   void StartAOFrame(vtkOpenGLRenderWindow* window);
+  /// The surface cache's budget of fine texels for this render (0: no limit; see
+  /// SurfaceCacheInteractiveTexels).
+  unsigned int InteractiveBudget(vtkOpenGLRenderWindow* window) const;
   /// Draw as vtkOpenGLSphereMapper does, without AO (and no rays accumulated).
   void RenderWithoutAO(vtkRenderer* ren, vtkActor* act);
   /// The GPU scene (hash grid, and the pyramid for ConeTraced), rebuilt only when the scene, the

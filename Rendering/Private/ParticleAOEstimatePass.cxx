@@ -25,6 +25,7 @@
 
 #include "vtk_glew.h"
 
+#include <algorithm>
 #include <cmath>
 
 
@@ -165,22 +166,34 @@ bool EstimatePass::DrawCached(const Frame& frame, bool clear)
   SurfaceCache& cache = *frame.Sparse.Cache;
   int size[2], origin[2];
   frame.Renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
-  cache.ReserveList(std::size_t(size[0]) * size[1]);
+  const unsigned int budget = frame.Sparse.FineBudget;
+  cache.ReserveList(std::size_t(size[0]) * size[1], budget ? budget : ~std::size_t(0));
   cache.Bind();
   bool ok = this->DrawPass(4, frame, false);
-  const unsigned int texels = ok ? cache.ListCount() : 0;
-  cache.SetLastEstimated(texels);
-  if (texels > 0)
+  unsigned int asked = 0, coarse = 0;
+  if (ok)
   {
-    ok = this->DrawPass(5, frame, false, texels);
-    glMemoryBarrier(GL_ALL_BARRIER_BITS);
+    cache.ListCounts(asked, coarse);
   }
+  // The fine texels past the list's fine part wait for a later frame.
+  const unsigned int fine = std::min(asked, cache.FineCapacity());
+  cache.SetLastFrame(fine + coarse, asked > fine);
+  if (ok && fine > 0)
+  {
+    ok = this->DrawPass(5, frame, false, fine);
+  }
+  if (ok && coarse > 0)
+  {
+    ok = this->DrawPass(5, frame, false, coarse, cache.FineCapacity());
+  }
+  glMemoryBarrier(GL_ALL_BARRIER_BITS);
   ok = ok && this->DrawPass(6, frame, clear);
   cache.Unbind();
   return ok;
 }
 
-bool EstimatePass::DrawPass(int pass, const Frame& frame, bool clear, unsigned int listCount)
+bool EstimatePass::DrawPass(
+  int pass, const Frame& frame, bool clear, unsigned int listCount, unsigned int listStart)
 {
   vtkOpenGLRenderWindow* window = frame.Window;
   vtkRenderer* ren = frame.Renderer;
@@ -247,7 +260,14 @@ bool EstimatePass::DrawPass(int pass, const Frame& frame, bool clear, unsigned i
   }
   if (pass >= 4)
   {
-    glUniform1i(program->FindUniform("uTileEdge"), frame.Sparse.Cache->Edge());
+    const int edge = frame.Sparse.Cache->Edge();
+    glUniform1i(program->FindUniform("uTileEdge"), edge);
+    glUniform1i(program->FindUniform("uCoarseEdge"), SurfaceCache::CoarseEdge(edge));
+  }
+  if (pass == 4)
+  {
+    glUniform1ui(program->FindUniform("uFineCapacity"), frame.Sparse.Cache->FineCapacity());
+    glUniform1i(program->FindUniform("uFineLimited"), frame.Sparse.FineBudget > 0 ? 1 : 0);
   }
   if (pass == 1)
   {
@@ -256,9 +276,13 @@ bool EstimatePass::DrawPass(int pass, const Frame& frame, bool clear, unsigned i
   else if (pass == 3 || pass == 5)
   {
     buffers.DrawPacked(window, quad.get(), listCount,
-      [program](unsigned int offset, unsigned int width) {
-        glUniform1ui(program->FindUniform("uListOffset"), offset);
+      [program, pass, listCount, listStart](unsigned int offset, unsigned int width) {
+        glUniform1ui(program->FindUniform("uListOffset"), listStart + offset);
         glUniform1ui(program->FindUniform("uListWidth"), width);
+        if (pass == 5)
+        {
+          glUniform1ui(program->FindUniform("uListEnd"), listStart + listCount);
+        }
       });
   }
   else

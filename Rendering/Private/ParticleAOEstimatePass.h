@@ -45,6 +45,9 @@ struct SparseSettings
   /// The surface cache (ParticleAOSurfaceCache.h, prepared for this frame), or nullptr: when set
   /// (and the estimator does not accumulate), pixels read A from it instead of the sparse estimate.
   SurfaceCache* Cache = nullptr;
+  /// The most fine cache texels this frame estimates (the rest wait for later frames, their
+  /// pixels reading the coarse map); 0: no limit.
+  unsigned int FineBudget = 0;
 };
 
 class EstimatePass
@@ -69,8 +72,9 @@ private:
   static constexpr int Passes = 7;
   // One pass of glsl/ParticleAOEstimatePassFS.glsl (PARTICLEAO_PASS `pass`: 0 every pixel,
   // 1 sparse, 2 fill, 3 the fill's list of `listCount` pixels; with the surface cache 4 request,
-  // 5 the cache's list of `listCount` texels, 6 lookup).
-  bool DrawPass(int pass, const Frame& frame, bool clear, unsigned int listCount = 0);
+  // 5 `listCount` texels of the cache's list from entry `listStart` on, 6 lookup).
+  bool DrawPass(int pass, const Frame& frame, bool clear, unsigned int listCount = 0,
+    unsigned int listStart = 0);
   // Sparse, fill, then the fill's list.
   bool DrawSparse(const Frame& frame, bool clear);
   // Request, the requested texels, then lookup.

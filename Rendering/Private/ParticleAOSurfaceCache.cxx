@@ -31,12 +31,18 @@ void Allocate(unsigned int& buffer, std::size_t& have, std::size_t bytes)
 }
 }
 
+std::size_t SurfaceCache::TileTexels(int edge)
+{
+  const std::size_t fine = static_cast<std::size_t>(edge) + 2;
+  const std::size_t coarse = static_cast<std::size_t>(CoarseEdge(edge)) + 2;
+  return fine * fine + coarse * coarse;
+}
+
 bool SurfaceCache::Fits(std::size_t spheres, int edge)
 {
-  const std::size_t side = static_cast<std::size_t>(edge) + 2;
   // The G-buffer carries id + 1 in a float: exact below 2^24.
   return edge >= 1 && spheres > 0 && spheres < (std::size_t(1) << 24) &&
-    spheres <= MaxTexels / (side * side);
+    spheres <= MaxTexels / TileTexels(edge);
 }
 
 bool SurfaceCache::Prepare(const std::string& key, vtkPolyData* input, const char* radii,
@@ -66,29 +72,34 @@ bool SurfaceCache::Prepare(const std::string& key, vtkPolyData* input, const cha
   Allocate(this->Spheres, this->SphereBytes, sizeof(float) * spheres.size());
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Spheres);
   glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, this->SphereBytes, spheres.data());
-  const std::size_t side = static_cast<std::size_t>(edge) + 2;
-  Allocate(this->Texels, this->TexelBytes, sizeof(GLuint) * count * side * side);
+  Allocate(this->Texels, this->TexelBytes, sizeof(GLuint) * count * TileTexels(edge));
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->Texels);
   const GLuint unknown = 0xffffffffu; // glsl/ParticleAOSurfaceCacheMap.glsl's PARTICLEAO_CACHE_UNKNOWN
   glClearBufferData(GL_SHADER_STORAGE_BUFFER, GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, &unknown);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   this->Key = key;
   this->TileEdge = edge;
+  this->LastPending = false;
   return true;
 }
 
-void SurfaceCache::ReserveList(std::size_t pixels)
+void SurfaceCache::ReserveList(std::size_t pixels, std::size_t fineBudget)
 {
-  const std::size_t texels = this->TexelBytes / sizeof(GLuint);
-  const std::size_t entries = std::min(texels, 4 * pixels);
-  Allocate(this->List, this->ListBytes, sizeof(GLuint) * (1 + entries));
+  // Each texel is listed at most once a frame, and each pixel lists at most 4 of each map.
+  const std::size_t spheres = this->TexelBytes / sizeof(GLuint) / TileTexels(this->TileEdge);
+  const std::size_t side = static_cast<std::size_t>(this->TileEdge) + 2;
+  const std::size_t coarseSide = static_cast<std::size_t>(CoarseEdge(this->TileEdge)) + 2;
+  const std::size_t fine = std::min({ fineBudget, 4 * pixels, spheres * side * side });
+  const std::size_t coarse = std::min(4 * pixels, spheres * coarseSide * coarseSide);
+  this->FineEntries = static_cast<unsigned int>(fine);
+  Allocate(this->List, this->ListBytes, sizeof(GLuint) * (2 + fine + coarse));
 }
 
 void SurfaceCache::Bind()
 {
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->List);
-  const GLuint zero = 0;
-  glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(zero), &zero);
+  const GLuint zero[2] = { 0, 0 };
+  glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(zero), zero);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 4, this->Texels);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 5, this->Spheres);
@@ -103,14 +114,15 @@ void SurfaceCache::Unbind()
   }
 }
 
-unsigned int SurfaceCache::ListCount()
+void SurfaceCache::ListCounts(unsigned int& fine, unsigned int& coarse)
 {
   glMemoryBarrier(GL_ALL_BARRIER_BITS);
-  GLuint count = 0;
+  GLuint counts[2] = { 0, 0 };
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->List);
-  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(count), &count);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(counts), counts);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-  return count;
+  fine = counts[0];
+  coarse = counts[1];
 }
 
 void SurfaceCache::Release(bool current)
@@ -124,6 +136,7 @@ void SurfaceCache::Release(bool current)
     *buffer = 0;
   }
   this->TexelBytes = this->SphereBytes = this->ListBytes = 0;
+  this->FineEntries = 0;
   this->Key.clear();
   this->TileEdge = 0;
 }

@@ -6,12 +6,16 @@
  *
  * A at a surface point depends on the scene and the estimator's settings, not on the camera: a
  * frame estimates only the texels that its pixels need and no earlier frame estimated, and the
- * others read them. Each sphere has a tile of (edge + 2)^2 texels (an octahedral map with a
- * border of one texel, 4 bytes each), in one storage buffer; a second holds the spheres (centre,
- * radius) in the estimator's scene coordinates, by point id, and a third the texels one frame
- * estimates. Prepare clears the cache when its key (the scene, the settings, the input) changes.
- * Every texel lies on one sphere: a cache of N spheres takes 4 N (edge + 2)^2 bytes, so a scene
- * whose tiles exceed MaxTexels is not cached (Fits).
+ * others read them. Each sphere has a tile of two octahedral maps, each with a border of one
+ * texel (4 bytes a texel): the fine map of edge E, and a coarse one of edge max(1, E / 2) that
+ * pixels read while their fine texels wait for a later frame (an interactive render's budget,
+ * vtkParticleAOMapper::SurfaceCacheInteractiveTexels). The tiles lie in one storage buffer; a
+ * second holds the spheres (centre, radius) in the estimator's scene coordinates, by point id,
+ * and a third the texels one frame estimates: two counts (fine, coarse) and the list, its fine
+ * part first (FineCapacity entries), then its coarse part. Prepare clears the cache when its key
+ * (the scene, the settings, the input) changes. Every texel lies on one sphere: a cache of N
+ * spheres takes 4 N TileTexels(E) bytes, so a scene whose tiles exceed MaxTexels is not cached
+ * (Fits).
  */
 #ifndef ParticleAOSurfaceCache_h
 #define ParticleAOSurfaceCache_h
@@ -34,6 +38,10 @@ public:
 
   /// The most texels a cache may hold (256 MiB).
   static constexpr std::size_t MaxTexels = std::size_t(1) << 26;
+  /// The coarse map's edge for a fine map of edge `edge`.
+  static int CoarseEdge(int edge) { return edge > 1 ? edge / 2 : 1; }
+  /// The texels of one sphere's tile: both maps with their borders.
+  static std::size_t TileTexels(int edge);
   /// Whether `spheres` spheres with tiles of edge `edge` fit (edge >= 1, ids exact in float).
   static bool Fits(std::size_t spheres, int edge);
 
@@ -45,17 +53,27 @@ public:
    */
   bool Prepare(const std::string& key, vtkPolyData* input, const char* radii, double radius,
     const double origin[3], double scale, int edge);
-  /// The texel list's capacity for a viewport of `pixels` pixels: at most 4 per pixel.
-  void ReserveList(std::size_t pixels);
-  /// Bind the three buffers to their bindings (4, 5, 6), the list's count reset to 0.
+  /// The texel list for a viewport of `pixels` pixels (each lists at most 4 fine and 4 coarse
+  /// texels), of which at most `fineBudget` fine texels.
+  void ReserveList(std::size_t pixels, std::size_t fineBudget);
+  /// The fine part's length: the fine texels a frame may estimate.
+  unsigned int FineCapacity() const { return this->FineEntries; }
+  /// Bind the three buffers to their bindings (4, 5, 6), the list's counts reset to 0.
   void Bind();
   void Unbind();
-  /// The list's count (a read-back of 4 bytes), after the request pass.
-  unsigned int ListCount();
+  /// The list's counts (a read-back of 8 bytes), after the request pass: the fine texels the
+  /// pixels asked for (more than FineCapacity when some must wait), and the coarse ones listed.
+  void ListCounts(unsigned int& fine, unsigned int& coarse);
   int Edge() const { return this->TileEdge; }
-  /// The texels the last frame estimated (the request pass's list).
+  /// The texels the last frame estimated (the request pass's list, both parts).
   unsigned int LastEstimated() const { return this->LastTexels; }
-  void SetLastEstimated(unsigned int count) { this->LastTexels = count; }
+  /// Whether fine texels that the last frame's pixels asked for were left for a later frame.
+  bool Pending() const { return this->LastPending; }
+  void SetLastFrame(unsigned int estimated, bool pending)
+  {
+    this->LastTexels = estimated;
+    this->LastPending = pending;
+  }
   std::size_t GPUBytes() const { return this->TexelBytes + this->SphereBytes + this->ListBytes; }
   /// Delete the buffers (a context current), or forget them (`current` false: no context).
   void Release(bool current);
@@ -69,7 +87,9 @@ private:
   std::size_t TexelBytes = 0;
   std::size_t SphereBytes = 0;
   std::size_t ListBytes = 0;
+  unsigned int FineEntries = 0;
   unsigned int LastTexels = 0;
+  bool LastPending = false;
 };
 
 }

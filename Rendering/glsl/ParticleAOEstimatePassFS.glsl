@@ -19,11 +19,15 @@
 // A is smooth within one surface (it changes over the scale of a sphere), so the pixels that take
 // it from their neighbours are close to their own estimate.
 // With the surface cache (glsl/ParticleAOSurfaceCacheMap.glsl, included before this file):
-//  4: request: every covered pixel marks the four cache texels around its normal on its sphere
-//     (the G-buffer's normal.w is its point id + 1) that are still unknown, and lists them;
+//  4: request: every covered pixel marks the four fine texels around its normal on its sphere
+//     (the G-buffer's normal.w is its point id + 1) that are still unknown, and lists them, as
+//     long as the list's fine part (uFineCapacity: an interactive render's budget) has room; a
+//     pixel that cannot be sure of its four (one left unknown, or claimed by another pixel at
+//     that moment) also lists the unknown ones of its four coarse texels, without a limit;
 //  5: the listed texels estimated, one fragment each (packed as in pass 3), into the cache;
-//  6: lookup (every pixel, into the AO texture): the bilinear mean of the pixel's four texels
-//     (all hold A after pass 5).
+//  6: lookup (every pixel, into the AO texture): the bilinear mean of the pixel's four fine
+//     texels when all hold A, else of its four coarse ones (which then all do: pass 4 listed
+//     them).
 #ifndef PARTICLEAO_PASS
 #define PARTICLEAO_PASS 0
 #endif
@@ -73,9 +77,17 @@ ivec2 ParticleAOBlockPixel(ivec2 block, int k)
 }
 #endif
 
+#if PARTICLEAO_PASS == 4
+uniform uint uFineCapacity; // the list's fine part
+uniform bool uFineLimited;  // whether the pixels may ask for more fine texels than it holds
+#endif
+
 #if PARTICLEAO_PASS == 3 || PARTICLEAO_PASS == 5
 uniform uint uListOffset;
 uniform uint uListWidth;
+#if PARTICLEAO_PASS == 5
+uniform uint uListEnd; // the range of the cache's list this draw estimates ends here
+#endif
 // Entry uListOffset + i of a packed list, for fragment i of a uListWidth-wide viewport.
 uint ParticleAOPackedEntry()
 {
@@ -190,29 +202,57 @@ void main()
   {
     uint t[4];
     vec4 w;
-    ParticleAOCacheTexels(id, n, t, w);
+    ParticleAOCacheTexels(id, n, false, t, w);
+    // With a limit, a texel is claimed first and, once the list has a place for it, requested;
+    // else put back (unknown). Without, the list holds every texel a frame can ask for.
+    uint claim = uFineLimited ? PARTICLEAO_CACHE_CLAIMED : PARTICLEAO_CACHE_REQUESTED;
+    bool sure = true; // the four will hold A after pass 5
     for (int k = 0; k < 4; ++k)
     {
-      if (cacheTexels[t[k]] == PARTICLEAO_CACHE_UNKNOWN &&
-        atomicCompSwap(cacheTexels[t[k]], PARTICLEAO_CACHE_UNKNOWN, PARTICLEAO_CACHE_REQUESTED) ==
-          PARTICLEAO_CACHE_UNKNOWN)
+      uint state = cacheTexels[t[k]];
+      if (state == PARTICLEAO_CACHE_UNKNOWN)
       {
-        cacheList[atomicAdd(cacheCount, 1u)] = t[k];
+        state = atomicCompSwap(cacheTexels[t[k]], PARTICLEAO_CACHE_UNKNOWN, claim);
+        if (state == PARTICLEAO_CACHE_UNKNOWN)
+        {
+          uint slot = atomicAdd(cacheFine, 1u);
+          state = slot < uFineCapacity ? PARTICLEAO_CACHE_REQUESTED : PARTICLEAO_CACHE_UNKNOWN;
+          if (slot < uFineCapacity)
+          {
+            cacheList[slot] = t[k];
+          }
+          if (uFineLimited)
+          {
+            atomicExchange(cacheTexels[t[k]], state);
+          }
+        }
+      }
+      sure = sure && state != PARTICLEAO_CACHE_UNKNOWN && state != PARTICLEAO_CACHE_CLAIMED;
+    }
+    if (!sure)
+    {
+      ParticleAOCacheTexels(id, n, true, t, w);
+      for (int k = 0; k < 4; ++k)
+      {
+        if (cacheTexels[t[k]] == PARTICLEAO_CACHE_UNKNOWN &&
+          atomicCompSwap(cacheTexels[t[k]], PARTICLEAO_CACHE_UNKNOWN,
+            PARTICLEAO_CACHE_REQUESTED) == PARTICLEAO_CACHE_UNKNOWN)
+        {
+          cacheList[uFineCapacity + atomicAdd(cacheCoarse, 1u)] = t[k];
+        }
       }
     }
   }
   discard; // nothing drawn
 #elif PARTICLEAO_PASS == 5
   uint entry = ParticleAOPackedEntry();
-  if (entry >= cacheCount)
+  if (entry >= uListEnd)
   {
     return;
   }
   uint texel = cacheList[entry];
-  uint side = uint(ParticleAOTileSide());
-  uint id = texel / (side * side);
-  uint at = texel - id * side * side;
-  n = ParticleAOCacheDirection(ivec2(int(at % side), int(at / side)));
+  uint id;
+  ParticleAOCacheTexelPoint(texel, id, n);
   vec4 sphere = cacheSpheres[id];
   float A = ParticleAOEstimate(sphere.xyz + sphere.w * n, n, ivec2(0)).r;
   cacheTexels[texel] = floatBitsToUint(max(A, 0.0));
@@ -226,11 +266,26 @@ void main()
   }
   uint t[4];
   vec4 w;
-  ParticleAOCacheTexels(id, n, t, w);
+  ParticleAOCacheTexels(id, n, false, t, w);
+  uint texels[4];
+  bool fine = true;
+  for (int k = 0; k < 4; ++k)
+  {
+    texels[k] = cacheTexels[t[k]];
+    fine = fine && ParticleAOCacheHoldsA(texels[k]);
+  }
+  if (!fine)
+  {
+    ParticleAOCacheTexels(id, n, true, t, w);
+    for (int k = 0; k < 4; ++k)
+    {
+      texels[k] = cacheTexels[t[k]];
+    }
+  }
   float A = 0.0;
   for (int k = 0; k < 4; ++k)
   {
-    A += w[k] * uintBitsToFloat(cacheTexels[t[k]]);
+    A += w[k] * uintBitsToFloat(texels[k]);
   }
   gl_FragData[0] = vec4(A, 1.0, 0.0, 0.0);
 #elif PARTICLEAO_PASS == 3

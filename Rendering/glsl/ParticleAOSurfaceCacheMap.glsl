@@ -1,25 +1,41 @@
 // The surface cache's map (Private/ParticleAOSurfaceCache.h): A over the whole surface of every
 // sphere the mapper draws, kept across frames. A at a surface point depends on the scene alone,
 // not on the camera, so a frame estimates only the texels its pixels newly need.
-// Each sphere has a tile of uTileSide^2 texels: an octahedral map of its directions, uTileEdge^2
-// texels, inside a border of one texel whose directions continue across the map's folds, so that
-// the four texels around any direction lie in the tile. Texel (x, y) holds A at the sphere's
-// point of direction ParticleAOCacheDirection(x, y), or a state: unknown, or requested (in this
-// frame's list). A >= 0 is stored as its float bits, which are never one of the states. A texel
-// whose point lies inside another sphere (never seen) holds the estimator's A there all the
-// same: near a crease, where A falls steeply, it is what the interpolation needs (leaving such
-// texels out and renormalising the weights was measured worse: RESULTS.md, "The surface cache").
+// Each sphere has a tile of two maps: the fine one (edge uTileEdge) and a coarse one (edge
+// uCoarseEdge), read by the pixels whose fine texels wait for a later frame (an
+// interactive render's budget). Each map is an octahedral map of the sphere's directions,
+// edge^2 texels inside a border of one texel whose directions continue across the map's folds,
+// so that the four texels around any direction lie in the map. Texel (x, y) of a map holds A at
+// the sphere's point of direction ParticleAOCacheDirection(x, y, edge), or a state: unknown,
+// claimed (a pixel is listing it), requested (in this frame's list). A >= 0 is stored as its
+// float bits, which are never one of the states. A texel whose point lies inside another sphere
+// (never seen) holds the estimator's A there all the same: near a crease, where A falls steeply,
+// it is what the interpolation needs (leaving such texels out and renormalising the weights was
+// measured worse: RESULTS.md, "The surface cache").
 
 layout(std430, binding = 4) buffer ParticleAOSurfaceCacheTexels { uint cacheTexels[]; };
 // The drawn spheres in the estimator's scene coordinates (centre, radius), by point id.
 layout(std430, binding = 5) readonly buffer ParticleAOSurfaceCacheSpheres { vec4 cacheSpheres[]; };
-// The texels to estimate this frame.
-layout(std430, binding = 6) buffer ParticleAOSurfaceCacheList { uint cacheCount; uint cacheList[]; };
+// The texels to estimate this frame: the fine ones the pixels asked for (cacheFine may exceed
+// the list's fine part, uFineCapacity entries: the rest wait), then the coarse ones.
+layout(std430, binding = 6) buffer ParticleAOSurfaceCacheList
+{
+  uint cacheFine;
+  uint cacheCoarse;
+  uint cacheList[];
+};
 
-uniform int uTileEdge;
+uniform int uTileEdge;   // the fine map's edge
+uniform int uCoarseEdge; // the coarse map's (Private/ParticleAOSurfaceCache.h, CoarseEdge)
 
 const uint PARTICLEAO_CACHE_UNKNOWN = 0xffffffffu;
 const uint PARTICLEAO_CACHE_REQUESTED = 0xfffffffeu;
+const uint PARTICLEAO_CACHE_CLAIMED = 0xfffffffdu;
+
+bool ParticleAOCacheHoldsA(uint texel)
+{
+  return texel < PARTICLEAO_CACHE_CLAIMED;
+}
 
 vec2 ParticleAOSignNotZero(vec2 v)
 {
@@ -47,27 +63,56 @@ vec3 ParticleAOOctahedralDirection(vec2 q)
   return normalize(d);
 }
 
-int ParticleAOTileSide()
+int ParticleAOCoarseEdge()
 {
-  return uTileEdge + 2;
+  return uCoarseEdge;
 }
 
-// The direction of texel (x, y) of a tile (0 ... uTileEdge + 1; 0 and uTileEdge + 1: the border).
-vec3 ParticleAOCacheDirection(ivec2 texel)
+// A sphere's tile: the fine map's (uTileEdge + 2)^2 texels, then the coarse map's.
+uint ParticleAOTileTexels()
 {
-  return ParticleAOOctahedralDirection((vec2(texel) - 0.5) / float(uTileEdge) * 2.0 - 1.0);
+  uint fine = uint(uTileEdge + 2);
+  uint coarse = uint(ParticleAOCoarseEdge() + 2);
+  return fine * fine + coarse * coarse;
 }
 
-// The four texels around direction d of sphere `id` (t[0] + (0,0), (1,0), (0,1), (1,1) of the
-// tile) and their bilinear weights.
-void ParticleAOCacheTexels(uint id, vec3 d, out uint t[4], out vec4 w)
+// The direction of texel (x, y) of a map of edge `edge` (0 ... edge + 1; 0 and edge + 1: the
+// border).
+vec3 ParticleAOCacheDirection(ivec2 texel, int edge)
 {
-  // Texel x's centre lies at (x - 1/2) / uTileEdge of the square's width.
-  vec2 c = (ParticleAOOctahedral(d) * 0.5 + 0.5) * float(uTileEdge) + 0.5;
-  ivec2 c0 = clamp(ivec2(floor(c)), ivec2(0), ivec2(uTileEdge));
+  return ParticleAOOctahedralDirection((vec2(texel) - 0.5) / float(edge) * 2.0 - 1.0);
+}
+
+// The sphere and direction of cache texel `texel` (an index into cacheTexels).
+void ParticleAOCacheTexelPoint(uint texel, out uint id, out vec3 d)
+{
+  uint tile = ParticleAOTileTexels();
+  id = texel / tile;
+  uint at = texel - id * tile;
+  uint side = uint(uTileEdge + 2);
+  int edge = uTileEdge;
+  if (at >= side * side)
+  {
+    at -= side * side;
+    edge = ParticleAOCoarseEdge();
+    side = uint(edge + 2);
+  }
+  d = ParticleAOCacheDirection(ivec2(int(at % side), int(at / side)), edge);
+}
+
+// The four texels around direction d of sphere `id` in its fine map, or its coarse one
+// (t[0] + (0,0), (1,0), (0,1), (1,1) of the map), and their bilinear weights.
+void ParticleAOCacheTexels(uint id, vec3 d, bool coarse, out uint t[4], out vec4 w)
+{
+  int edge = coarse ? ParticleAOCoarseEdge() : uTileEdge;
+  // Texel x's centre lies at (x - 1/2) / edge of the square's width.
+  vec2 c = (ParticleAOOctahedral(d) * 0.5 + 0.5) * float(edge) + 0.5;
+  ivec2 c0 = clamp(ivec2(floor(c)), ivec2(0), ivec2(edge));
   vec2 f = clamp(c - vec2(c0), 0.0, 1.0);
-  uint side = uint(ParticleAOTileSide());
-  uint base = id * side * side + uint(c0.y) * side + uint(c0.x);
+  uint side = uint(edge + 2);
+  uint fineSide = uint(uTileEdge + 2);
+  uint base = id * ParticleAOTileTexels() + (coarse ? fineSide * fineSide : 0u) +
+    uint(c0.y) * side + uint(c0.x);
   t = uint[4](base, base + 1u, base + side, base + side + 1u);
   w = vec4((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y);
 }

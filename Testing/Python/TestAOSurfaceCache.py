@@ -12,6 +12,14 @@ modified), "off" has no cache (the sparse estimate).
   - A changed setting (NumberOfCones) or changed data (the points moved) clear the cache: the warm
     window's A is then a new mapper's.
   - A scene whose cache would not fit is drawn without it (GetSurfaceCacheUsed), as "off" draws it.
+A fourth window, "drag", renders as while the user drags the camera (the window's
+DesiredUpdateRate 15, as vtkRenderWindowInteractor sets it) with a budget of INTERACTIVE_TEXELS
+fine texels a frame (SurfaceCacheInteractiveTexels), far fewer than its frames need:
+  - every covered pixel has an A (those whose fine texels wait read the coarse map), within
+    DRAG_RMSE of "off"'s RMSE against the reference, and the frame is not converged;
+  - with the camera left still, renders at the interactive rate estimate the waiting texels until
+    IsConverged(), and the A is then the warm window's bit for bit; so is a still render's (the one
+    vtkRenderWindowInteractor draws when the drag ends), at once.
 Usage: TestAOSurfaceCache.py <reference executable>
 """
 import sys
@@ -30,6 +38,8 @@ SIZE = (320, 320)
 # 0.0003 of off's, edges 0.0235-0.0237 against 0.0245-0.0249. With the texels inside other spheres
 # left out of the interpolation (an earlier version): RMSE 0.0224-0.0226, edges 0.028-0.029.
 CACHE_RMSE, CACHE_MEAN, EDGE_RMSE = 0.004, 0.004, 0.008
+INTERACTIVE_TEXELS = 2048
+DRAG_RMSE = 0.010
 REFERENCE_RAYS_SQRT = 24
 ZOOM = 2.5
 TURNS = 4
@@ -38,12 +48,15 @@ TURNS = 4
 def windows(poly, camera):
     """The three scenes (warm, cold, off) on one camera."""
     out = {}
-    for name, resolution in (("warm", 32), ("cold", 32), ("off", 0)):
+    for name, resolution in (("warm", 32), ("cold", 32), ("off", 0), ("drag", 32)):
         s = Scene(poly, 6.0)
         s.window.SetSize(*SIZE)
         s.renderer.SetActiveCamera(camera)
         s.mapper.SetAOModeToConeTraced()
         s.mapper.SetSurfaceCacheResolution(resolution)
+        if name == "drag":
+            s.mapper.SetSurfaceCacheInteractiveTexels(INTERACTIVE_TEXELS)
+            s.window.SetDesiredUpdateRate(15.0)
         out[name] = s
     return out
 
@@ -82,6 +95,7 @@ def main():
     warm.renderer.ResetCamera()
     camera.Zoom(ZOOM)
     first = None
+    drag = scenes["drag"]
     for turn in range(TURNS):
         if turn > 0:  # the user turns the view, and turns the actor once
             camera.Azimuth(4.0)
@@ -112,6 +126,15 @@ def main():
              f"cache mean error {c['mean']:+.4f} within {CACHE_MEAN} of off's {off['mean']:+.4f}"),
             (e_c <= e_off + EDGE_RMSE, f"edge RMSE {e_c:.4f} <= off's {e_off:.4f} + {EDGE_RMSE}"),
             (edge.sum() > 1000, f"{int(edge.sum())} edge pixels (> 1000)")]
+        d = compare(images["drag"], ref)
+        print(f"turn {turn}: drag RMSE {d['rmse']:.4f} mean {d['mean']:+.4f}, texels {texels['drag']:.0f}, "
+              f"converged {drag.mapper.IsConverged()}", flush=True)
+        checks += [
+            (np.array_equal(np.isfinite(images["drag"]), np.isfinite(images["warm"])),
+             "drag: every covered pixel has an A"),
+            (d["rmse"] <= off["rmse"] + DRAG_RMSE,
+             f"drag RMSE {d['rmse']:.4f} <= off's {off['rmse']:.4f} + {DRAG_RMSE}"),
+            (not drag.mapper.IsConverged(), "drag: texels wait for later frames (not converged)")]
         if turn == 0:
             first = texels["cold"]
             checks.append((texels["warm"] == texels["cold"] > 0,
@@ -129,6 +152,27 @@ def main():
         print(("ok   " if ok else "FAIL ") + what, flush=True)
         if not ok:
             failures.append(what)
+
+    # The drag stops: renders of the still camera at the interactive rate fill the waiting texels;
+    # the A is then the warm window's.
+    renders = 0
+    estimated = []
+    while not drag.mapper.IsConverged() and renders < 200:
+        drag.window.Render()
+        renders += 1
+        estimated.append(drag.mapper.GetSurfaceCacheTexelsEstimated())
+    expect(drag.mapper.IsConverged() and renders > 1 and min(estimated) > 0,
+           f"drag: the still camera converges in {renders} renders, each estimating texels "
+           f"(least {min(estimated)})")
+    expect(same(ao_image(drag.mapper), images["warm"]), "drag: the converged A is the warm window's, bit for bit")
+    # A drag again, then the render that ends it, at the still rate: converged at once.
+    drag.mapper.Modified()
+    drag.window.Render()
+    expect(not drag.mapper.IsConverged(), "drag: a cold interactive frame is not converged")
+    drag.window.SetDesiredUpdateRate(0.0001)
+    drag.window.Render()
+    expect(drag.mapper.IsConverged() and same(ao_image(drag.mapper), images["warm"]),
+           "drag: the still render that ends a drag converges at once to the warm window's A")
 
     # A screenshot renders through a copy of the camera: no texel estimated, the same picture.
     shown = vtk.vtkUnsignedCharArray()
