@@ -93,6 +93,19 @@
           sphere's surface while the camera turns (0 = no cache: faster when every frame is a new
           time step; see vtkParticleAOMapper::SetSurfaceCacheResolution).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SurfaceCacheInteractiveTexels"
+        label="Surface Cache Interactive Texels" command="SetSurfaceCacheInteractiveTexels"
+        number_of_elements="1" default_values="16384" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AOMode"
+            value="1"/>
+        </Hints>
+        <Documentation>Cone Traced: the most cache texels one interactive render (while the
+          camera is dragged) estimates; pixels whose texels wait read a coarser map, and the
+          still render that ends the interaction completes them (0 = no limit; see
+          vtkParticleAOMapper::SetSurfaceCacheInteractiveTexels).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="NearFieldLength" label="Near Field Length"
         command="SetNearFieldLength" number_of_elements="1" default_values="2.5"
         panel_visibility="advanced">
@@ -194,6 +207,7 @@
             <Property name="NearFieldRays" panel_visibility="advanced"/>
             <Property name="NearFieldLength" panel_visibility="advanced"/>
             <Property name="SurfaceCacheResolution" panel_visibility="advanced"/>
+            <Property name="SurfaceCacheInteractiveTexels" panel_visibility="advanced"/>
             <Property name="VoxelResolution" panel_visibility="advanced"/>
             <Property name="RaysPerFrame" panel_visibility="advanced"/>
             <Property name="TotalRays"/>

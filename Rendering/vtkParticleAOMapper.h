@@ -310,9 +310,14 @@ public:
    * RMS 0.009 of the converged one), the rest filled over 14 renders. Why 16384: 32768 fills
    * it in 7, but a camera turning 10 degrees a frame then takes 1.5 x instead of 1.4 x. The
    * coarse map costs 4 (SurfaceCacheResolution / 2 + 2)^2 bytes a sphere more (RESULTS.md, "The
-   * surface cache in interactive renders").
+   * surface cache in interactive renders"). Setting it does not mark the mapper modified (as
+   * ConvergeInOneRender): it changes how fast the cache fills, not what it holds, so the texels
+   * estimated so far are kept.
    */
-  vtkSetClampMacro(SurfaceCacheInteractiveTexels, int, 0, VTK_INT_MAX);
+  void SetSurfaceCacheInteractiveTexels(int texels)
+  {
+    this->SurfaceCacheInteractiveTexels = texels > 0 ? texels : 0;
+  }
   vtkGetMacro(SurfaceCacheInteractiveTexels, int);
   ///@}
 

@@ -311,6 +311,14 @@ void vtkParticleAORepresentation::SetSurfaceCacheResolution(int resolution)
   }
 }
 
+void vtkParticleAORepresentation::SetSurfaceCacheInteractiveTexels(int texels)
+{
+  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
+  {
+    m->SetSurfaceCacheInteractiveTexels(texels);
+  }
+}
+
 void vtkParticleAORepresentation::SetNearFieldLength(double radii)
 {
   for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))

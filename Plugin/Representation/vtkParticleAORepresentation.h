@@ -70,6 +70,7 @@ public:
   void SetNearFieldRays(int rays);
   void SetNearFieldLength(double radii);
   void SetSurfaceCacheResolution(int resolution);
+  void SetSurfaceCacheInteractiveTexels(int texels);
   void SetVoxelResolution(int resolution);
   void SetRaysPerFrame(int rays);
   void SetTotalRays(int rays);

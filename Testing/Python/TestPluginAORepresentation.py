@@ -97,6 +97,8 @@ defaults = {
     "NearFieldRays": (display.NearFieldRays, fresh.GetNearFieldRays()),
     "NearFieldLength": (display.NearFieldLength, fresh.GetNearFieldLength()),
     "SurfaceCacheResolution": (display.SurfaceCacheResolution, fresh.GetSurfaceCacheResolution()),
+    "SurfaceCacheInteractiveTexels": (display.SurfaceCacheInteractiveTexels,
+                                      fresh.GetSurfaceCacheInteractiveTexels()),
     "VoxelResolution": (display.VoxelResolution, fresh.GetVoxelResolution()),
     "RaysPerFrame": (display.RaysPerFrame, fresh.GetRaysPerFrame()),
     "TotalRays": (display.TotalRays, fresh.GetTotalRays()),
@@ -167,6 +169,18 @@ view.GetActiveCamera().Azimuth(3.0)
 Render(view)
 warm = mapper.GetSurfaceCacheTexelsEstimated()
 check(0 < warm < 0.5 * cold, f"a turned camera estimates {warm} texels (< half the cold frame's {cold})")
+# 3c. ParaView's interactive renders (the camera dragged: vtkPVRenderView asks for 5 frames a
+# second) estimate at most Surface Cache Interactive Texels; the still render that ends the
+# interaction completes the cache. The budget does not clear the cache; the resolution does.
+display.SurfaceCacheInteractiveTexels = 256
+display.SurfaceCacheResolution = fresh.GetSurfaceCacheResolution()
+view.InteractiveRender()
+dragged = mapper.GetSurfaceCacheTexelsEstimated()
+check(mapper.GetSurfaceCacheInteractiveTexels() == 256 and not mapper.IsConverged() and 0 < dragged,
+      f"an interactive render after a setting change estimates {dragged} texels and leaves some for later")
+view.StillRender()
+check(mapper.IsConverged(), "the still render that follows completes the cache")
+display.SurfaceCacheInteractiveTexels = fresh.GetSurfaceCacheInteractiveTexels()
 display.SurfaceCacheResolution = fresh.GetSurfaceCacheResolution()
 view.GetActiveCamera().Azimuth(-3.0)
 
