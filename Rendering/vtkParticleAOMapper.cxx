@@ -98,6 +98,9 @@ struct vtkParticleAOMapper::Internals
   particleao::RayCastEstimator RayCast;
   particleao::SurfaceCache Cache;
   bool CacheUsed = false; // the last cone-traced frame read the cache
+  vtkMTimeType CacheData = 0; // the input's time at the last estimate, and its estimates so far
+  int EstimatesOnData = 0;
+  bool AnimationStep = false; // the input before CacheData had one estimate
   std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
   bool OverBudgetReported = false;
   std::string ViewKey;        // what must match exactly for the AO estimate to go on
@@ -535,8 +538,9 @@ bool vtkParticleAOMapper::EstimateAO(
     particleao::SparseSettings sparse;
     sparse.Enabled = this->SparseEstimate;
     sparse.LargestRadius = impl.LargestRadius;
-    sparse.Cache = this->PrepareSurfaceCache(estimator) ? &impl.Cache : nullptr;
-    sparse.FineBudget = this->InteractiveBudget(window);
+    const bool interactive = this->InteractiveRender(window);
+    sparse.Cache = this->PrepareSurfaceCache(estimator, interactive) ? &impl.Cache : nullptr;
+    sparse.FineBudget = interactive ? static_cast<unsigned int>(this->SurfaceCacheInteractiveTexels) : 0u;
     if (!impl.Estimate.Draw(window, ren, act, impl.Scene, impl.Buffers, estimator,
           this->AORadiusUsed, clear, sparse, error))
     {
@@ -564,7 +568,7 @@ bool vtkParticleAOMapper::EstimateAO(
   return true;
 }
 
-bool vtkParticleAOMapper::PrepareSurfaceCache(particleao::AOEstimator& estimator)
+bool vtkParticleAOMapper::PrepareSurfaceCache(particleao::AOEstimator& estimator, bool interactive)
 {
   Internals& impl = *this->Impl;
   impl.CacheUsed = false;
@@ -577,6 +581,21 @@ bool vtkParticleAOMapper::PrepareSurfaceCache(particleao::AOEstimator& estimator
   key.precision(17);
   key << impl.SceneKey << ' ' << this->GetMTime() << ' ' << this->CurrentInput->GetMTime() << ' '
       << this->AORadiusUsed;
+  // An animation draws each time step (new input data) once: when the data before this one had
+  // one estimate, a still render of new data takes the sparse estimate, cheaper than filling
+  // the cache for one frame; the data's next estimate (the camera turned) fills it. A changed
+  // setting is not a time step.
+  const vtkMTimeType data = this->CurrentInput->GetMTime();
+  if (data != impl.CacheData)
+  {
+    impl.AnimationStep = impl.CacheData != 0 && impl.EstimatesOnData == 1;
+    impl.CacheData = data;
+    impl.EstimatesOnData = 0;
+  }
+  if (++impl.EstimatesOnData == 1 && impl.AnimationStep && !interactive)
+  {
+    return false;
+  }
   const double* origin = nullptr;
   double scale = 1.0;
   estimator.SceneFrame(impl.Scene, origin, scale);
@@ -587,15 +606,12 @@ bool vtkParticleAOMapper::PrepareSurfaceCache(particleao::AOEstimator& estimator
   return impl.CacheUsed;
 }
 
-unsigned int vtkParticleAOMapper::InteractiveBudget(vtkOpenGLRenderWindow* window) const
+bool vtkParticleAOMapper::InteractiveRender(vtkOpenGLRenderWindow* window) const
 {
   // Interactive as for vtkSmartVolumeMapper: the window asks for at least one frame a second
   // (vtkInteractorStyle sets the interactor's DesiredUpdateRate, 15, while the user drags, and
-  // the still rate, 0.0001, for the render that ends the interaction).
-  const bool interactive = window->GetDesiredUpdateRate() >= 1.0;
-  return interactive && !this->ConvergeInOneRender
-    ? static_cast<unsigned int>(this->SurfaceCacheInteractiveTexels)
-    : 0u;
+  // the still rate, 0.0001, for the render that ends the interaction; ParaView 5 and 0.002).
+  return window->GetDesiredUpdateRate() >= 1.0 && !this->ConvergeInOneRender;
 }
 
 bool vtkParticleAOMapper::GetSurfaceCacheUsed() const

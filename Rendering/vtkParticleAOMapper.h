@@ -283,8 +283,11 @@ public:
    * suite's 0.03 / 0.25; at 24 0.0299); at 32 the accuracy suite is as without the cache or
    * better. On 1tii at 1024² a turning camera's frames take 1.1-1.4 x vtkSSAOPass-32's; a cold
    * frame (new data or settings) 2.8 x, against 2.5 x without the cache (RESULTS.md, "The surface
-   * cache"). For animations,
-   * where every frame is new, 0 is faster (or interactive renders: SurfaceCacheInteractiveTexels).
+   * cache"). An animation, where every frame is new, would pay that at every frame: a still
+   * render of new input data right after input data that had one estimate (each time step of
+   * Play) takes the sparse estimate instead (2.4 x), and the cache is filled at the next estimate
+   * of the same data (the camera turned). Changed settings do not count as new data;
+   * interactive renders always use the cache (SurfaceCacheInteractiveTexels).
    * GetSurfaceCacheTexelsEstimated: the texels (of both maps) that the last render estimated (0
    * when its view and settings were the frame's before and nothing waited).
    */
@@ -499,9 +502,8 @@ private:
   /// A frame with AO begins: in this window (the GPU resources of another are dropped), the
   /// pass times start.
   void StartAOFrame(vtkOpenGLRenderWindow* window);
-  /// The surface cache's budget of fine texels for this render (0: no limit; see
-  /// SurfaceCacheInteractiveTexels).
-  unsigned int InteractiveBudget(vtkOpenGLRenderWindow* window) const;
+  /// Whether this render is interactive (SurfaceCacheInteractiveTexels).
+  bool InteractiveRender(vtkOpenGLRenderWindow* window) const;
   /// Draw as vtkOpenGLSphereMapper does, without AO (and no rays accumulated).
   void RenderWithoutAO(vtkRenderer* ren, vtkActor* act);
   /// The GPU scene (hash grid, and the pyramid for ConeTraced), rebuilt only when the scene, the
@@ -517,8 +519,9 @@ private:
   bool EstimateAO(
     vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act, bool reset, int rays);
   /// ConeTraced with SurfaceCacheResolution: the surface cache ready for this frame (cleared
-  /// when its key changed). False when there is none (off, RayCast, or the scene does not fit).
-  bool PrepareSurfaceCache(particleao::AOEstimator& estimator);
+  /// when its key changed). False when there is none (off, RayCast, the scene does not fit, or
+  /// a still render of an animation's new time step: new input after input estimated once).
+  bool PrepareSurfaceCache(particleao::AOEstimator& estimator, bool interactive);
   /// The final colour: the G-buffer's times A composited over the viewport, or, inside the
   /// actor's render passes, the impostors drawn again and shaded with A.
   void ShadeWithAO(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act,

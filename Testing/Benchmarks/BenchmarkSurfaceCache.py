@@ -15,7 +15,10 @@ user drags), the mapper's SurfaceCacheInteractiveTexels is N. Resolution 0 is th
 the cache (its sparse estimate), still only. For each step (degrees of azimuth, and half of it in
 elevation, per frame) the camera turns `frames` times; each turn renders every window once, each
 render ending with a pixel read. "cold": a frame right after the cache was cleared (the mapper
-marked modified: what a new time step or a changed setting costs); "warm": a frame after a turn,
+marked modified: what a new time step or a changed setting costs), each followed by a turn;
+"Play": frames each after the input was marked modified (new data: the scene is built again),
+with no turn between them (an animation's time steps: a still render then takes the sparse
+estimate); "warm": a frame after a turn,
 the cache kept from the frames before (texels: those it estimated). For an interactive
 configuration the cold frame's A is compared, untimed, with the A it converges to when the
 camera stays (renders until IsConverged(): how many, and the RMS and largest difference of the
@@ -143,6 +146,20 @@ def main():
             turn_and_time(s)
         for _ in range(args.frames):  # then turns in a row
             turn_and_time(s)
+    # Play: new input data at every frame (the points marked modified, as a reader's new time
+    # step: the scene is built again), the camera still; the first such frame follows a turn
+    # and is left out.
+    play = {c: [] for c in configs}
+    play_ssao = []
+    for i in range(args.frames + 1):
+        poly.Modified()
+        for c in configs:
+            ms = timed(ours[c][1].window)
+            if i > 0:
+                play[c].append(ms)
+        ms = timed(ssao_view.window, ssao.Modified)
+        if i > 0:
+            play_ssao.append(ms)
     settle = {c: converge_from_cold(ours[c][0], ours[c][1].window) for c in configs if c[1] > 0}
     ssao_all = statistics.median([t for s in steps for t in ssao_ms[s]])
     print(f"# {os.path.basename(args.data)}: {poly.GetNumberOfPoints()} particles, {args.size}x{args.size}, "
@@ -157,6 +174,9 @@ def main():
         ms = statistics.median(cold[c])
         tx = f"{statistics.median(cold_texels[c]):.0f}" if e > 0 else "-"
         print(f"| {e} | {kind} | cold (cache cleared) | {ms:.0f} | {ms / ssao_all:.2f} | {tx} |")
+        ms = statistics.median(play[c])
+        print(f"| {e} | {kind} | Play (new data every frame) | {ms:.0f} | "
+              f"{ms / statistics.median(play_ssao):.2f} | - |")
         for s in steps:
             ms = statistics.median(warm[(c, s)])
             ref = statistics.median(ssao_ms[s])

@@ -12,6 +12,9 @@ modified), "off" has no cache (the sparse estimate).
   - A changed setting (NumberOfCones) or changed data (the points moved) clear the cache: the warm
     window's A is then a new mapper's.
   - A scene whose cache would not fit is drawn without it (GetSurfaceCacheUsed), as "off" draws it.
+  - Play (time steps drawn once each, still renders): after the first step the mapper takes the
+    sparse estimate (bit for bit the cache-off mapper's A) instead of filling a cache that no
+    frame would reuse; the camera turned, the cache is filled again.
 A fourth window, "drag", renders as while the user drags the camera (the window's
 DesiredUpdateRate 15, as vtkRenderWindowInteractor sets it) with a budget of INTERACTIVE_TEXELS
 fine texels a frame (SurfaceCacheInteractiveTexels), far fewer than its frames need:
@@ -174,6 +177,38 @@ def main():
     expect(drag.mapper.IsConverged() and same(ao_image(drag.mapper), images["warm"]),
            "drag: the still render that ends a drag converges at once to the warm window's A")
 
+    # Play: each time step (the points moved) drawn once by a still render. The first fills the
+    # cache; the later ones, after a step drawn once, take the sparse estimate (as without the
+    # cache, bit for bit); the camera turned, the step's next render fills the cache again.
+    play_camera = vtk.vtkCamera()
+    play_camera.DeepCopy(camera)
+    play, play_off = Scene(poly, 6.0), Scene(poly, 6.0)
+    for s, resolution in ((play, 32), (play_off, 0)):
+        s.window.SetSize(*SIZE)
+        s.renderer.SetActiveCamera(play_camera)
+        s.mapper.SetAOModeToConeTraced()
+        s.mapper.SetSurfaceCacheResolution(resolution)
+    base = vtk_to_numpy(poly.GetPoints().GetData()).copy()
+    for step in range(4):
+        frame = vtk.vtkPolyData()
+        frame.DeepCopy(poly)
+        frame.GetPoints().SetData(numpy_to_vtk(base + 0.05 * step * rng.standard_normal(base.shape), deep=True))
+        for s in (play, play_off):
+            s.mapper.SetInputData(frame)
+            s.renderer.ResetCameraClippingRange()
+            s.window.Render()
+        used, texels_play = play.mapper.GetSurfaceCacheUsed(), play.mapper.GetSurfaceCacheTexelsEstimated()
+        if step == 0:
+            expect(used and texels_play > 0, f"Play, step 0: the cache is filled ({texels_play} texels)")
+        else:
+            expect(not used and same(ao_image(play.mapper), ao_image(play_off.mapper)),
+                   f"Play, step {step}: the sparse estimate, as without the cache (cache used: {used})")
+    play_camera.Azimuth(4.0)
+    play.renderer.ResetCameraClippingRange()
+    play.window.Render()
+    expect(play.mapper.GetSurfaceCacheUsed() and play.mapper.GetSurfaceCacheTexelsEstimated() > 0,
+           "Play paused, the camera turned: the cache is filled again")
+
     # A screenshot renders through a copy of the camera: no texel estimated, the same picture.
     shown = vtk.vtkUnsignedCharArray()
     warm.window.GetPixelData(0, 0, SIZE[0] - 1, SIZE[1] - 1, 0, shown, 0)
@@ -229,7 +264,7 @@ def main():
     big.mapper.SetSurfaceCacheResolution(0)
     big.window.Render()
     expect(same(a_big, ao_image(big.mapper)), "and drawn as without a cache")
-    for s in list(scenes.values()) + [big]:
+    for s in list(scenes.values()) + [big, play, play_off]:
         if s.log["errors"] or s.log["warnings"]:
             failures.append(f"mapper messages: {s.log}")
     return report(failures)
