@@ -98,9 +98,6 @@ struct vtkParticleAOMapper::Internals
   particleao::RayCastEstimator RayCast;
   particleao::SurfaceCache Cache;
   bool CacheUsed = false; // the last cone-traced frame read the cache
-  vtkMTimeType CacheData = 0; // the input's time at the last estimate, and its estimates so far
-  int EstimatesOnData = 0;
-  bool AnimationStep = false; // the input before CacheData had one estimate
   std::unique_ptr<vtkOpenGLQuadHelper> CompositeQuad;
   bool OverBudgetReported = false;
   std::string ViewKey;        // what must match exactly for the AO estimate to go on
@@ -581,18 +578,8 @@ bool vtkParticleAOMapper::PrepareSurfaceCache(particleao::AOEstimator& estimator
   key.precision(17);
   key << impl.SceneKey << ' ' << this->GetMTime() << ' ' << this->CurrentInput->GetMTime() << ' '
       << this->AORadiusUsed;
-  // An animation draws each time step (new input data) once: when the data before this one had
-  // one estimate, a still render of new data takes the sparse estimate, cheaper than filling
-  // the cache for one frame; the data's next estimate (the camera turned) fills it. A changed
-  // setting is not a time step.
-  const vtkMTimeType data = this->CurrentInput->GetMTime();
-  if (data != impl.CacheData)
-  {
-    impl.AnimationStep = impl.CacheData != 0 && impl.EstimatesOnData == 1;
-    impl.CacheData = data;
-    impl.EstimatesOnData = 0;
-  }
-  if (++impl.EstimatesOnData == 1 && impl.AnimationStep && !interactive)
+  // A still render of an animation's new time step takes the sparse estimate instead.
+  if (impl.Cache.SkipForAnimation(this->CurrentInput->GetMTime(), interactive))
   {
     return false;
   }

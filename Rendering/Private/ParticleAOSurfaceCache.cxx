@@ -83,6 +83,17 @@ bool SurfaceCache::Prepare(const std::string& key, vtkPolyData* input, const cha
   return true;
 }
 
+bool SurfaceCache::SkipForAnimation(vtkMTimeType inputTime, bool interactive)
+{
+  if (inputTime != this->InputTime)
+  {
+    this->AfterSingleEstimate = this->InputTime != 0 && this->EstimatesOfInput == 1;
+    this->InputTime = inputTime;
+    this->EstimatesOfInput = 0;
+  }
+  return ++this->EstimatesOfInput == 1 && this->AfterSingleEstimate && !interactive;
+}
+
 void SurfaceCache::ReserveList(std::size_t pixels, std::size_t fineBudget)
 {
   // Each texel is listed at most once a frame, and each pixel lists at most 4 of each map.

@@ -20,6 +20,8 @@
 #ifndef ParticleAOSurfaceCache_h
 #define ParticleAOSurfaceCache_h
 
+#include "vtkType.h"
+
 #include <cstddef>
 #include <string>
 
@@ -53,6 +55,14 @@ public:
    */
   bool Prepare(const std::string& key, vtkPolyData* input, const char* radii, double radius,
     const double origin[3], double scale, int edge);
+  /**
+   * Counts an estimate of the input whose modification time is `inputTime`, and says whether it
+   * should go without the cache: an animation draws each time step (new input) once, so a still
+   * render of new input right after input that had one estimate takes the sparse estimate,
+   * cheaper than filling the cache for one frame; the input's next estimate (the camera turned)
+   * fills it. A changed setting is not a new input; an interactive render never skips.
+   */
+  bool SkipForAnimation(vtkMTimeType inputTime, bool interactive);
   /// The texel list for a viewport of `pixels` pixels (each lists at most 4 fine and 4 coarse
   /// texels), of which at most `fineBudget` fine texels.
   void ReserveList(std::size_t pixels, std::size_t fineBudget);
@@ -88,6 +98,9 @@ private:
   std::size_t SphereBytes = 0;
   std::size_t ListBytes = 0;
   unsigned int FineEntries = 0;
+  vtkMTimeType InputTime = 0; // the input at the last estimate, and its estimates so far
+  int EstimatesOfInput = 0;
+  bool AfterSingleEstimate = false; // the input before InputTime had one estimate
   unsigned int LastTexels = 0;
   bool LastPending = false;
 };
