@@ -3,14 +3,16 @@ set(classes
 
 # Private helpers, in Private/ (on no other module's include path): the cones of cone tracing, the
 # estimate pass and its two estimators (one interface, ParticleAOEstimator.h: cone tracing, ray
-# casting), the off-screen buffers. The GPU scene (hash grid, pyramid texture) is Filters'
-# ParticleAOSceneGPU, run in the render window's context.
+# casting), the off-screen buffers, the surface cache, the additions to VTK's impostor draw. The
+# GPU scene (hash grid, pyramid texture) is Filters' ParticleAOSceneGPU, run in the render
+# window's context.
 set(private_sources
   Private/ParticleAOConeSet.cxx
   Private/ParticleAOConeTracedEstimator.cxx
   Private/ParticleAOEstimatePass.cxx
   Private/ParticleAONearFieldCover.cxx
   Private/ParticleAOFrameBuffers.cxx
+  Private/ParticleAOImpostors.cxx
   Private/ParticleAORayCastEstimator.cxx
   Private/ParticleAOSurfaceCache.cxx)
 set(private_headers
@@ -20,6 +22,7 @@ set(private_headers
   Private/ParticleAOEstimator.h
   Private/ParticleAONearFieldCover.h
   Private/ParticleAOFrameBuffers.h
+  Private/ParticleAOImpostors.h
   Private/ParticleAORayCastEstimator.h
   Private/ParticleAOSurfaceCache.h)
 
@@ -31,11 +34,11 @@ set(shaders
   glsl/ParticleAOEstimatePassCommon.glsl
   glsl/ParticleAOEstimatePassFS.glsl
   glsl/ParticleAOFrameBuffersCompositeFS.glsl
+  glsl/ParticleAOImpostorsShadeDec.glsl
+  glsl/ParticleAOImpostorsShadeImpl.glsl
   glsl/ParticleAORayCastEstimatorFS.glsl
   glsl/ParticleAOSceneGPUHashGrid.glsl
-  glsl/ParticleAOSurfaceCacheMap.glsl
-  glsl/vtkParticleAOMapperShadeDec.glsl
-  glsl/vtkParticleAOMapperShadeImpl.glsl)
+  glsl/ParticleAOSurfaceCacheMap.glsl)
 particleao_embed_shaders(shader_files ${shaders})
 
 vtk_module_add_module(ParticleAO::Rendering

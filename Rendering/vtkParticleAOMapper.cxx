@@ -2,7 +2,8 @@
 // header; RenderPiece lists the steps). The GPU scene (hash grid, pyramid) is ParticleAOSceneGPU
 // (Filters); in Private/: the framebuffers ParticleAOFrameBuffers, the estimate pass
 // ParticleAOEstimatePass and the estimator AOMode picks, ParticleAOConeTracedEstimator or
-// ParticleAORayCastEstimator (one interface, ParticleAOEstimator.h).
+// ParticleAORayCastEstimator (one interface, ParticleAOEstimator.h), the surface cache
+// ParticleAOSurfaceCache, and what the mapper adds to VTK's impostor draw ParticleAOImpostors.
 #include "vtkParticleAOMapper.h"
 
 #include "ParticleAOConeSet.h"
@@ -10,14 +11,13 @@
 #include "ParticleAOEstimatePass.h"
 #include "ParticleAOSurfaceCache.h"
 #include "ParticleAOFrameBuffers.h"
+#include "ParticleAOImpostors.h"
 #include "ParticleAOParticles.h"
 #include "ParticleAORayCastEstimator.h"
 #include "ParticleAOSceneGPU.h"
 
 // The shaders, embedded from glsl/<name>.glsl.
 #include "ParticleAOFrameBuffersCompositeFS.h"
-#include "vtkParticleAOMapperShadeDec.h"
-#include "vtkParticleAOMapperShadeImpl.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -673,51 +673,13 @@ void vtkParticleAOMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
     actorColour[3] =
       static_cast<unsigned char>(std::min(255.0, std::max(0.0, act->GetProperty()->GetOpacity() * 255.0)));
   }
-  // Centres relative to the middle of their bounds, in double, then float: data far from the
-  // origin (1e7) keeps float's precision around itself; SetCameraShaderParameters adds the
-  // shift back in double.
-  double b[6];
-  poly->GetPoints()->GetBounds(b);
-  vtkNew<vtkFloatArray> centres;
-  centres->SetNumberOfComponents(3);
-  centres->SetNumberOfTuples(numPts);
-  for (int a = 0; a < 3; ++a)
-  {
-    this->Impl->Shift[a] = numPts > 0 ? 0.5 * (b[2 * a] + b[2 * a + 1]) : 0.0;
-  }
-  for (vtkIdType i = 0; i < numPts; ++i)
-  {
-    double p[3];
-    poly->GetPoint(i, p);
-    for (int a = 0; a < 3; ++a)
-    {
-      centres->SetTypedComponent(i, a, static_cast<float>(p[a] - this->Impl->Shift[a]));
-    }
-  }
-  std::vector<float> radii(1, this->Radius);
-  vtkDataArray* array = this->ScaleArray ? poly->GetPointData()->GetArray(this->ScaleArray) : nullptr;
-  if (array && array->GetNumberOfTuples() == numPts)
-  {
-    radii.resize(numPts);
-    for (vtkIdType i = 0; i < numPts; ++i)
-    {
-      radii[i] = static_cast<float>(array->GetComponent(i, 0));
-    }
-  }
-  // The three arrays the sphere mapper's shaders read: vertexMC, radiusMC, scalarColor.
-  vtkNew<vtkFloatArray> radiusArray;
-  radiusArray->SetNumberOfTuples(numPts);
+  // Centres relative to the middle of their bounds (SetCameraShaderParameters adds the shift
+  // back in double), radii, colours.
+  vtkNew<vtkFloatArray> centres, radiusArray;
   vtkNew<vtkUnsignedCharArray> colourArray;
-  colourArray->SetNumberOfComponents(4);
-  colourArray->SetNumberOfTuples(numPts);
-  for (vtkIdType i = 0; i < numPts; ++i)
-  {
-    radiusArray->SetValue(i, radii.size() == 1 ? radii[0] : radii[i]);
-    const unsigned char* c = colours + (numColours == numPts ? i * components : 0);
-    const unsigned char rgba[4] = { c[0], components > 1 ? c[1] : c[0], components > 2 ? c[2] : c[0],
-      components == 4 ? c[3] : (components == 2 ? c[1] : static_cast<unsigned char>(255)) };
-    colourArray->SetTypedTuple(i, rgba);
-  }
+  vtkDataArray* radii = this->ScaleArray ? poly->GetPointData()->GetArray(this->ScaleArray) : nullptr;
+  particleao::ImpostorArrays(poly, { colours, numColours, components }, radii, this->Radius,
+    this->Impl->Shift, centres, radiusArray, colourArray);
   this->VBOs->CacheDataArray("vertexMC", centres, ren, VTK_FLOAT);
   this->VBOs->CacheDataArray("radiusMC", radiusArray, ren, VTK_FLOAT);
   this->VBOs->CacheDataArray("scalarColor", colourArray, ren, VTK_UNSIGNED_CHAR);
@@ -753,33 +715,14 @@ void vtkParticleAOMapper::SetCameraShaderParameters(
   vtkShaderProgram* program = cellBO.Program;
   if (program->IsUniformUsed("MCVCMatrix"))
   {
-    // model (shifted centres) -> view = view x actor x translate(shift), composed in double
-    vtkNew<vtkMatrix4x4> shift, modelView, mcvc;
-    for (int a = 0; a < 3; ++a)
-    {
-      shift->SetElement(a, 3, this->Impl->Shift[a]);
-    }
-    vtkMatrix4x4::Multiply4x4(
-      ren->GetActiveCamera()->GetModelViewTransformMatrix(), act->GetMatrix(), modelView);
-    vtkMatrix4x4::Multiply4x4(modelView, shift, mcvc);
     float m[16];
-    particleao::ColumnMajor(mcvc, m);
+    particleao::ShiftedModelView(
+      ren->GetActiveCamera()->GetModelViewTransformMatrix(), act->GetMatrix(), this->Impl->Shift, m);
     program->SetUniformMatrix4x4("MCVCMatrix", m);
   }
   if (program->IsUniformUsed("particleAORadiusScale"))
   {
-    // A uniform scale s has |det| = s^3; a non-uniform one gets the geometric mean of its axes.
-    vtkMatrix4x4* m = act->GetMatrix();
-    vtkNew<vtkMatrix3x3> linear;
-    for (int r = 0; r < 3; ++r)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        linear->SetElement(r, c, m->GetElement(r, c));
-      }
-    }
-    program->SetUniformf(
-      "particleAORadiusScale", static_cast<float>(std::cbrt(std::abs(linear->Determinant()))));
+    program->SetUniformf("particleAORadiusScale", particleao::ImpostorRadiusScale(act->GetMatrix()));
   }
 }
 
@@ -794,37 +737,7 @@ void vtkParticleAOMapper::ReplaceShaderValues(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
   this->Impl->ShaderAO = this->Impl->WantAO;
-  // The actor's scale applies to the radii too (VTK's sphere mapper leaves them in model units,
-  // so a scaled actor would draw spheres that do not match its AO scene).
-  std::string vs = shaders[vtkShader::Vertex]->GetSource();
-  // The point id (gl_VertexID: one point per impostor, in point order) goes on to the G-buffer
-  // through the geometry shader (the surface cache's key).
-  if (vtkShaderProgram::Substitute(vs, "radiusVCVSOutput = radiusMC;",
-        "radiusVCVSOutput = radiusMC * particleAORadiusScale;\n"
-        "  particleAOIdVSOutput = gl_VertexID;"))
-  {
-    vtkShaderProgram::Substitute(vs, "//VTK::Camera::Dec",
-      "uniform float particleAORadiusScale;\nflat out int particleAOIdVSOutput;\n//VTK::Camera::Dec");
-    shaders[vtkShader::Vertex]->SetSource(vs);
-  }
-  std::string gs = shaders[vtkShader::Geometry]->GetSource();
-  if (vtkShaderProgram::Substitute(gs, "radiusVCGSOutput = radiusVCVSOutput[0];",
-        "radiusVCGSOutput = radiusVCVSOutput[0];\n  particleAOIdGSOutput = particleAOIdVSOutput[0];"))
-  {
-    vtkShaderProgram::Substitute(gs, "in float radiusVCVSOutput[];",
-      "in float radiusVCVSOutput[];\nflat in int particleAOIdVSOutput[];\nflat out int particleAOIdGSOutput;");
-    shaders[vtkShader::Geometry]->SetSource(gs);
-  }
-  if (this->Impl->WantAO)
-  {
-    std::string fs = shaders[vtkShader::Fragment]->GetSource();
-    // Keep VTK's tags after the additions: the sphere mapper and the render passes fill them.
-    vtkShaderProgram::Substitute(
-      fs, "//VTK::Normal::Dec", std::string(vtkParticleAOMapperShadeDec) + "//VTK::Normal::Dec");
-    vtkShaderProgram::Substitute(
-      fs, "//VTK::DepthPeeling::Impl", std::string(vtkParticleAOMapperShadeImpl) + "//VTK::DepthPeeling::Impl");
-    shaders[vtkShader::Fragment]->SetSource(fs);
-  }
+  particleao::AddImpostorShaderCode(shaders, this->Impl->WantAO);
   this->Superclass::ReplaceShaderValues(shaders, ren, act);
 }
 

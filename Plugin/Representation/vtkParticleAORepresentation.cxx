@@ -217,7 +217,24 @@ std::array<vtkParticleAOMapper*, 2> Both(vtkMapper* mapper, vtkMapper* lod)
 {
   return { { static_cast<vtkParticleAOMapper*>(mapper), static_cast<vtkParticleAOMapper*>(lod) } };
 }
+
+// One setting given to both mappers, the full one and the LOD one.
+template <typename C, typename T, typename V>
+void OnBoth(vtkMapper* mapper, vtkMapper* lod, void (C::*set)(T), V value)
+{
+  for (vtkParticleAOMapper* m : Both(mapper, lod))
+  {
+    (m->*set)(static_cast<T>(value));
+  }
 }
+}
+
+// A setting that only the mappers hold: forwarded to both.
+#define vtkParticleAOForwardMacro(name, type)                                                    \
+  void vtkParticleAORepresentation::Set##name(type value)                                       \
+  {                                                                                              \
+    OnBoth(this->Mapper, this->LODMapper, &vtkParticleAOMapper::Set##name, value);               \
+  }
 
 //------------------------------------------------------------------------------
 void vtkParticleAORepresentation::SelectRadiusArray(int, int, int, int, const char* name)
@@ -227,138 +244,56 @@ void vtkParticleAORepresentation::SelectRadiusArray(int, int, int, int, const ch
 
 void vtkParticleAORepresentation::SetRadiusArrayName(const char* name)
 {
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetRadiusArrayName(name ? name : "");
-  }
+  OnBoth(this->Mapper, this->LODMapper, &vtkParticleAOMapper::SetRadiusArrayName, name ? name : "");
   this->MarkModified(); // the view's bounds include the radii
 }
 
 void vtkParticleAORepresentation::SetParticleRadius(double radius)
 {
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetRadius(static_cast<float>(std::max(radius, 0.0)));
-  }
+  OnBoth(this->Mapper, this->LODMapper, &vtkParticleAOMapper::SetRadius, std::max(radius, 0.0));
   this->MarkModified();
 }
 
 void vtkParticleAORepresentation::SetAOMode(int mode)
 {
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetAOMode(mode);
-  }
+  OnBoth(this->Mapper, this->LODMapper, &vtkParticleAOMapper::SetAOMode, mode);
   this->AOReachChanged();
 }
 
 void vtkParticleAORepresentation::SetAORadius(double radius)
 {
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetAORadius(radius);
-  }
+  OnBoth(this->Mapper, this->LODMapper, &vtkParticleAOMapper::SetAORadius, radius);
   this->AOReachChanged();
 }
 
 void vtkParticleAORepresentation::SetNumberOfCones(int cones)
 {
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetNumberOfCones(cones);
-  }
+  OnBoth(this->Mapper, this->LODMapper, &vtkParticleAOMapper::SetNumberOfCones, cones);
   this->AOReachChanged();
 }
 
 void vtkParticleAORepresentation::SetConeAperture(double degrees)
 {
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetConeAperture(degrees);
-  }
+  OnBoth(this->Mapper, this->LODMapper, &vtkParticleAOMapper::SetConeAperture, degrees);
   this->AOReachChanged();
 }
 
-void vtkParticleAORepresentation::SetConeLevelBias(double bias)
-{
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetConeLevelBias(bias);
-  }
-}
-
-void vtkParticleAORepresentation::SetConePyramid(int kind)
-{
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetConePyramid(kind);
-  }
-}
-
-void vtkParticleAORepresentation::SetNearFieldRays(int rays)
-{
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetNearFieldRays(rays);
-  }
-}
-
-void vtkParticleAORepresentation::SetSurfaceCacheResolution(int resolution)
-{
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetSurfaceCacheResolution(resolution);
-  }
-}
-
-void vtkParticleAORepresentation::SetSurfaceCacheInteractiveTexels(int texels)
-{
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetSurfaceCacheInteractiveTexels(texels);
-  }
-}
-
-void vtkParticleAORepresentation::SetNearFieldLength(double radii)
-{
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetNearFieldLength(radii);
-  }
-}
+vtkParticleAOForwardMacro(ConeLevelBias, double)
+vtkParticleAOForwardMacro(ConePyramid, int)
+vtkParticleAOForwardMacro(NearFieldRays, int)
+vtkParticleAOForwardMacro(SurfaceCacheResolution, int)
+vtkParticleAOForwardMacro(SurfaceCacheInteractiveTexels, int)
+vtkParticleAOForwardMacro(NearFieldLength, double)
 
 void vtkParticleAORepresentation::SetVoxelResolution(int resolution)
 {
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetVoxelResolution(resolution);
-  }
+  OnBoth(this->Mapper, this->LODMapper, &vtkParticleAOMapper::SetVoxelResolution, resolution);
   this->AOReachChanged();
 }
 
-void vtkParticleAORepresentation::SetRaysPerFrame(int rays)
-{
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetRaysPerFrame(rays);
-  }
-}
-
-void vtkParticleAORepresentation::SetTotalRays(int rays)
-{
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetTotalRays(rays);
-  }
-}
-
-void vtkParticleAORepresentation::SetAOOnly(bool aoOnly)
-{
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetAOOnly(aoOnly);
-  }
-}
+vtkParticleAOForwardMacro(RaysPerFrame, int)
+vtkParticleAOForwardMacro(TotalRays, int)
+vtkParticleAOForwardMacro(AOOnly, bool)
 
 //------------------------------------------------------------------------------
 void vtkParticleAORepresentation::AOReachChanged()
@@ -421,10 +356,7 @@ void vtkParticleAORepresentation::SetSuppressLOD(bool)
 //------------------------------------------------------------------------------
 void vtkParticleAORepresentation::SetInterpolateScalarsBeforeMapping(int)
 {
-  for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
-  {
-    m->SetInterpolateScalarsBeforeMapping(0);
-  }
+  OnBoth(this->Mapper, this->LODMapper, &vtkParticleAOMapper::SetInterpolateScalarsBeforeMapping, 0);
 }
 
 //------------------------------------------------------------------------------

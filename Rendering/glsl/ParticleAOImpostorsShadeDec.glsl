@@ -1,4 +1,4 @@
-// vtkParticleAOMapper: declarations added to the impostor fragment shader (before the normal declarations tag).
+// vtkParticleAOMapper: declarations added to the impostor fragment shader (ParticleAOImpostors.h; before the normal declarations tag).
 uniform sampler2D particleAOTexture; // per pixel (sum of A estimates, their count)
 uniform ivec2 particleAOOrigin;      // the viewport's lower-left pixel in the window
 uniform int particleAOOnly;          // 1: draw A as grey
