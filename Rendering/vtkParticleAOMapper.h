@@ -274,7 +274,10 @@ public:
    * that no frame before it estimated (a turned camera: those newly in view), and every pixel
    * takes the bilinear mean of its four texels (a texel inside another sphere holds the
    * estimator's A there too: near creases that interpolates best).
-   * The cache is cleared when the scene or a setting changes. A cache takes
+   * The pixels of a sphere under 6 pixels in radius on screen estimate for themselves instead:
+   * their four texels would be four estimates of their own (1tii at 256², atoms about 5 pixels:
+   * a cold frame 2.7 x faster, a turning camera's frames the same; RESULTS.md, "Small spheres
+   * on screen"). The cache is cleared when the scene or a setting changes. A cache takes
    * 4 ((SurfaceCacheResolution + 2)^2 + (SurfaceCacheResolution / 2 + 2)^2) bytes per sphere
    * (with the coarse map of SurfaceCacheInteractiveTexels); scenes that would need more than 256 MiB
    * (or 2^24 spheres) are drawn without it (GetSurfaceCacheUsed). With the cache on,

@@ -48,6 +48,17 @@ void ColumnMajor(vtkMatrix4x4* m, float out[16])
 
 namespace
 {
+// The least radius on screen, in pixels, of a sphere whose pixels read the surface cache; the
+// pixels of smaller spheres estimate for themselves. Each pixel needs the four texels around
+// it, and on a sphere a few pixels across those are four texels of its own: more than the one
+// estimate of the pixel in the frame that fills the cache, and about as many in the frames
+// after (a turned sphere's pixels fall between the texels estimated before). Measured on
+// 1tii.pdb, turned 5 degrees a frame (RESULTS.md, "Small spheres on screen"): at 256^2 (atoms
+// about 5 pixels in radius) the cache's frames took 242-253 ms cold and 77-125 ms turning, the
+// pixels' own estimates 88-95 and 84-94; at 512^2 (8-10 pixels) the cache 447-453 and 139-162,
+// the pixels' own 322-338 and 229-252.
+constexpr float LeastCachePixels = 6.0f;
+
 // View coordinates -> scene coordinates (scale, then minus the scene origin) and its normal
 // matrix (the inverse transpose of its linear part), composed in double.
 void SetViewToScene(vtkShaderProgram* program, vtkRenderer* ren, vtkActor* act,
@@ -128,7 +139,19 @@ bool EstimatePass::DrawSparse(const Frame& frame, bool clear)
   {
     return false;
   }
-  // The list: a count, then at most one entry per pixel of the viewport.
+  this->BindPixelList(frame);
+  bool ok = this->DrawPass(2, frame, clear);
+  if (ok)
+  {
+    const unsigned int count = this->PixelListCount();
+    ok = count == 0 || this->DrawPass(3, frame, false, count);
+  }
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
+  return ok;
+}
+
+void EstimatePass::BindPixelList(const Frame& frame)
+{
   int size[2], origin[2];
   frame.Renderer->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
   const std::size_t bytes = sizeof(GLuint) * (1 + std::size_t(size[0]) * size[1]);
@@ -146,19 +169,18 @@ bool EstimatePass::DrawSparse(const Frame& frame, bool clear)
   glBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(count), &count);
   glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
   glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, this->List);
-  bool ok = this->DrawPass(2, frame, clear);
-  if (ok)
-  {
-    // The count (4 bytes back) sizes pass 3; the fill's framebuffer writes and the list's
-    // stores are done before pass 3 reads the list and stores into the AO texture.
-    glMemoryBarrier(GL_ALL_BARRIER_BITS);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->List);
-    glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(count), &count);
-    glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
-    ok = count == 0 || this->DrawPass(3, frame, false, count);
-  }
-  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
-  return ok;
+}
+
+unsigned int EstimatePass::PixelListCount()
+{
+  // The count (4 bytes back) sizes pass 3; the framebuffer writes and the list's stores before
+  // it are done before pass 3 reads the list and stores into the AO texture.
+  glMemoryBarrier(GL_ALL_BARRIER_BITS);
+  GLuint count = 0;
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, this->List);
+  glGetBufferSubData(GL_SHADER_STORAGE_BUFFER, 0, sizeof(count), &count);
+  glBindBuffer(GL_SHADER_STORAGE_BUFFER, 0);
+  return count;
 }
 
 bool EstimatePass::DrawCached(const Frame& frame, bool clear)
@@ -169,6 +191,7 @@ bool EstimatePass::DrawCached(const Frame& frame, bool clear)
   const unsigned int budget = frame.Sparse.FineBudget;
   cache.ReserveList(std::size_t(size[0]) * size[1], budget ? budget : ~std::size_t(0));
   cache.Bind();
+  this->BindPixelList(frame);
   bool ok = this->DrawPass(4, frame, false);
   unsigned int asked = 0, coarse = 0;
   if (ok)
@@ -188,6 +211,12 @@ bool EstimatePass::DrawCached(const Frame& frame, bool clear)
   }
   glMemoryBarrier(GL_ALL_BARRIER_BITS);
   ok = ok && this->DrawPass(6, frame, clear);
+  if (ok)
+  {
+    const unsigned int pixels = this->PixelListCount();
+    ok = pixels == 0 || this->DrawPass(3, frame, false, pixels);
+  }
+  glBindBufferBase(GL_SHADER_STORAGE_BUFFER, 3, 0);
   cache.Unbind();
   return ok;
 }
@@ -257,6 +286,10 @@ bool EstimatePass::DrawPass(
     program->SetUniformf("uNormalTolerance", 0.95f); // 18 degrees
     program->SetUniformf("uLeastPixels2", 8.0f * 8.0f);
     program->SetUniformf("uRadius2", static_cast<float>(radius * radius));
+  }
+  if (pass == 4)
+  {
+    program->SetUniformf("uLeastPixels2", LeastCachePixels * LeastCachePixels);
   }
   if (pass >= 4)
   {

@@ -77,12 +77,17 @@ private:
     unsigned int listStart = 0);
   // Sparse, fill, then the fill's list.
   bool DrawSparse(const Frame& frame, bool clear);
-  // Request, the requested texels, then lookup.
+  // Request, the requested texels, lookup, then the request's list of pixels that estimate for
+  // themselves (those of spheres too small on screen for the cache to pay).
   bool DrawCached(const Frame& frame, bool clear);
+  // The list of pixels of passes 2-4 (a count, then at most one entry per pixel of the
+  // viewport), emptied and bound to binding 3; and its count after the pass that filled it.
+  void BindPixelList(const Frame& frame);
+  unsigned int PixelListCount();
 
   std::unique_ptr<vtkOpenGLQuadHelper> Quads[Passes]; // per pass
   std::string Sources[Passes]; // the estimator's part of each program
-  unsigned int List = 0;  // storage buffer: the fill's list of pixels to estimate (pass 3)
+  unsigned int List = 0;  // storage buffer: the list of pixels to estimate (pass 3)
   std::size_t ListBytes = 0;
 };
 

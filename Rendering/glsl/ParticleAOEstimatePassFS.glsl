@@ -23,11 +23,13 @@
 //     (the G-buffer's normal.w is its point id + 1) that are still unknown, and lists them, as
 //     long as the list's fine part (uFineCapacity: an interactive render's budget) has room; a
 //     pixel that cannot be sure of its four (one left unknown, or claimed by another pixel at
-//     that moment) also lists the unknown ones of its four coarse texels, without a limit;
+//     that moment) also lists the unknown ones of its four coarse texels, without a limit. A
+//     pixel of a sphere under uLeastPixels pixels in radius on screen goes to a list of pixels
+//     instead (as pass 2's), estimated by pass 3 after pass 6;
 //  5: the listed texels estimated, one fragment each (packed as in pass 3), into the cache;
 //  6: lookup (every pixel, into the AO texture): the bilinear mean of the pixel's four fine
-//     texels when all hold A, else of its four coarse ones (which then all do: pass 4 listed
-//     them).
+//     texels when all hold A, else of its four coarse ones when they do (they do unless the
+//     pixel is in pass 4's list of pixels).
 #ifndef PARTICLEAO_PASS
 #define PARTICLEAO_PASS 0
 #endif
@@ -62,8 +64,8 @@ bool ParticleAOSurface(ivec2 pixel, out vec3 p, out vec3 n)
   return true;
 }
 
-#if PARTICLEAO_PASS == 2 || PARTICLEAO_PASS == 3
-// The fill's list: the pixels that estimate in pass 3, (x | y << 16).
+#if PARTICLEAO_PASS == 2 || PARTICLEAO_PASS == 3 || PARTICLEAO_PASS == 4
+// The fill's or the request's list: the pixels that estimate in pass 3, (x | y << 16).
 layout(std430, binding = 3) buffer ParticleAOEstimateList { uint listCount; uint listPixels[]; };
 #endif
 
@@ -74,6 +76,20 @@ ivec2 ParticleAOBlockPixel(ivec2 block, int k)
 {
   ivec2 offsets[4] = ivec2[4](ivec2(0, 0), ivec2(1, 1), ivec2(1, 0), ivec2(0, 1));
   return 2 * block + offsets[k];
+}
+#endif
+
+#if PARTICLEAO_PASS == 2 || PARTICLEAO_PASS == 4
+uniform float uLeastPixels2; // (the least sphere radius on screen, in pixels: see the passes)^2
+
+// Whether a sphere of radius `radius` (view units) spans fewer than uLeastPixels pixels at the
+// depth of the pixel's surface point p (view coordinates).
+bool ParticleAOUnderLeastPixels(ivec2 pixel, vec3 p, float radius)
+{
+  vec4 side = uDCToVC * vec4((vec2(pixel) + vec2(1.5, 0.5)) * uInvSize * 2.0 - 1.0,
+                             texelFetch(uGDepth, pixel, 0).r * 2.0 - 1.0, 1.0);
+  vec3 footprint = side.xyz / side.w - p;
+  return dot(footprint, footprint) * uLeastPixels2 > radius * radius;
 }
 #endif
 
@@ -119,7 +135,6 @@ layout(rgba32f, binding = 0) writeonly uniform image2D uAOImage;
 uniform sampler2D uSparse;     // the sparse pass's output, half the viewport's size (rounded up)
 uniform float uPlaneTolerance; // view-coordinate units
 uniform float uNormalTolerance; // least cosine between the normals of one surface
-uniform float uLeastPixels2;   // (the least sphere radius on screen, in pixels, to fill)^2
 uniform float uRadius2;        // (the largest radius in view units)^2
 
 // A from the sparse estimates on the surface of (p, n) around the pixel; false when none lies on it.
@@ -134,10 +149,7 @@ bool ParticleAOFromSparse(ivec2 pixel, vec3 p, vec3 n, out float A)
   }
   // Spheres whose largest radius spans fewer than uLeastPixels pixels at this depth change A too
   // fast across a pixel to take it from neighbours: estimate.
-  vec4 side = uDCToVC * vec4((vec2(pixel) + vec2(1.5, 0.5)) * uInvSize * 2.0 - 1.0,
-                             texelFetch(uGDepth, pixel, 0).r * 2.0 - 1.0, 1.0);
-  vec3 footprint = side.xyz / side.w - p;
-  if (dot(footprint, footprint) * uLeastPixels2 > uRadius2)
+  if (ParticleAOUnderLeastPixels(pixel, p, sqrt(uRadius2)))
   {
     A = 1.0;
     return false;
@@ -198,8 +210,19 @@ void main()
   vec3 p, n;
 #if PARTICLEAO_PASS == 4
   uint id;
-  if (ParticleAOCachePixel(ivec2(gl_FragCoord.xy), id, n))
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  if (ParticleAOCachePixel(pixel, id, n))
   {
+    // A sphere under uLeastPixels pixels in radius on screen: the pixel estimates for itself
+    // (pass 3), cheaper than its four texels. The sphere's radius in view units: the scene's
+    // per view unit is the length of a column of uVCToScene (a rigid view, a uniform scale).
+    vec3 pVC, nVC;
+    ParticleAOSurfaceVC(pixel, pVC, nVC);
+    if (ParticleAOUnderLeastPixels(pixel, pVC, cacheSpheres[id].w / length(uVCToScene[0].xyz)))
+    {
+      listPixels[atomicAdd(listCount, 1u)] = uint(pixel.x) | (uint(pixel.y) << 16);
+      discard;
+    }
     uint t[4];
     vec4 w;
     ParticleAOCacheTexels(id, n, false, t, w);
@@ -277,9 +300,15 @@ void main()
   if (!fine)
   {
     ParticleAOCacheTexels(id, n, true, t, w);
+    bool coarse = true;
     for (int k = 0; k < 4; ++k)
     {
       texels[k] = cacheTexels[t[k]];
+      coarse = coarse && ParticleAOCacheHoldsA(texels[k]);
+    }
+    if (!coarse)
+    {
+      discard; // a pixel of the request's list: pass 3 estimates it
     }
   }
   float A = 0.0;

@@ -15,6 +15,9 @@ modified), "off" has no cache (the sparse estimate).
   - Play (time steps drawn once each, still renders): after the first step the mapper takes the
     sparse estimate (bit for bit the cache-off mapper's A) instead of filling a cache that no
     frame would reuse; the camera turned, the cache is filled again.
+Smaller windows of the same view: atoms under 6 pixels in radius on screen estimate per pixel
+(no texel), as the mapper without the cache estimating every pixel does; where both kinds of
+pixels meet, every covered pixel still has an A.
 A fourth window, "drag", renders as while the user drags the camera (the window's
 DesiredUpdateRate 15, as vtkRenderWindowInteractor sets it) with a budget of INTERACTIVE_TEXELS
 fine texels a frame (SurfaceCacheInteractiveTexels), far fewer than its frames need:
@@ -43,6 +46,12 @@ SIZE = (320, 320)
 CACHE_RMSE, CACHE_MEAN, EDGE_RMSE = 0.004, 0.004, 0.008
 INTERACTIVE_TEXELS = 2048
 DRAG_RMSE = 0.010
+# Pixels of spheres under LEAST_CACHE_PIXELS in radius on screen (Private/ParticleAOEstimatePass.cxx)
+# estimate for themselves: the same estimate as a pixel of the mapper without the cache, up to
+# float rounding between two shader programs (SMALL_EXACT). In a frame with both kinds of pixels
+# the cached ones differ from their own estimate by the interpolation (MIXED_RMS).
+LEAST_CACHE_PIXELS = 6
+SMALL_EXACT, MIXED_RMS = 1e-5, 0.02
 REFERENCE_RAYS_SQRT = 24
 ZOOM = 2.5
 TURNS = 4
@@ -208,6 +217,49 @@ def main():
     play.window.Render()
     expect(play.mapper.GetSurfaceCacheUsed() and play.mapper.GetSurfaceCacheTexelsEstimated() > 0,
            "Play paused, the camera turned: the cache is filled again")
+
+    # Small spheres on screen: the same view in smaller windows. At 64^2 every atom is under
+    # LEAST_CACHE_PIXELS in radius: its pixels estimate for themselves (no texel), as the mapper
+    # estimating every pixel does. At 128^2 (atoms 5-10 pixels) both kinds of pixels meet in one
+    # frame, and in the frame after a turn; every covered pixel has an A.
+    small_camera = vtk.vtkCamera()
+    small_camera.DeepCopy(camera)
+    for size in ((64, 64), (128, 128)):
+        cached, every = Scene(poly, 6.0), Scene(poly, 6.0)
+        for s, resolution in ((cached, 32), (every, 0)):
+            s.window.SetSize(*size)
+            s.renderer.SetActiveCamera(small_camera)
+            s.actor.SetOrientation(warm.actor.GetOrientation())
+            s.mapper.SetAOModeToConeTraced()
+            s.mapper.SetSurfaceCacheResolution(resolution)
+            s.mapper.SetSparseEstimate(False)
+        for frame in range(2):
+            if frame:
+                small_camera.Azimuth(4.0)
+            for s in (cached, every):
+                s.renderer.ResetCameraClippingRange()
+                s.window.Render()
+            a_cached, a_every = ao_image(cached.mapper), ao_image(every.mapper)
+            texels_small = cached.mapper.GetSurfaceCacheTexelsEstimated()
+            both = np.isfinite(a_cached) & np.isfinite(a_every)
+            rms = float(np.sqrt(np.mean((a_cached[both] - a_every[both]) ** 2)))
+            largest = float(np.abs(a_cached[both] - a_every[both]).max())
+            print(f"{size[0]}^2, frame {frame}: {texels_small} texels; against every pixel's own estimate "
+                  f"RMS {rms:.4f}, largest {largest:.4f}", flush=True)
+            expect(cached.mapper.GetSurfaceCacheUsed() and
+                   np.array_equal(np.isfinite(a_cached), np.isfinite(a_every)),
+                   f"{size[0]}^2, frame {frame}: every covered pixel has an A")
+            if size[0] == 64:
+                expect(texels_small == 0 and largest <= SMALL_EXACT,
+                       f"{size[0]}^2, frame {frame}: atoms under {LEAST_CACHE_PIXELS} pixels estimate per pixel "
+                       f"(texels {texels_small}, largest difference {largest:.2g} <= {SMALL_EXACT})")
+            else:
+                expect(texels_small > 0 and rms <= MIXED_RMS,
+                       f"{size[0]}^2, frame {frame}: the larger atoms read the cache ({texels_small} texels), "
+                       f"RMS {rms:.4f} <= {MIXED_RMS} from every pixel's own estimate")
+        for s in (cached, every):
+            if s.log["errors"] or s.log["warnings"]:
+                failures.append(f"mapper messages: {s.log}")
 
     # A screenshot renders through a copy of the camera: no texel estimated, the same picture.
     shown = vtk.vtkUnsignedCharArray()
