@@ -17,9 +17,14 @@ Every configuration renders the same view at size x size. A is read as float per
 (vtkParticleAOMapper.GetAOImage) for our modes; SSAO's A is its output on white spheres lit by
 ambient light only (colour = A), read back as 8-bit. Errors are over the pixels the particles
 cover, against RayCast with --ref-rays rays per pixel; "RMSE*" removes the reference's own Monte
-Carlo variance (mean of A(1-A)/rays). Frame times are medians of --runs renders that each
-recompute the AO (the view is marked modified; the GPU scene is not rebuilt), ending with a
-pixel read so that the GPU work is included. Pass times come from the mapper's MeasureTimes.
+Carlo variance (mean of A(1-A)/rays). Frame times are medians of --runs renders, each ending
+with a pixel read so that the GPU work is included; the GPU scene is not rebuilt. RayCast and
+SSAO compute every frame afresh (the mapper or the pass marked modified). For ConeTraced, whose
+surface cache (SetSurfaceCacheResolution) keeps A across frames, "frame ms" is a frame of a camera
+turning by --turn degrees of azimuth (and half of it in elevation) per frame, as while a user
+turns the view (still renders: every pixel's A complete), and "cold frame ms" a frame after a data
+or setting change (the mapper marked modified: the cache cleared); the errors are of the first
+view's A. Pass times come from the mapper's MeasureTimes (of the turning frames).
 """
 import argparse
 import itertools
@@ -65,6 +70,30 @@ class Scene:
         self.window.Render()
         self.sync()
         return 1000.0 * (time.perf_counter() - t)
+
+    def turning_renders(self, step, frames):
+        """Times `frames` renders of a camera turning by `step` degrees of azimuth and half of it
+        in elevation per frame (as a user turning the view), then puts the camera back where it
+        was and renders once more, untimed (the A of that view is what the errors compare).
+        Returns the times and the mapper's pass times of each."""
+        camera = self.renderer.GetActiveCamera()
+        start = vtk.vtkCamera()
+        start.DeepCopy(camera)
+        times, passes = [], []
+        for _ in range(frames):
+            camera.Azimuth(step)
+            camera.Elevation(0.5 * step)
+            camera.OrthogonalizeViewUp()
+            self.renderer.ResetCameraClippingRange()
+            times.append(self.timed_render())
+            passes.append(self.pass_times())
+        camera.DeepCopy(start)
+        self.window.Render()
+        return times, passes
+
+    def pass_times(self):
+        m = self.mapper
+        return (m.GetGBufferTime(), m.GetAOTime(), m.GetShadeTime())
 
     def grey(self):
         """The window's red channel in [0, 1], bottom row first."""
@@ -122,6 +151,8 @@ def main():
                    help="SparseEstimate values to time (1 = on, the default; 0 = every pixel estimates)")
     p.add_argument("--plots", default=None, help="folder for the plot and the pictures")
     p.add_argument("--view", default="35,25,20", help="azimuth,elevation,roll from VTK's default view")
+    p.add_argument("--turn", type=float, default=5.0,
+                   help="ConeTraced's frames: degrees of azimuth the camera turns per frame")
     p.add_argument("--reference", default=os.environ.get(
                        "PARTICLEAO_REFERENCE_AO", os.path.join(HERE, "..", "..", "build", "bin", "ParticleAOReferenceAO")),
                    help="the Embree reference executable (default: $PARTICLEAO_REFERENCE_AO, else build/bin/)")
@@ -222,10 +253,10 @@ def main():
             kind = f", automatic: {used}" if pyramid == 2 else f", {used}"
             if pyramid not in builds:
                 builds[pyramid] = m.GetSceneBuildTime()
-            times, passes = [], []
-            for _ in range(args.runs):
-                times.append(ours.timed_render(m.Modified))
-                passes.append((m.GetGBufferTime(), m.GetAOTime(), m.GetShadeTime()))
+            # Cold: the frame after a data or setting change (the mapper marked modified: its
+            # surface cache cleared); then the frames of a turning camera (the cache kept).
+            cold = [ours.timed_render(m.Modified) for _ in range(args.runs)]
+            times, passes = ours.turning_renders(args.turn, args.runs)
             A = ao_image(m, size)
             rmse, rmse_c, worst, ex_rmse, ex_mean = errors(A, ref, mask, args.ref_rays, exact)
             split = [statistics.median(p[i] for p in passes) for i in range(3)]
@@ -234,7 +265,7 @@ def main():
             key = (f"{cones}/{aperture:g}" + (f" n{int(near_rays)}/{near_length:g}" if near_rays > 0 else " n0")
                    + ({0: " mean", 1: " dir", 2: ""}[pyramid]))
             rows.append((label, statistics.median(times), split, rmse, rmse_c, worst, key + ("" if sparse else " e"),
-                         ex_rmse, ex_mean))
+                         ex_rmse, ex_mean, statistics.median(cold)))
             if (args.plots and cones == default_cones and aperture == 0 and sparse and pyramid == default_pyramid
                     and pictured is None):
                 ours.window.Render()
@@ -270,13 +301,18 @@ def main():
             vtk_scene.png(os.path.join(args.plots, "ao-ssao.png"))
 
     print()
-    print("| configuration | frame ms | G-buffer / AO / shade ms | RMSE | RMSE* | max error | RMSE ref | mean err ref |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|")
+    print(f"ConeTraced: frame ms with the camera turning {args.turn:g} deg per frame; cold: after a data "
+          "or setting change")
+    print()
+    print("| configuration | frame ms | cold frame ms | G-buffer / AO / shade ms | RMSE | RMSE* | max error | "
+          "RMSE ref | mean err ref |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
     for label, ms, split, rmse, rmse_c, worst, *ex in rows:
         s = " / ".join(f"{x:.0f}" for x in split) if split else "-"
         e = (f"{rmse:.4f} | {rmse_c:.4f} | {worst:.3f}") if rmse is not None else "- | - | -"
-        x = f"{ex[1]:.4f} | {ex[2]:+.4f}" if len(ex) == 3 else "- | -"
-        print(f"| {label} | {ms:.0f} | {s} | {e} | {x} |")
+        x = f"{ex[1]:.4f} | {ex[2]:+.4f}" if len(ex) >= 3 else "- | -"
+        cold = f"{ex[3]:.0f}" if len(ex) >= 4 else "-"
+        print(f"| {label} | {ms:.0f} | {cold} | {s} | {e} | {x} |")
     print("\nConeTraced scene build (hash grid + pyramid, once per data change): " + ", ".join(
         f"{['mean density', 'directional opacity', 'automatic'][k]} {v:.0f} ms" for k, v in sorted(builds.items())))
     ssao128 = [r for r in rows if r[0] == "vtkSSAOPass kernel 128"][0]
@@ -288,9 +324,9 @@ def main():
     default = [r for r in cones if r[6] == default_key]
     if default:
         d = default[0]
-        print(f"Target (defaults, {n} cones): frame / SSAO-32 frame = {d[1] / ssao32[1]:.2f} (<= 1.5), "
-              f"/ SSAO-128 = {d[1] / ssao128[1]:.2f}; RMSE {d[3]:.4f} vs SSAO-32 {ssao32[3]:.4f}, "
-              f"SSAO-128 {ssao128[3]:.4f}")
+        print(f"Target (defaults, {n} cones): frame of a turning camera / SSAO-32 frame = {d[1] / ssao32[1]:.2f} "
+              f"(<= 1.5), / SSAO-128 = {d[1] / ssao128[1]:.2f}; cold frame / SSAO-32 = {d[9] / ssao32[1]:.2f}; "
+              f"RMSE {d[3]:.4f} vs SSAO-32 {ssao32[3]:.4f}, SSAO-128 {ssao128[3]:.4f}")
     better = [r for r in cones if r[3] < min(ssao32[3], ssao128[3])]
     if better:
         f = min(better, key=lambda r: r[1])
@@ -312,7 +348,8 @@ def main():
             ax.scatter(ms, rmse, color=colour)
             ax.annotate(key if not key.startswith("ssao") else label.replace("vtkSSAOPass ", "SSAO "),
                         (ms, rmse), fontsize=7, xytext=(3, 3), textcoords="offset points")
-        ax.set_xlabel(f"frame time, ms ({size}x{size}, llvmpipe)")
+        gl = renderer[0].split(":", 1)[-1].split("(")[0].strip() if renderer else "GL"
+        ax.set_xlabel(f"frame time, ms ({size}x{size}, {gl}; ConeTraced: camera turning {args.turn:g} deg/frame)")
         ax.set_ylabel("AO RMSE vs converged RayCast")
         ax.set_title("Blue: ConeTraced (cones/aperture deg, n near rays/length r; e: every pixel);\n"
                      "green: RayCast (rays); red: vtkSSAOPass", fontsize=9)
