@@ -578,8 +578,8 @@ bool vtkParticleAOMapper::PrepareSurfaceCache(particleao::AOEstimator& estimator
   key.precision(17);
   key << impl.SceneKey << ' ' << this->GetMTime() << ' ' << this->CurrentInput->GetMTime() << ' '
       << this->AORadiusUsed;
-  // A still render of an animation's new time step takes the sparse estimate instead.
-  if (impl.Cache.SkipForAnimation(this->CurrentInput->GetMTime(), interactive))
+  // The first still render of new data or settings takes the sparse estimate instead.
+  if (impl.Cache.SkipFirstEstimate(key.str(), interactive))
   {
     return false;
   }

@@ -286,11 +286,12 @@ public:
    * suite's 0.03 / 0.25; at 24 0.0299); at 32 the accuracy suite is as without the cache or
    * better. On 1tii at 1024² a turning camera's frames take 1.1-1.4 x vtkSSAOPass-32's; a cold
    * frame (new data or settings) 2.8 x, against 2.5 x without the cache (RESULTS.md, "The surface
-   * cache"). An animation, where every frame is new, would pay that at every frame: a still
-   * render of new input data right after input data that had one estimate (each time step of
-   * Play) takes the sparse estimate instead (2.4 x), and the cache is filled at the next estimate
-   * of the same data (the camera turned). Changed settings do not count as new data;
-   * interactive renders always use the cache (SurfaceCacheInteractiveTexels).
+   * cache"). One image of new data or settings (a script's render, the command line, each time
+   * step of Play) would pay that for a cache no frame reuses: a still render that is the first
+   * estimate of new data, new settings or a new mapper takes the sparse estimate instead (2.4 x;
+   * 1tii at 512²: 2.7 x against the cache's 6.6 x), and the cache is filled at the next
+   * estimate (the camera turned). Interactive renders always use the cache
+   * (SurfaceCacheInteractiveTexels).
    * GetSurfaceCacheTexelsEstimated: the texels (of both maps) that the last render estimated (0
    * when its view and settings were the frame's before and nothing waited).
    */

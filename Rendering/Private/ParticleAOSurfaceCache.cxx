@@ -83,15 +83,14 @@ bool SurfaceCache::Prepare(const std::string& key, vtkPolyData* input, const cha
   return true;
 }
 
-bool SurfaceCache::SkipForAnimation(vtkMTimeType inputTime, bool interactive)
+bool SurfaceCache::SkipFirstEstimate(const std::string& key, bool interactive)
 {
-  if (inputTime != this->InputTime)
+  if (key != this->EstimatedKey)
   {
-    this->AfterSingleEstimate = this->InputTime != 0 && this->EstimatesOfInput == 1;
-    this->InputTime = inputTime;
-    this->EstimatesOfInput = 0;
+    this->EstimatedKey = key;
+    this->EstimatesOfKey = 0;
   }
-  return ++this->EstimatesOfInput == 1 && this->AfterSingleEstimate && !interactive;
+  return ++this->EstimatesOfKey == 1 && !interactive;
 }
 
 void SurfaceCache::ReserveList(std::size_t pixels, std::size_t fineBudget)

@@ -56,13 +56,14 @@ public:
   bool Prepare(const std::string& key, vtkPolyData* input, const char* radii, double radius,
     const double origin[3], double scale, int edge);
   /**
-   * Counts an estimate of the input whose modification time is `inputTime`, and says whether it
-   * should go without the cache: an animation draws each time step (new input) once, so a still
-   * render of new input right after input that had one estimate takes the sparse estimate,
-   * cheaper than filling the cache for one frame; the input's next estimate (the camera turned)
-   * fills it. A changed setting is not a new input; an interactive render never skips.
+   * Counts an estimate of the cache key `key` (the one Prepare would get) and says whether it
+   * should go without the cache: a still render that is the first estimate of its key (a new
+   * mapper, new data, a changed setting) takes the sparse estimate, cheaper than filling a
+   * cache that no frame may reuse (one image from a script or the command line, a time step of
+   * Play); the key's next estimate (the camera turned) fills it. An interactive render always
+   * uses the cache (its budget makes the first frame cheaper than the sparse estimate).
    */
-  bool SkipForAnimation(vtkMTimeType inputTime, bool interactive);
+  bool SkipFirstEstimate(const std::string& key, bool interactive);
   /// The texel list for a viewport of `pixels` pixels (each lists at most 4 fine and 4 coarse
   /// texels), of which at most `fineBudget` fine texels.
   void ReserveList(std::size_t pixels, std::size_t fineBudget);
@@ -98,9 +99,8 @@ private:
   std::size_t SphereBytes = 0;
   std::size_t ListBytes = 0;
   unsigned int FineEntries = 0;
-  vtkMTimeType InputTime = 0; // the input at the last estimate, and its estimates so far
-  int EstimatesOfInput = 0;
-  bool AfterSingleEstimate = false; // the input before InputTime had one estimate
+  std::string EstimatedKey; // the key of the last estimate, and its estimates so far
+  int EstimatesOfKey = 0;
   unsigned int LastTexels = 0;
   bool LastPending = false;
 };

@@ -2,19 +2,23 @@
 A over every sphere's surface kept across frames, as a user turning the camera uses it. il2.pdb at
 320^2 (atoms 12-25 pixels in radius), three windows on one camera: "warm" keeps its cache while the
 camera turns (with roll) and the actor rotates, "cold" clears its cache before every frame (marked
-modified), "off" has no cache (the sparse estimate).
+modified; it renders at the interactive rate with no budget, so that it fills the cache at once),
+"off" has no cache (the sparse estimate).
+  - The first still render of a new mapper takes the sparse estimate (one image: a cache no frame
+    reuses), bit for bit "off"'s; the first turn fills the cache.
   - A warm frame estimates fewer texels than a cold one (the cache is reused), and its A is the
     cold frame's bit for bit: what a texel holds does not depend on the frames before it.
   - Against the independent Embree reference, the cache's RMSE is within CACHE_RMSE of "off"'s and
     its mean A within CACHE_MEAN; where spheres meet or at silhouettes (a neighbour pixel on
     another sphere: some texels around such pixels lie inside the other sphere) within EDGE_RMSE.
   - A screenshot (vtkWindowToImageFilter) estimates nothing more and matches the window.
-  - A changed setting (NumberOfCones) or changed data (the points moved) clear the cache: the warm
-    window's A is then a new mapper's.
+  - A changed setting (NumberOfCones) or changed data (the points moved): the warm window's next
+    still render takes the sparse estimate, as a new mapper's, and the turn after it fills the
+    cache again as a cold frame does.
   - A scene whose cache would not fit is drawn without it (GetSurfaceCacheUsed), as "off" draws it.
-  - Play (time steps drawn once each, still renders): after the first step the mapper takes the
-    sparse estimate (bit for bit the cache-off mapper's A) instead of filling a cache that no
-    frame would reuse; the camera turned, the cache is filled again.
+  - Play (time steps drawn once each, still renders): every step takes the sparse estimate (bit
+    for bit the cache-off mapper's A) instead of filling a cache that no frame would reuse; the
+    camera turned, the cache is filled.
 Smaller windows of the same view: atoms under 6 pixels in radius on screen estimate per pixel
 (no texel), as the mapper without the cache estimating every pixel does; where both kinds of
 pixels meet, every covered pixel still has an A.
@@ -69,6 +73,9 @@ def windows(poly, camera):
         if name == "drag":
             s.mapper.SetSurfaceCacheInteractiveTexels(INTERACTIVE_TEXELS)
             s.window.SetDesiredUpdateRate(15.0)
+        if name == "cold":  # interactive renders always use the cache; no budget: filled at once
+            s.mapper.SetSurfaceCacheInteractiveTexels(0)
+            s.window.SetDesiredUpdateRate(15.0)
         out[name] = s
     return out
 
@@ -108,9 +115,20 @@ def main():
     camera.Zoom(ZOOM)
     first = None
     drag = scenes["drag"]
+    # The first render: a still one of a new mapper takes the sparse estimate.
+    images, texels = render(scenes)
+    for ok, what in (
+            (not warm.mapper.GetSurfaceCacheUsed() and texels["warm"] == 0,
+             "the first still render of a new mapper does not fill the cache"),
+            (same(images["warm"], images["off"]), "it takes the sparse estimate, bit for bit the cache-off A"),
+            (scenes["cold"].mapper.GetSurfaceCacheUsed() and texels["cold"] > 0,
+             "an interactive first render fills it")):
+        print(("ok   " if ok else "FAIL ") + what, flush=True)
+        if not ok:
+            failures.append(what)
     for turn in range(TURNS):
-        if turn > 0:  # the user turns the view, and turns the actor once
-            camera.Azimuth(4.0)
+        camera.Azimuth(1.0 if turn == 0 else 4.0)  # the user turns the view, and the actor once
+        if turn > 0:
             camera.Elevation(2.0)
             camera.Roll(3.0)
             camera.OrthogonalizeViewUp()
@@ -150,7 +168,7 @@ def main():
         if turn == 0:
             first = texels["cold"]
             checks.append((texels["warm"] == texels["cold"] > 0,
-                           f"the first frame estimates as a cold one ({texels['warm']:.0f}, {texels['cold']:.0f})"))
+                           f"the first turn estimates as a cold frame ({texels['warm']:.0f}, {texels['cold']:.0f})"))
         else:
             checks.append((texels["warm"] < 0.5 * texels["cold"],
                            f"a turned frame estimates {texels['warm']:.0f} texels (< half the cold "
@@ -186,9 +204,9 @@ def main():
     expect(drag.mapper.IsConverged() and same(ao_image(drag.mapper), images["warm"]),
            "drag: the still render that ends a drag converges at once to the warm window's A")
 
-    # Play: each time step (the points moved) drawn once by a still render. The first fills the
-    # cache; the later ones, after a step drawn once, take the sparse estimate (as without the
-    # cache, bit for bit); the camera turned, the step's next render fills the cache again.
+    # Play: each time step (the points moved) drawn once by a still render: each takes the sparse
+    # estimate (as without the cache, bit for bit); the camera turned, the step's next render
+    # fills the cache.
     play_camera = vtk.vtkCamera()
     play_camera.DeepCopy(camera)
     play, play_off = Scene(poly, 6.0), Scene(poly, 6.0)
@@ -206,12 +224,9 @@ def main():
             s.mapper.SetInputData(frame)
             s.renderer.ResetCameraClippingRange()
             s.window.Render()
-        used, texels_play = play.mapper.GetSurfaceCacheUsed(), play.mapper.GetSurfaceCacheTexelsEstimated()
-        if step == 0:
-            expect(used and texels_play > 0, f"Play, step 0: the cache is filled ({texels_play} texels)")
-        else:
-            expect(not used and same(ao_image(play.mapper), ao_image(play_off.mapper)),
-                   f"Play, step {step}: the sparse estimate, as without the cache (cache used: {used})")
+        used = play.mapper.GetSurfaceCacheUsed()
+        expect(not used and same(ao_image(play.mapper), ao_image(play_off.mapper)),
+               f"Play, step {step}: the sparse estimate, as without the cache (cache used: {used})")
     play_camera.Azimuth(4.0)
     play.renderer.ResetCameraClippingRange()
     play.window.Render()
@@ -233,9 +248,10 @@ def main():
             s.mapper.SetAOModeToConeTraced()
             s.mapper.SetSurfaceCacheResolution(resolution)
             s.mapper.SetSparseEstimate(False)
+        for s in (cached, every):  # the first render (sparse); the frames below fill the cache
+            s.window.Render()
         for frame in range(2):
-            if frame:
-                small_camera.Azimuth(4.0)
+            small_camera.Azimuth(4.0)
             for s in (cached, every):
                 s.renderer.ResetCameraClippingRange()
                 s.window.Render()
@@ -284,11 +300,24 @@ def main():
         s.window.Render()
         return ao_image(s.mapper)
 
-    # A setting changed, then the data: the warm window starts again, as a new mapper does.
+    # A setting changed, then the data: the warm window starts again, as a new mapper does: its
+    # next still render takes the sparse estimate, and the turn after it fills the cache as the
+    # cold window does.
+    def refills(what):
+        camera.Azimuth(2.0)
+        images, texels = render(scenes)
+        expect(warm.mapper.GetSurfaceCacheUsed() and texels["warm"] == texels["cold"] > 0 and
+               same(images["warm"], images["cold"]),
+               f"{what}: the next turn fills the cache as a cold frame ({texels['warm']:.0f}, "
+               f"{texels['cold']:.0f} texels; the same A)")
+        return texels
+
     for s in scenes.values():
         s.mapper.SetNumberOfCones(16)
     images, _ = render(scenes)
-    expect(same(images["warm"], fresh(poly)), "after SetNumberOfCones(16) the warm A is a new mapper's")
+    expect(not warm.mapper.GetSurfaceCacheUsed() and same(images["warm"], fresh(poly)),
+           "after SetNumberOfCones(16) the warm window's render takes the sparse estimate, as a new mapper's")
+    refills("SetNumberOfCones(16)")
     points = vtk_to_numpy(poly.GetPoints().GetData()).copy()
     points[: len(points) // 2] += np.array([0.8, -0.5, 0.3])  # half the atoms move
     moved = vtk.vtkPolyData()
@@ -297,9 +326,9 @@ def main():
     for s in scenes.values():
         s.mapper.SetInputData(moved)
     images, texels = render(scenes)
-    expect(same(images["warm"], fresh(moved)), "after the points moved the warm A is a new mapper's")
-    expect(texels["warm"] == texels["cold"], f"and it estimated as a cold frame ({texels['warm']:.0f}, "
-           f"{texels['cold']:.0f})")
+    expect(not warm.mapper.GetSurfaceCacheUsed() and same(images["warm"], fresh(moved)),
+           "after the points moved the warm window's render takes the sparse estimate, as a new mapper's")
+    refills("the points moved")
 
     # A scene too large for the cache at this resolution (4 x 130^2 bytes per sphere): drawn
     # without it, as the mapper without a cache draws it.
@@ -310,6 +339,8 @@ def main():
     big.window.SetSize(96, 96)
     big.mapper.SetAOModeToConeTraced()
     big.mapper.SetSurfaceCacheResolution(128)
+    big.window.Render()
+    big.renderer.GetActiveCamera().Azimuth(2.0)  # the second estimate: the cache, if it fitted
     big.window.Render()
     a_big = ao_image(big.mapper)
     expect(not big.mapper.GetSurfaceCacheUsed(), f"{side ** 3} spheres at resolution 128 are not cached")

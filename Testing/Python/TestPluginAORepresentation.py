@@ -158,14 +158,19 @@ print(f"shaded AO - shaded None x A: mean {diff.mean():.2f}, 99th percentile {np
 check(np.percentile(diff, 99) <= 3.0, "shaded Cone Traced = shaded None x A")
 check(cone_shaded[covered].mean() < 0.9 * none_shaded[covered].mean(), "AO darkens the shaded image")
 
-# 3b. The surface cache as a user turning the view uses it: a turned camera estimates only the
-# texels newly in view (ParaView's representation must not clear the cache at every render).
+# 3b. The surface cache as a user turning the view uses it: the still render after a setting
+# change takes the sparse estimate (one image: a cache no frame may reuse), the first turn fills
+# the cache, and a turned camera then estimates only the texels newly in view (ParaView's
+# representation must not clear the cache at every render).
 display.SurfaceCacheResolution = 24
 Render(view)
+check(mapper.GetSurfaceCacheResolution() == 24 and not mapper.GetSurfaceCacheUsed(),
+      "SurfaceCacheResolution reaches the mapper; the render after the change takes the sparse estimate")
+view.GetActiveCamera().Azimuth(1.5)
+Render(view)
 cold = mapper.GetSurfaceCacheTexelsEstimated()
-check(mapper.GetSurfaceCacheResolution() == 24 and mapper.GetSurfaceCacheUsed() and cold > 0,
-      f"SurfaceCacheResolution reaches the mapper; a cold frame estimates {cold} texels")
-view.GetActiveCamera().Azimuth(3.0)
+check(mapper.GetSurfaceCacheUsed() and cold > 0, f"the first turn fills the cache: {cold} texels")
+view.GetActiveCamera().Azimuth(1.5)
 Render(view)
 warm = mapper.GetSurfaceCacheTexelsEstimated()
 check(0 < warm < 0.5 * cold, f"a turned camera estimates {warm} texels (< half the cold frame's {cold})")
