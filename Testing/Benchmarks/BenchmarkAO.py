@@ -20,11 +20,13 @@ cover, against RayCast with --ref-rays rays per pixel; "RMSE*" removes the refer
 Carlo variance (mean of A(1-A)/rays). Frame times are medians of --runs renders, each ending
 with a pixel read so that the GPU work is included; the GPU scene is not rebuilt. RayCast and
 SSAO compute every frame afresh (the mapper or the pass marked modified). For ConeTraced, whose
-surface cache (SetSurfaceCacheResolution) keeps A across frames, "frame ms" is a frame of a camera
-turning by --turn degrees of azimuth (and half of it in elevation) per frame, as while a user
-turns the view (still renders: every pixel's A complete), and "cold frame ms" a frame after a data
-or setting change (the mapper marked modified: the cache cleared); the errors are of the first
-view's A. Pass times come from the mapper's MeasureTimes (of the turning frames).
+surface cache (SetSurfaceCacheResolution) keeps A across frames: "cold frame ms" is the frame
+after a data or setting change (the mapper marked modified; a still render then takes the sparse
+estimate), "first turn ms" the next frame, the camera turned (it fills the cache), and "frame ms"
+the median of the frames after it, the camera turning by --turn degrees of azimuth (and half of
+it in elevation) per frame, as while a user turns the view (still renders: every pixel's A
+complete). The errors are of the first view's A, the cache filled. Pass times come from the
+mapper's MeasureTimes (of the turning frames).
 """
 import argparse
 import itertools
@@ -256,7 +258,8 @@ def main():
             # Cold: the frame after a data or setting change (the mapper marked modified: its
             # surface cache cleared); then the frames of a turning camera (the cache kept).
             cold = [ours.timed_render(m.Modified) for _ in range(args.runs)]
-            times, passes = ours.turning_renders(args.turn, args.runs)
+            times, passes = ours.turning_renders(args.turn, args.runs + 1)
+            first_turn, times, passes = times[0], times[1:], passes[1:]
             A = ao_image(m, size)
             rmse, rmse_c, worst, ex_rmse, ex_mean = errors(A, ref, mask, args.ref_rays, exact)
             split = [statistics.median(p[i] for p in passes) for i in range(3)]
@@ -265,7 +268,7 @@ def main():
             key = (f"{cones}/{aperture:g}" + (f" n{int(near_rays)}/{near_length:g}" if near_rays > 0 else " n0")
                    + ({0: " mean", 1: " dir", 2: ""}[pyramid]))
             rows.append((label, statistics.median(times), split, rmse, rmse_c, worst, key + ("" if sparse else " e"),
-                         ex_rmse, ex_mean, statistics.median(cold)))
+                         ex_rmse, ex_mean, statistics.median(cold), first_turn))
             if (args.plots and cones == default_cones and aperture == 0 and sparse and pyramid == default_pyramid
                     and pictured is None):
                 ours.window.Render()
@@ -302,16 +305,16 @@ def main():
 
     print()
     print(f"ConeTraced: frame ms with the camera turning {args.turn:g} deg per frame; cold: after a data "
-          "or setting change")
+          "or setting change; first turn: the frame after it (the surface cache filled)")
     print()
-    print("| configuration | frame ms | cold frame ms | G-buffer / AO / shade ms | RMSE | RMSE* | max error | "
-          "RMSE ref | mean err ref |")
-    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|")
+    print("| configuration | frame ms | cold frame ms | first turn ms | G-buffer / AO / shade ms | RMSE | RMSE* | "
+          "max error | RMSE ref | mean err ref |")
+    print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
     for label, ms, split, rmse, rmse_c, worst, *ex in rows:
         s = " / ".join(f"{x:.0f}" for x in split) if split else "-"
         e = (f"{rmse:.4f} | {rmse_c:.4f} | {worst:.3f}") if rmse is not None else "- | - | -"
         x = f"{ex[1]:.4f} | {ex[2]:+.4f}" if len(ex) >= 3 else "- | -"
-        cold = f"{ex[3]:.0f}" if len(ex) >= 4 else "-"
+        cold = f"{ex[3]:.0f} | {ex[4]:.0f}" if len(ex) >= 5 else "- | -"
         print(f"| {label} | {ms:.0f} | {cold} | {s} | {e} | {x} |")
     print("\nConeTraced scene build (hash grid + pyramid, once per data change): " + ", ".join(
         f"{['mean density', 'directional opacity', 'automatic'][k]} {v:.0f} ms" for k, v in sorted(builds.items())))
@@ -325,7 +328,8 @@ def main():
     if default:
         d = default[0]
         print(f"Target (defaults, {n} cones): frame of a turning camera / SSAO-32 frame = {d[1] / ssao32[1]:.2f} "
-              f"(<= 1.5), / SSAO-128 = {d[1] / ssao128[1]:.2f}; cold frame / SSAO-32 = {d[9] / ssao32[1]:.2f}; "
+              f"(<= 1.5), / SSAO-128 = {d[1] / ssao128[1]:.2f}; cold frame / SSAO-32 = {d[9] / ssao32[1]:.2f}, "
+              f"first turn {d[10] / ssao32[1]:.2f}; "
               f"RMSE {d[3]:.4f} vs SSAO-32 {ssao32[3]:.4f}, SSAO-128 {ssao128[3]:.4f}")
     better = [r for r in cones if r[3] < min(ssao32[3], ssao128[3])]
     if better:

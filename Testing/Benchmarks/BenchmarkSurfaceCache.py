@@ -14,12 +14,13 @@ budget N: the window asks for 15 frames a second (what vtkRenderWindowInteractor
 user drags), the mapper's SurfaceCacheInteractiveTexels is N. Resolution 0 is the mapper without
 the cache (its sparse estimate), still only. For each step (degrees of azimuth, and half of it in
 elevation, per frame) the camera turns `frames` times; each turn renders every window once, each
-render ending with a pixel read. "cold": a frame right after the cache was cleared (the mapper
-marked modified: what a new time step or a changed setting costs), each followed by a turn;
-"Play": frames each after the input was marked modified (new data: the scene is built again),
-with no turn between them (an animation's time steps: a still render then takes the sparse
-estimate); "warm": a frame after a turn,
-the cache kept from the frames before (texels: those it estimated). For an interactive
+render ending with a pixel read. "first": the render right after a change (the mapper marked
+modified: what a changed setting costs; a still render then takes the sparse estimate, an
+interactive one fills what its budget allows), each followed by "cold": a turn, the cache empty
+before it (a still render fills it); "Play": frames each after the input was marked modified
+(new data: the scene is built again), with no turn between them (an animation's time steps);
+"warm": a frame after a turn, the cache kept from the frames before (texels: those it
+estimated). For an interactive
 configuration the cold frame's A is compared, untimed, with the A it converges to when the
 camera stays (renders until IsConverged(): how many, and the RMS and largest difference of the
 8-bit grey). Medians over the frames.
@@ -119,33 +120,35 @@ def main():
     ssao_view.renderer.SetPass(ssao)
     ssao_view.window.Render()
 
-    cold = {c: [] for c in configs}
-    cold_texels = {c: [] for c in configs}
+    first = {c: [] for c in configs}
+    first_texels = {c: [] for c in configs}
+    cold = {(c, s): [] for c in configs for s in steps}
+    cold_texels = {(c, s): [] for c in configs for s in steps}
     warm = {(c, s): [] for c in configs for s in steps}
     texels = {(c, s): [] for c in configs for s in steps}
     ssao_ms = {s: [] for s in steps}
-    def turn_and_time(s):
-        """The camera turned by step s; every window rendered once (a warm frame), then SSAO-32."""
+    def turn_and_time(s, times, counts):
+        """The camera turned by step s; every window rendered once, then SSAO-32."""
         camera.Azimuth(s)
         camera.Elevation(0.5 * s)
         camera.OrthogonalizeViewUp()
         for c in configs:
             mapper, window = ours[c]
             window.renderer.ResetCameraClippingRange()
-            warm[(c, s)].append(timed(window.window))
-            texels[(c, s)].append(mapper.GetSurfaceCacheTexelsEstimated())
+            times[(c, s)].append(timed(window.window))
+            counts[(c, s)].append(mapper.GetSurfaceCacheTexelsEstimated())
         ssao_view.renderer.ResetCameraClippingRange()
         ssao_ms[s].append(timed(ssao_view.window, ssao.Modified))
 
     for s in steps:
-        for _ in range(args.frames):  # a cold frame, then a turn: a cache one frame old
+        for _ in range(args.frames):  # a change and its render, then a turn: the cache filled
             for c in configs:
                 mapper, window = ours[c]
-                cold[c].append(timed(window.window, mapper.Modified))
-                cold_texels[c].append(mapper.GetSurfaceCacheTexelsEstimated())
-            turn_and_time(s)
+                first[c].append(timed(window.window, mapper.Modified))
+                first_texels[c].append(mapper.GetSurfaceCacheTexelsEstimated())
+            turn_and_time(s, cold, cold_texels)
         for _ in range(args.frames):  # then turns in a row
-            turn_and_time(s)
+            turn_and_time(s, warm, texels)
     # Play: new input data at every frame (the points marked modified, as a reader's new time
     # step: the scene is built again), the camera still; the first such frame follows a turn
     # and is left out.
@@ -171,9 +174,14 @@ def main():
     for c in configs:
         e, b = c
         kind = "still" if b == 0 else f"interactive, {b} texels"
-        ms = statistics.median(cold[c])
-        tx = f"{statistics.median(cold_texels[c]):.0f}" if e > 0 else "-"
-        print(f"| {e} | {kind} | cold (cache cleared) | {ms:.0f} | {ms / ssao_all:.2f} | {tx} |")
+        ms = statistics.median(first[c])
+        tx = f"{statistics.median(first_texels[c]):.0f}" if e > 0 else "-"
+        print(f"| {e} | {kind} | first render after a change | {ms:.0f} | {ms / ssao_all:.2f} | {tx} |")
+        for s in steps:
+            ms = statistics.median(cold[(c, s)])
+            tx = f"{statistics.median(cold_texels[(c, s)]):.0f}" if e > 0 else "-"
+            print(f"| {e} | {kind} | cold: the turn after it, {s:g} deg | {ms:.0f} | "
+                  f"{ms / statistics.median(ssao_ms[s]):.2f} | {tx} |")
         ms = statistics.median(play[c])
         print(f"| {e} | {kind} | Play (new data every frame) | {ms:.0f} | "
               f"{ms / statistics.median(play_ssao):.2f} | - |")
