@@ -99,6 +99,20 @@ public:
   /// adk_oplsaa.gro 0.41-0.76; the drum 1.00.
   static constexpr double DirectionalUnionFraction = 0.9;
   static bool UsesDirectional(PyramidKind kind, double unionFraction);
+  /**
+   * A share of the two volumes whose ratio is the union fraction, on the CPU (no GL needed),
+   * on the voxel grid of `gridBounds` at `resolution` (Build's grid for the same arguments;
+   * radii as for Build): `covered`, the clamped density of `counted`'s spheres summed over the
+   * voxels whose z index lies in [zRange[0], zRange[1]), times h^3, and `spheres`, the sum of
+   * `own`'s spheres' volumes. `counted` must hold every sphere that reaches those voxels. Under
+   * MPI each rank counts one slab of the grid (with the particles of all ranks that reach it)
+   * and its own particles' volumes: the sums over the ranks are the whole scene's volumes, so
+   * every rank decides Automatic by the same fraction, as one process would. Returns false (both
+   * 0) when the particles are invalid (ExtractParticles' error in `error`).
+   */
+  static bool UnionVolumes(vtkPointSet* own, vtkPointSet* counted, const char* radiusArray,
+    double radius, const double gridBounds[6], int resolution, const int zRange[2],
+    double& covered, double& spheres, std::string& error);
   const double* VoxelOrigin() const;
   double VoxelSize() const;
   const int* PaddedDims() const;

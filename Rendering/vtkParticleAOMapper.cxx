@@ -132,6 +132,7 @@ struct vtkParticleAOMapper::Internals
   vtkSmartPointer<vtkPointSet> Occluders; // SetAOScene: the scene, when it is not the input
   double SceneBounds[6] = { 0, -1, 0, -1, 0, -1 };
   double SceneMaxRadius = 0.0;
+  double SceneUnionFraction = -1.0; // SetAOScene's, for Automatic (-1: the scene's own)
   double LargestRadius = 0.0; // the current scene's (UpdateScene)
   double LapStart = 0.0;      // Lap(): when the current pass started
   vtkWeakPointer<vtkOpenGLRenderWindow> Window;
@@ -237,12 +238,14 @@ int vtkParticleAOMapper::ConeLevels(const double gridBounds[6], double aoRadius)
   return 2 + static_cast<int>(std::ceil(std::log2(widest)));
 }
 
-void vtkParticleAOMapper::SetAOScene(vtkPointSet* occluders, const double gridBounds[6], double maxRadius)
+void vtkParticleAOMapper::SetAOScene(
+  vtkPointSet* occluders, const double gridBounds[6], double maxRadius, double unionFraction)
 {
   Internals& impl = *this->Impl;
   impl.Occluders = occluders;
   std::copy(gridBounds, gridBounds + 6, impl.SceneBounds);
   impl.SceneMaxRadius = maxRadius;
+  impl.SceneUnionFraction = unionFraction;
   this->Modified();
 }
 
@@ -258,7 +261,13 @@ int vtkParticleAOMapper::GetConePyramidUsed() const
 
 double vtkParticleAOMapper::GetSceneUnionFraction() const
 {
-  return this->Impl->SceneBuilt ? this->Impl->Scene.UnionFraction() : -1.0;
+  const Internals& impl = *this->Impl;
+  if (!impl.SceneBuilt)
+  {
+    return -1.0;
+  }
+  return impl.Occluders && impl.SceneUnionFraction >= 0.0 ? impl.SceneUnionFraction
+                                                           : impl.Scene.UnionFraction();
 }
 
 void vtkParticleAOMapper::ClearAOScene()
@@ -266,6 +275,7 @@ void vtkParticleAOMapper::ClearAOScene()
   if (this->Impl->Occluders)
   {
     this->Impl->Occluders = nullptr;
+    this->Impl->SceneUnionFraction = -1.0;
     this->Modified();
   }
 }
@@ -433,11 +443,20 @@ bool vtkParticleAOMapper::UpdateScene(vtkOpenGLRenderWindow* window, vtkPolyData
   sceneKey << scene->GetMTime() << ' ' << this->RadiusArrayName << ' ' << this->Radius << ' '
            << sceneRadii << ' ' << (this->AOMode == CONE_TRACED) << ' ' << this->VoxelResolution
            << ' ' << levels << ' ' << this->ConePyramid;
+  // SetAOScene's union fraction decides Automatic's kind here (the scene build does not).
+  particleao::PyramidKind kind = ScenePyramidKind(this->AOMode, this->ConePyramid);
   if (impl.Occluders)
   {
     for (double v : impl.SceneBounds)
     {
       sceneKey << ' ' << v;
+    }
+    if (kind == particleao::PyramidKind::Automatic && impl.SceneUnionFraction >= 0.0)
+    {
+      kind = particleao::SceneGPU::UsesDirectional(kind, impl.SceneUnionFraction)
+        ? particleao::PyramidKind::Directional
+        : particleao::PyramidKind::Mean;
+      sceneKey << " u" << impl.SceneUnionFraction;
     }
   }
   if (sceneKey.str() == impl.SceneKey)
@@ -450,7 +469,7 @@ bool vtkParticleAOMapper::UpdateScene(vtkOpenGLRenderWindow* window, vtkPolyData
   {
     impl.Scene.Build(scene, sceneRadii ? this->RadiusArrayName.c_str() : "", this->Radius,
       this->VoxelResolution, levels, this->AOMode == CONE_TRACED,
-      impl.Occluders ? impl.SceneBounds : nullptr, ScenePyramidKind(this->AOMode, this->ConePyramid));
+      impl.Occluders ? impl.SceneBounds : nullptr, kind);
     impl.SceneBuilt = true;
     impl.SceneError.clear();
     ++this->SceneBuilds;

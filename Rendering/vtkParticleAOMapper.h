@@ -159,7 +159,8 @@ public:
    *    their union, as the clamped density sees it, at least 0.9 of the sum of their volumes:
    *    a granular or colloidal packing),
    *    else MeanDensity (molecules: 0.4-0.8, their bonded atoms overlap). GetConePyramidUsed()
-   *    says which the last scene build chose.
+   *    says which the last scene build chose. Under MPI, ParaView's representation gives every
+   *    rank the whole scene's union fraction (SetAOScene), so all ranks choose as one process.
    * Measured on the accuracy suite (TestAOAccuracy.py, 14 turned views; RESULTS.md, issue 18):
    * at the small AO radius both give the same worst RMSE (il2 / adk / drum 0.019 / 0.018 /
    * 0.022: the near field covers it); at the large one DirectionalOpacity takes the granular
@@ -199,7 +200,7 @@ public:
   int GetConePyramidUsed() const;
   /// Automatic's measure of the last scene build: the clamped level-0 density's volume (the
   /// spheres' union, but for partly covered voxels) over the sum of the spheres' volumes (1: no
-  /// two overlap; -1 when not Automatic or before a build).
+  /// two overlap; -1 when not Automatic or before a build); SetAOScene's when it gave one.
   double GetSceneUnionFraction() const;
   ///@}
 
@@ -388,9 +389,13 @@ public:
    * it). ParaView's parallel representation passes, on each MPI rank, the rank's particles plus
    * the other ranks' within GetAOReach(), with the box and largest radius of all ranks: every
    * rank then reads the same global pyramid where its pixels look, and shading does not change
-   * at rank boundaries. ClearAOScene() (the default): the input is the scene.
+   * at rank boundaries. `unionFraction` (>= 0) is the one Automatic (ConePyramid) decides by,
+   * instead of the occluders' own: the whole scene's, summed over the ranks
+   * (particleao::SceneGPU::UnionVolumes), so that every rank reads the same kind of pyramid; -1:
+   * the occluders'. ClearAOScene() (the default): the input is the scene.
    */
-  void SetAOScene(vtkPointSet* occluders, const double gridBounds[6], double maxRadius);
+  void SetAOScene(vtkPointSet* occluders, const double gridBounds[6], double maxRadius,
+    double unionFraction = -1.0);
   void ClearAOScene();
   ///@}
 

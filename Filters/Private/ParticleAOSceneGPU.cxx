@@ -119,21 +119,31 @@ void FillLevel(GLuint texture, int level, GLenum format, const int dims[3], GLui
     GL_TEXTURE_3D, level, 0, 0, 0, dims[0], dims[1], dims[2], format, GL_FLOAT, data);
 }
 
-// The spheres' union volume (the clamped level-0 density summed) over the sum of their volumes.
-double UnionFractionOf(const std::vector<float>& level0, double spacing, const ParticleSet& particles)
+// The spheres' union volume (the clamped level-0 density summed, times h^3) and the sum of their
+// volumes.
+void UnionVolumesOf(const std::vector<float>& level0, double spacing, const ParticleSet& particles,
+  double& covered, double& spheres)
 {
-  double covered = 0.0, spheres = 0.0;
+  covered = spheres = 0.0;
   for (float d : level0)
   {
     covered += std::min(1.0f, std::max(0.0f, d));
   }
+  covered *= spacing * spacing * spacing;
   for (std::size_t i = 0; i < particles.Count; ++i)
   {
     const double r = particles.XYZR[4 * i + 3];
     spheres += r * r * r;
   }
   spheres *= 4.0 / 3.0 * 3.14159265358979323846;
-  return spheres > 0.0 ? covered * spacing * spacing * spacing / spheres : 1.0;
+}
+
+// Their ratio (1 without spheres).
+double UnionFractionOf(const std::vector<float>& level0, double spacing, const ParticleSet& particles)
+{
+  double covered = 0.0, spheres = 0.0;
+  UnionVolumesOf(level0, spacing, particles, covered, spheres);
+  return spheres > 0.0 ? covered / spheres : 1.0;
 }
 
 // Where the density is voxelized: PARTICLEAO_SCENE_VOXELIZER=cpu|gpu, else the CPU under a GL
@@ -375,6 +385,46 @@ double SceneGPU::UnionFraction() const
 {
   return this->Impl->UnionFraction;
 }
+bool SceneGPU::UnionVolumes(vtkPointSet* own, vtkPointSet* counted, const char* radiusArray,
+  double radius, const double gridBounds[6], int resolution, const int zRange[2], double& covered,
+  double& spheres, std::string& error)
+{
+  covered = spheres = 0.0;
+  ParticleSet mine, near;
+  if (!ExtractParticles(own, radiusArray, radius, nullptr, mine, error) ||
+    !ExtractParticles(counted, radiusArray, radius, nullptr, near, error))
+  {
+    return false;
+  }
+  double unused = 0.0;
+  UnionVolumesOf({}, 1.0, mine, unused, spheres);
+  const VoxelGridLayout voxels = ComputeVoxelGrid(gridBounds, resolution);
+  if (near.Count == 0 || zRange[0] >= zRange[1])
+  {
+    return true;
+  }
+  // Build's CPU path: the hash grid, the exact octant gather on the same voxels.
+  HashGridSettings settings;
+  std::string warning;
+  const HashGridLayout layout =
+    ComputeHashGridLayout(near.Bounds, near.MaxRadius, near.Count, settings, warning);
+  const VoxelizeFrame frame = MakeVoxelizeFrame(voxels, layout, near.MaxRadius);
+  HashGridCPU grid;
+  HashGridTimes times;
+  grid.Build(near.XYZR.data(), near.Count, layout, times);
+  const std::vector<float> density = GatherOctantCPU(grid, frame, nullptr, voxels.Spacing);
+  const std::size_t slice = std::size_t(voxels.Dims[0]) * voxels.Dims[1];
+  const std::size_t z0 = static_cast<std::size_t>(std::max(0, zRange[0]));
+  const std::size_t z1 = static_cast<std::size_t>(std::min(voxels.Dims[2], zRange[1]));
+  double sum = 0.0;
+  for (std::size_t v = z0 * slice; v < z1 * slice; ++v)
+  {
+    sum += std::min(1.0f, std::max(0.0f, density[v]));
+  }
+  covered = sum * voxels.Spacing * voxels.Spacing * voxels.Spacing;
+  return true;
+}
+
 bool SceneGPU::UsesDirectional(PyramidKind kind, double unionFraction)
 {
   return kind == PyramidKind::Directional ||

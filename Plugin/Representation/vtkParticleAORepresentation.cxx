@@ -17,6 +17,9 @@
 #include "vtkPVRenderView.h"
 #include "ParticleAOParticleExchange.h"
 #include "ParticleAOParticles.h"
+#include "ParticleAOSceneGPU.h"
+#include "ParticleAOVoxelGrid.h"
+#include "vtkCommunicator.h"
 #include "vtkParticleAOMapper.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -341,9 +344,43 @@ void vtkParticleAORepresentation::UpdateAOScene(vtkPolyData* local)
   vtkIdType ghosts = 0;
   vtkSmartPointer<vtkPolyData> occluders = particleao::ParticlesWithinReach(
     c, local, radii, mapper->GetRadius(), region, reach, ghosts);
+  // Automatic's union fraction, of all ranks' particles, so that every rank reads the same kind
+  // of pyramid as one process would (each rank's occluders alone would choose by its piece: a
+  // packing on one rank and a molecule on another would differ). Each rank counts the clamped
+  // density of one slab of the global grid, with all ranks' particles that reach it, and its
+  // own particles' volumes; the sums over the ranks are the whole scene's.
+  double unionFraction = -1.0;
+  if (mapper->GetAOMode() == vtkParticleAOMapper::CONE_TRACED)
+  {
+    const particleao::VoxelGridLayout grid =
+      particleao::ComputeVoxelGrid(all.SphereBounds, mapper->GetVoxelResolution());
+    const int ranks = c->GetNumberOfProcesses(), rank = c->GetLocalProcessId();
+    const int z[2] = { grid.Dims[2] * rank / ranks, grid.Dims[2] * (rank + 1) / ranks };
+    const double h = grid.Spacing;
+    particleao::Box slab = { grid.Origin[0], grid.Origin[0] + grid.Dims[0] * h, grid.Origin[1],
+      grid.Origin[1] + grid.Dims[1] * h, grid.Origin[2] + z[0] * h, grid.Origin[2] + z[1] * h };
+    if (z[0] >= z[1])
+    {
+      slab = { 0, -1, 0, -1, 0, -1 }; // more ranks than slices: this one counts none
+    }
+    vtkIdType fromOthers = 0;
+    vtkSmartPointer<vtkPolyData> counted = particleao::ParticlesWithinReach(
+      c, local, radii, mapper->GetRadius(), slab, all.MaxRadius, fromOthers);
+    double volumes[3] = { 0.0, 0.0, 0.0 }, sums[3] = { 0.0, 0.0, 0.0 };
+    std::string volumeError;
+    const bool ok = particleao::SceneGPU::UnionVolumes(local, counted, radii ? name.c_str() : "",
+      mapper->GetRadius(), all.SphereBounds, mapper->GetVoxelResolution(), z, volumes[0],
+      volumes[1], volumeError);
+    volumes[2] = ok ? 0.0 : 1.0; // every rank takes part in the sum, valid or not
+    c->AllReduce(volumes, sums, 3, vtkCommunicator::SUM_OP);
+    if (sums[2] == 0.0)
+    {
+      unionFraction = sums[1] > 0.0 ? sums[0] / sums[1] : 1.0;
+    }
+  }
   for (vtkParticleAOMapper* m : Both(this->Mapper, this->LODMapper))
   {
-    m->SetAOScene(occluders, all.SphereBounds, all.MaxRadius);
+    m->SetAOScene(occluders, all.SphereBounds, all.MaxRadius, unionFraction);
   }
 }
 

@@ -178,7 +178,8 @@ set_tests_properties(AO.surface_cache PROPERTIES ENVIRONMENT "${python_env}"
 # .vdb and .pvti written from the distributed image, collective errors, and IceT-composited
 # screenshots of the "Particle AO" representation and of a Volume against the serial run's
 # (Parallel.render.1, a fixture; it checks its AO screenshots against the serial
-# vtkParticleAOMapper's A). Every rank's output is checked; any VTK error fails the entry.
+# vtkParticleAOMapper's A), and Automatic's pyramid kind on ranks whose pieces differ. Every
+# rank's output is checked; any VTK error fails the entry.
 find_program(MPIEXEC mpiexec REQUIRED)
 set(parallel_tmp "${CMAKE_CURRENT_BINARY_DIR}/parallel")
 file(MAKE_DIRECTORY "${parallel_tmp}")
@@ -189,7 +190,7 @@ add_test(NAME Parallel.render.1
 set_tests_properties(Parallel.render.1 PROPERTIES ENVIRONMENT "${parallel_env}" LABELS "mpi;x"
   FIXTURES_SETUP parallel_render_reference FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 foreach (ranks IN ITEMS 2 3)
-  foreach (case IN ITEMS voxels vdb pvti errors render)
+  foreach (case IN ITEMS voxels vdb pvti errors render pyramid)
     add_test(NAME Parallel.${case}.${ranks}
       COMMAND "${MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
               "${PVBATCH}" --symmetric --force-offscreen-rendering

@@ -20,6 +20,10 @@ Cases (every rank runs the script; ParaView's pipeline hands each rank its piece
   first, as a fixture). With one rank the two AO screenshots are first checked against the plain
   serial vtkParticleAOMapper (a VTK render window of its own, the same file, camera and settings):
   the screenshot's grey is the mapper's A (GetAOImage) within 8-bit rounding (serial_ao_check).
+- pyramid: a file whose first half is a lattice of disjoint spheres and second half a dense
+  cluster far from it (the pieces in file order: the first rank a packing, the last a molecule-like
+  blob): "Particle AO" with ConePyramid Automatic reads on every rank the kind the serial
+  vtkParticleAOMapper reads for the whole file, by the whole scene's union fraction.
 A failed check or any VTK error/warning (ctest's FAIL_REGULAR_EXPRESSION) fails the test.
 """
 import math
@@ -416,9 +420,51 @@ def case_render(folder):
                   what, RANKS, diff.mean(), 100 * bad))
 
 
+def case_pyramid():
+    # 216 carbon atoms (Bondi radius 1.7 A) on a 4 A lattice (disjoint), then 216 within 5 A of
+    # a point 180 A away (overlapping; beyond the occluders' reach of the lattice).
+    rng = np.random.default_rng(7)
+    lattice = np.stack(np.meshgrid(*[np.arange(6) * 4.0] * 3, indexing="ij"), -1).reshape(-1, 3)
+    d = rng.normal(size=(216, 3))
+    cluster = np.array([200.0, 10.0, 10.0]) + d / np.linalg.norm(d, axis=1)[:, None] * 5.0 * rng.random((216, 1)) ** (1 / 3)
+    path = os.path.join(TMP, "pyramid-mixed-%d.xyz" % RANK)  # one per rank: no rank waits for another's
+    with open(path, "w") as f:
+        f.write("%d\nlattice then cluster\n" % 432)
+        for x, y, z in np.vstack([lattice, cluster]):
+            f.write("C %.4f %.4f %.4f\n" % (x, y, z))
+    # The serial mapper on the whole file.
+    serial_reader = particleao.vtkParticleXYZReader()
+    serial_reader.SetFileName(path)
+    serial_mapper = particleao.vtkParticleAOMapper()
+    serial_mapper.SetInputConnection(serial_reader.GetOutputPort())
+    serial_mapper.SetAOModeToConeTraced()
+    serial_view = particleao.OffscreenView(serial_mapper, (64, 64), background=(0, 0, 0))
+    serial_view.window.Render()
+    want_kind, want_fraction = serial_mapper.GetConePyramidUsed(), serial_mapper.GetSceneUnionFraction()
+    view = CreateView("RenderView")
+    view.ViewSize = [64, 64]
+    reader = ParticleAOXYZReader(FileName=path)  # noqa: F821
+    display = Show(reader, view)
+    display.SetRepresentationType("Particle AO")
+    display.AOMode = "Cone Traced"
+    view.ResetCamera()
+    Render(view)
+    rep = display.GetClientSideObject().GetActiveRepresentation()
+    mapper = rep.GetActor().GetMapper()
+    kind, fraction = mapper.GetConePyramidUsed(), mapper.GetSceneUnionFraction()
+    check(want_kind == 0 and 0.4 < want_fraction < 0.9,
+          "the serial mapper reads the mean density for the whole file (union fraction %.3f)" % want_fraction)
+    check(kind == want_kind and abs(fraction - want_fraction) <= 1e-3,
+          "rank %d of %d reads the serial kind %d (it reads %d), by the union fraction %.3f (serial %.3f)" % (
+              RANK, RANKS, want_kind, kind, fraction, want_fraction))
+    Delete(view)
+    del view
+
+
 case = sys.argv[1]
 if case == "render":
     case_render(sys.argv[2])
 else:
-    {"voxels": case_voxels, "vdb": case_vdb, "pvti": case_pvti, "errors": case_errors}[case]()
+    {"voxels": case_voxels, "vdb": case_vdb, "pvti": case_pvti, "errors": case_errors,
+     "pyramid": case_pyramid}[case]()
 mpi_finish(CONTROLLER)
