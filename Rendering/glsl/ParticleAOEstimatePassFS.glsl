@@ -214,8 +214,9 @@ void main()
   if (ParticleAOCachePixel(pixel, id, n))
   {
     // A sphere under uLeastPixels pixels in radius on screen: the pixel estimates for itself
-    // (pass 3), cheaper than its four texels. The sphere's radius in view units: the scene's
-    // per view unit is the length of a column of uVCToScene (a rigid view, a uniform scale).
+    // (pass 3), cheaper than its four texels. The sphere's radius in view units: scene units
+    // per view unit are the length of a column of uVCToScene (a rigid view; the actor's scale
+    // taken as uniform).
     vec3 pVC, nVC;
     ParticleAOSurfaceVC(pixel, pVC, nVC);
     if (ParticleAOUnderLeastPixels(pixel, pVC, cacheSpheres[id].w / length(uVCToScene[0].xyz)))
