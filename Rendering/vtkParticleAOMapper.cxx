@@ -555,7 +555,7 @@ bool vtkParticleAOMapper::EstimateAO(
     sparse.Enabled = this->SparseEstimate;
     sparse.LargestRadius = impl.LargestRadius;
     const bool interactive = this->InteractiveRender(window);
-    sparse.Cache = this->PrepareSurfaceCache(estimator, interactive) ? &impl.Cache : nullptr;
+    sparse.Cache = this->PrepareSurfaceCache(estimator, ren, act, interactive) ? &impl.Cache : nullptr;
     sparse.FineBudget = interactive ? static_cast<unsigned int>(this->SurfaceCacheInteractiveTexels) : 0u;
     if (!impl.Estimate.Draw(window, ren, act, impl.Scene, impl.Buffers, estimator,
           this->AORadiusUsed, clear, sparse, error))
@@ -584,7 +584,8 @@ bool vtkParticleAOMapper::EstimateAO(
   return true;
 }
 
-bool vtkParticleAOMapper::PrepareSurfaceCache(particleao::AOEstimator& estimator, bool interactive)
+bool vtkParticleAOMapper::PrepareSurfaceCache(
+  particleao::AOEstimator& estimator, vtkRenderer* ren, vtkActor* act, bool interactive)
 {
   Internals& impl = *this->Impl;
   impl.CacheUsed = false;
@@ -597,8 +598,11 @@ bool vtkParticleAOMapper::PrepareSurfaceCache(particleao::AOEstimator& estimator
   key.precision(17);
   key << impl.SceneKey << ' ' << this->GetMTime() << ' ' << this->CurrentInput->GetMTime() << ' '
       << this->AORadiusUsed;
-  // The first still render of new data or settings takes the sparse estimate instead.
-  if (impl.Cache.SkipFirstEstimate(key.str(), interactive))
+  // The still renders of new data or settings take the sparse estimate until the view moves.
+  vtkNew<vtkMatrix4x4> modelView;
+  vtkMatrix4x4::Multiply4x4(
+    ren->GetActiveCamera()->GetModelViewTransformMatrix(), act->GetMatrix(), modelView);
+  if (impl.Cache.SkipFirstView(key.str(), modelView->GetData(), interactive))
   {
     return false;
   }

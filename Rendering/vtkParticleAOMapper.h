@@ -290,9 +290,10 @@ public:
    * cache"). One image of new data or settings (a script's render, the command line, each time
    * step of Play) would pay that for a cache no frame reuses: a still render that is the first
    * estimate of new data, new settings or a new mapper takes the sparse estimate instead (2.4 x;
-   * 1tii at 512²: 2.7 x against the cache's 6.6 x), and the cache is filled at the next
-   * estimate (the camera turned). Interactive renders always use the cache
-   * (SurfaceCacheInteractiveTexels).
+   * 1tii at 512²: 2.7 x against the cache's 6.6 x), as do its still renders after it while the
+   * camera and the actor stay (a screenshot at another size), and the cache is filled at the
+   * first estimate of another view (the camera turned). Interactive renders always use the
+   * cache (SurfaceCacheInteractiveTexels).
    * GetSurfaceCacheTexelsEstimated: the texels (of both maps) that the last render estimated (0
    * when its view and settings were the frame's before and nothing waited).
    */
@@ -529,8 +530,9 @@ private:
     vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act, bool reset, int rays);
   /// ConeTraced with SurfaceCacheResolution: the surface cache ready for this frame (cleared
   /// when its key changed). False when there is none (off, RayCast, the scene does not fit, or
-  /// a still render of an animation's new time step: new input after input estimated once).
-  bool PrepareSurfaceCache(particleao::AOEstimator& estimator, bool interactive);
+  /// a still render of new data or settings whose view has not moved: SurfaceCache::SkipFirstView).
+  bool PrepareSurfaceCache(
+    particleao::AOEstimator& estimator, vtkRenderer* ren, vtkActor* act, bool interactive);
   /// The final colour: the G-buffer's times A composited over the viewport, or, inside the
   /// actor's render passes, the impostors drawn again and shaded with A.
   void ShadeWithAO(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act,

@@ -7,6 +7,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <cmath>
 #include <vector>
 
 namespace particleao
@@ -83,14 +84,24 @@ bool SurfaceCache::Prepare(const std::string& key, vtkPolyData* input, const cha
   return true;
 }
 
-bool SurfaceCache::SkipFirstEstimate(const std::string& key, bool interactive)
+bool SurfaceCache::SkipFirstView(const std::string& key, const double modelView[16], bool interactive)
 {
   if (key != this->EstimatedKey)
   {
     this->EstimatedKey = key;
-    this->EstimatesOfKey = 0;
+    std::copy(modelView, modelView + 16, this->FirstView);
+    this->SkippingKey = true;
   }
-  return ++this->EstimatesOfKey == 1 && !interactive;
+  // The same view: equal to a relative 1e-6 of the matrix's largest entry (as the mapper
+  // compares views).
+  double largest = 0.0, change = 0.0;
+  for (int i = 0; i < 16; ++i)
+  {
+    largest = std::max(largest, std::abs(modelView[i]));
+    change = std::max(change, std::abs(modelView[i] - this->FirstView[i]));
+  }
+  this->SkippingKey = this->SkippingKey && !interactive && change <= 1e-6 * largest;
+  return this->SkippingKey;
 }
 
 void SurfaceCache::ReserveList(std::size_t pixels, std::size_t fineBudget)

@@ -56,14 +56,17 @@ public:
   bool Prepare(const std::string& key, vtkPolyData* input, const char* radii, double radius,
     const double origin[3], double scale, int edge);
   /**
-   * Counts an estimate of the cache key `key` (the one Prepare would get) and says whether it
-   * should go without the cache: a still render that is the first estimate of its key (a new
-   * mapper, new data, a changed setting) takes the sparse estimate, cheaper than filling a
-   * cache that no frame may reuse (one image from a script or the command line, a time step of
-   * Play); the key's next estimate (the camera turned) fills it. An interactive render always
-   * uses the cache (its budget makes the first frame cheaper than the sparse estimate).
+   * Whether an estimate of the cache key `key` (the one Prepare would get), of the model-view
+   * matrix `modelView` (camera x actor), should go without the cache: a still render of a new
+   * key (a new mapper, new data, a changed setting) takes the sparse estimate, and so do the
+   * key's still renders after it as long as the camera and the actor have not moved (a
+   * screenshot at another size): filling the cache would cost more than the sparse estimate for
+   * images that no frame reuses (one image from a script or the command line, a time step of
+   * Play). The first estimate of another view (the camera turned) fills the cache, and the key
+   * keeps it from then on. An interactive render always uses the cache (its budget makes the
+   * first frame cheaper than the sparse estimate).
    */
-  bool SkipFirstEstimate(const std::string& key, bool interactive);
+  bool SkipFirstView(const std::string& key, const double modelView[16], bool interactive);
   /// The texel list for a viewport of `pixels` pixels (each lists at most 4 fine and 4 coarse
   /// texels), of which at most `fineBudget` fine texels.
   void ReserveList(std::size_t pixels, std::size_t fineBudget);
@@ -99,8 +102,9 @@ private:
   std::size_t SphereBytes = 0;
   std::size_t ListBytes = 0;
   unsigned int FineEntries = 0;
-  std::string EstimatedKey; // the key of the last estimate, and its estimates so far
-  int EstimatesOfKey = 0;
+  std::string EstimatedKey; // the key of the last estimate, its first view, and whether the
+  double FirstView[16] = {}; // cache is still left out for it
+  bool SkippingKey = false;
   unsigned int LastTexels = 0;
   bool LastPending = false;
 };

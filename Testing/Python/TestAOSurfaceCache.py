@@ -5,7 +5,8 @@ camera turns (with roll) and the actor rotates, "cold" clears its cache before e
 modified; it renders at the interactive rate with no budget, so that it fills the cache at once),
 "off" has no cache (the sparse estimate).
   - The first still render of a new mapper takes the sparse estimate (one image: a cache no frame
-    reuses), bit for bit "off"'s; the first turn fills the cache.
+    reuses), bit for bit "off"'s, and so do still renders at other window sizes while the view
+    stays (a screenshot at another size); the first turn fills the cache.
   - A warm frame estimates fewer texels than a cold one (the cache is reused), and its A is the
     cold frame's bit for bit: what a texel holds does not depend on the frames before it.
   - Against the independent Embree reference, the cache's RMSE is within CACHE_RMSE of "off"'s and
@@ -126,6 +127,18 @@ def main():
         print(("ok   " if ok else "FAIL ") + what, flush=True)
         if not ok:
             failures.append(what)
+    # A screenshot at another size (the window resized, rendered, and back): the same view, so
+    # still the sparse estimate.
+    for size in ((SIZE[0] + 40, SIZE[1]), SIZE):
+        warm.window.SetSize(*size)
+        warm.window.Render()
+        ok = not warm.mapper.GetSurfaceCacheUsed() and warm.mapper.GetSurfaceCacheTexelsEstimated() == 0
+        what = f"a still render at {size[0]}x{size[1]}, the view unmoved: still without the cache"
+        print(("ok   " if ok else "FAIL ") + what, flush=True)
+        if not ok:
+            failures.append(what)
+    if not same(ao_image(warm.mapper), images["off"]):
+        failures.append("back at the first size: not the sparse estimate")
     for turn in range(TURNS):
         camera.Azimuth(1.0 if turn == 0 else 4.0)  # the user turns the view, and the actor once
         if turn > 0:

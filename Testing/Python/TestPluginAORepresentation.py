@@ -166,6 +166,9 @@ display.SurfaceCacheResolution = 24
 Render(view)
 check(mapper.GetSurfaceCacheResolution() == 24 and not mapper.GetSurfaceCacheUsed(),
       "SurfaceCacheResolution reaches the mapper; the render after the change takes the sparse estimate")
+SaveScreenshot(os.path.join(TMP, "cache-wide.png"), view, ImageResolution=[2 * SIZE[0], SIZE[1]],
+               TransparentBackground=0)
+check(not mapper.GetSurfaceCacheUsed(), "a screenshot at another size, the camera unmoved: still the sparse estimate")
 view.GetActiveCamera().Azimuth(1.5)
 Render(view)
 cold = mapper.GetSurfaceCacheTexelsEstimated()
