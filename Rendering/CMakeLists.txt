@@ -24,7 +24,8 @@ set(private_headers
   Private/ParticleAOFrameBuffers.h
   Private/ParticleAOImpostors.h
   Private/ParticleAORayCastEstimator.h
-  Private/ParticleAOSurfaceCache.h)
+  Private/ParticleAOSurfaceCache.h
+  Private/ParticleAOViewMatrix.h)
 
 # Each named after the class that uses it (glsl/<Class><Stage>.glsl); embedded as the C string of
 # that name.

@@ -15,6 +15,7 @@
 #include "ParticleAOParticles.h"
 #include "ParticleAORayCastEstimator.h"
 #include "ParticleAOSceneGPU.h"
+#include "ParticleAOViewMatrix.h"
 
 // The shaders, embedded from glsl/<name>.glsl.
 #include "ParticleAOFrameBuffersCompositeFS.h"
@@ -103,19 +104,12 @@ struct vtkParticleAOMapper::Internals
   std::string ViewKey;        // what must match exactly for the AO estimate to go on
   double ViewMatrix[16] = {}; // ... and what must match to a relative 1e-6
 
-  // Whether (key, matrix) is the view the estimate started from; if not, it starts from this
-  // one. A change of at most 1e-6 of the matrix's largest entry moves no point by more than a
-  // thousandth of a pixel (below 1000 pixels across); it is not compared with the last frame
-  // but with the start, so that a slow drift still restarts once it adds up.
+  // Whether (key, matrix) is the view the estimate started from (ParticleAOViewMatrix.h); if
+  // not, it starts from this one. It is not compared with the last frame but with the start, so
+  // that a slow drift still restarts once it adds up.
   bool SameView(const std::string& key, const double matrix[16])
   {
-    double largest = 0.0, change = 0.0;
-    for (int i = 0; i < 16; ++i)
-    {
-      largest = std::max(largest, std::abs(matrix[i]));
-      change = std::max(change, std::abs(matrix[i] - this->ViewMatrix[i]));
-    }
-    if (key == this->ViewKey && change <= 1e-6 * largest)
+    if (key == this->ViewKey && particleao::SameViewMatrix(matrix, this->ViewMatrix))
     {
       return true;
     }

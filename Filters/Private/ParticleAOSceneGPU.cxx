@@ -119,31 +119,35 @@ void FillLevel(GLuint texture, int level, GLenum format, const int dims[3], GLui
     GL_TEXTURE_3D, level, 0, 0, 0, dims[0], dims[1], dims[2], format, GL_FLOAT, data);
 }
 
-// The spheres' union volume (the clamped level-0 density summed, times h^3) and the sum of their
-// volumes.
-void UnionVolumesOf(const std::vector<float>& level0, double spacing, const ParticleSet& particles,
-  double& covered, double& spheres)
+// The clamped density's volume over voxels [first, last) of `level0` (x fastest, edge h).
+double CoveredVolume(const std::vector<float>& level0, std::size_t first, std::size_t last, double h)
 {
-  covered = spheres = 0.0;
-  for (float d : level0)
+  double covered = 0.0;
+  for (std::size_t v = first; v < last; ++v)
   {
-    covered += std::min(1.0f, std::max(0.0f, d));
+    covered += std::min(1.0f, std::max(0.0f, level0[v]));
   }
-  covered *= spacing * spacing * spacing;
+  return covered * h * h * h;
+}
+
+// The sum of the spheres' volumes.
+double SpheresVolume(const ParticleSet& particles)
+{
+  double spheres = 0.0;
   for (std::size_t i = 0; i < particles.Count; ++i)
   {
     const double r = particles.XYZR[4 * i + 3];
     spheres += r * r * r;
   }
-  spheres *= 4.0 / 3.0 * 3.14159265358979323846;
+  return spheres * 4.0 / 3.0 * 3.14159265358979323846;
 }
 
-// Their ratio (1 without spheres).
+// The spheres' union volume (the clamped level-0 density summed) over the sum of their volumes
+// (1 without spheres).
 double UnionFractionOf(const std::vector<float>& level0, double spacing, const ParticleSet& particles)
 {
-  double covered = 0.0, spheres = 0.0;
-  UnionVolumesOf(level0, spacing, particles, covered, spheres);
-  return spheres > 0.0 ? covered / spheres : 1.0;
+  const double spheres = SpheresVolume(particles);
+  return spheres > 0.0 ? CoveredVolume(level0, 0, level0.size(), spacing) / spheres : 1.0;
 }
 
 // Where the density is voxelized: PARTICLEAO_SCENE_VOXELIZER=cpu|gpu, else the CPU under a GL
@@ -396,8 +400,7 @@ bool SceneGPU::UnionVolumes(vtkPointSet* own, vtkPointSet* counted, const char* 
   {
     return false;
   }
-  double unused = 0.0;
-  UnionVolumesOf({}, 1.0, mine, unused, spheres);
+  spheres = SpheresVolume(mine);
   const VoxelGridLayout voxels = ComputeVoxelGrid(gridBounds, resolution);
   if (near.Count == 0 || zRange[0] >= zRange[1])
   {
@@ -416,12 +419,7 @@ bool SceneGPU::UnionVolumes(vtkPointSet* own, vtkPointSet* counted, const char* 
   const std::size_t slice = std::size_t(voxels.Dims[0]) * voxels.Dims[1];
   const std::size_t z0 = static_cast<std::size_t>(std::max(0, zRange[0]));
   const std::size_t z1 = static_cast<std::size_t>(std::min(voxels.Dims[2], zRange[1]));
-  double sum = 0.0;
-  for (std::size_t v = z0 * slice; v < z1 * slice; ++v)
-  {
-    sum += std::min(1.0f, std::max(0.0f, density[v]));
-  }
-  covered = sum * voxels.Spacing * voxels.Spacing * voxels.Spacing;
+  covered = CoveredVolume(density, z0 * slice, z1 * slice, voxels.Spacing);
   return true;
 }
 

@@ -282,7 +282,13 @@ void vtkParticleAORepresentation::SetConeAperture(double degrees)
 }
 
 vtkParticleAOForwardMacro(ConeLevelBias, double)
-vtkParticleAOForwardMacro(ConePyramid, int)
+
+void vtkParticleAORepresentation::SetConePyramid(int kind)
+{
+  OnBoth(this->Mapper, this->LODMapper, &vtkParticleAOMapper::SetConePyramid, kind);
+  this->AOReachChanged(); // under MPI Automatic's union fraction is summed over the ranks then
+}
+
 vtkParticleAOForwardMacro(NearFieldRays, int)
 vtkParticleAOForwardMacro(SurfaceCacheResolution, int)
 vtkParticleAOForwardMacro(SurfaceCacheInteractiveTexels, int)
@@ -350,7 +356,8 @@ void vtkParticleAORepresentation::UpdateAOScene(vtkPolyData* local)
   // density of one slab of the global grid, with all ranks' particles that reach it, and its
   // own particles' volumes; the sums over the ranks are the whole scene's.
   double unionFraction = -1.0;
-  if (mapper->GetAOMode() == vtkParticleAOMapper::CONE_TRACED)
+  if (mapper->GetAOMode() == vtkParticleAOMapper::CONE_TRACED &&
+    mapper->GetConePyramid() == vtkParticleAOMapper::AUTOMATIC)
   {
     const particleao::VoxelGridLayout grid =
       particleao::ComputeVoxelGrid(all.SphereBounds, mapper->GetVoxelResolution());

@@ -1,13 +1,13 @@
 #include "ParticleAOSurfaceCache.h"
 
 #include "ParticleAOParticles.h"
+#include "ParticleAOViewMatrix.h"
 
 #include "vtkPolyData.h"
 
 #include "vtk_glew.h"
 
 #include <algorithm>
-#include <cmath>
 #include <vector>
 
 namespace particleao
@@ -92,15 +92,8 @@ bool SurfaceCache::SkipFirstView(const std::string& key, const double modelView[
     std::copy(modelView, modelView + 16, this->FirstView);
     this->SkippingKey = true;
   }
-  // The same view: equal to a relative 1e-6 of the matrix's largest entry (as the mapper
-  // compares views).
-  double largest = 0.0, change = 0.0;
-  for (int i = 0; i < 16; ++i)
-  {
-    largest = std::max(largest, std::abs(modelView[i]));
-    change = std::max(change, std::abs(modelView[i] - this->FirstView[i]));
-  }
-  this->SkippingKey = this->SkippingKey && !interactive && change <= 1e-6 * largest;
+  this->SkippingKey = this->SkippingKey && !interactive &&
+    SameViewMatrix(modelView, this->FirstView); // as the mapper compares views
   return this->SkippingKey;
 }
 
