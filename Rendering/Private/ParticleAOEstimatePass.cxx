@@ -281,9 +281,7 @@ bool EstimatePass::DrawPass(
     // View units per input unit: the actor's scale (the camera's transform is rigid).
     const double actorScale = std::cbrt(std::abs(act->GetMatrix()->Determinant()));
     const double radius = frame.Sparse.LargestRadius * actorScale;
-    program->SetUniformf("uPlaneTolerance", static_cast<float>(0.1 * radius));
-    // Measured on TestAOSparse's views against 0.9 and 0.97-0.99, and 6 and 10 pixels.
-    program->SetUniformf("uNormalTolerance", 0.95f); // 18 degrees
+    // Measured on TestAOSparse's views against 6 and 10 pixels.
     program->SetUniformf("uLeastPixels2", 8.0f * 8.0f);
     program->SetUniformf("uRadius2", static_cast<float>(radius * radius));
   }

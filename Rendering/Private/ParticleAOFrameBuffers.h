@@ -7,7 +7,7 @@
  * from which the estimators rebuild each surface point (24 bytes per pixel). AO estimate: RGBA32F, per pixel (sum
  * of A estimates, their count), filled by the estimator's full-screen pass, with additive blending
  * when rays accumulate over frames. Sparse estimate: RGBA32F, one texel per 2 x 2 pixels (A, 1,
- * which pixel of the block, 0), that a cone-traced frame estimates first (glsl/ParticleAOEstimatePassFS.glsl).
+ * which pixel of the block, its point id + 1), that a cone-traced frame estimates first (glsl/ParticleAOEstimatePassFS.glsl).
  * Every method saves and restores the VTK state it changes (framebuffer bindings, viewport,
  * scissor, blending, depth test, clear colour).
  */

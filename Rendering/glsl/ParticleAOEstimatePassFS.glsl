@@ -4,11 +4,10 @@
 //  0: every pixel of the viewport (into the AO texture);
 //  1: sparse: one fragment per 2 x 2 block of the viewport (into the half-size sparse texture),
 //     estimating at the block's first covered pixel in the order of ParticleAOBlockPixel;
-//     writes (A, 1, which pixel, 0), or 0 where the block has no particle;
+//     writes (A, 1, which pixel, the pixel's point id + 1), or 0 where the block has no particle;
 //  2: fill (every pixel, into the AO texture): a pixel that the sparse pass estimated takes its A;
 //     another takes the bilinear mean of the sparse estimates around it that lie on its own
-//     surface (the same tangent plane within uPlaneTolerance view units, normals within
-//     uNormalTolerance of each other), unless its sphere is under 8 pixels wide on screen (A
+//     sphere (the same point id), unless its sphere is under 8 pixels wide on screen (A
 //     changes too fast across a pixel there) or a neighbour pixel lies on another surface (where
 //     spheres meet A falls within a pixel or two; at a silhouette the samples may all lie on other
 //     spheres). Those pixels, and those with no sample on their surface, go to a list instead;
@@ -133,12 +132,12 @@ layout(rgba32f, binding = 0) writeonly uniform image2D uAOImage;
 
 #if PARTICLEAO_PASS == 2
 uniform sampler2D uSparse;     // the sparse pass's output, half the viewport's size (rounded up)
-uniform float uPlaneTolerance; // view-coordinate units
-uniform float uNormalTolerance; // least cosine between the normals of one surface
 uniform float uRadius2;        // (the largest radius in view units)^2
 
-// A from the sparse estimates on the surface of (p, n) around the pixel; false when none lies on it.
-bool ParticleAOFromSparse(ivec2 pixel, vec3 p, vec3 n, out float A)
+// A from the sparse estimates on the pixel's own sphere (`sphere`: its point id + 1) around it;
+// false when it must estimate. The G-buffer's ids tell the surfaces apart: no surface point is
+// rebuilt here, and a sample's own is never fetched.
+bool ParticleAOFromSparse(ivec2 pixel, vec3 p, float sphere, out float A)
 {
   ivec2 block = pixel / 2;
   vec4 own = texelFetch(uSparse, block, 0);
@@ -147,29 +146,29 @@ bool ParticleAOFromSparse(ivec2 pixel, vec3 p, vec3 n, out float A)
     A = own.r;
     return true;
   }
+  A = 1.0;
   // Spheres whose largest radius spans fewer than uLeastPixels pixels at this depth change A too
   // fast across a pixel to take it from neighbours: estimate.
   if (ParticleAOUnderLeastPixels(pixel, p, sqrt(uRadius2)))
   {
-    A = 1.0;
     return false;
   }
-  // Where another surface meets this one (a neighbour pixel on another sphere) A changes steeply
-  // within a pixel or two, and at a silhouette the pixel's samples may all lie on other spheres:
-  // estimate there.
+  // Where another sphere meets this one (a neighbour pixel on it) A changes steeply within a
+  // pixel or two, and at a silhouette the pixel's samples may all lie on other spheres: estimate
+  // there. A neighbour on the background (id 0) changes nothing.
+  ivec2 size = textureSize(uGNormal, 0);
   for (int k = 0; k < 4; ++k)
   {
-    ivec2 q = pixel + ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1))[k];
-    vec3 pq, nq;
-    if (all(greaterThanEqual(q, ivec2(0))) && all(lessThan(q, textureSize(uGDepth, 0))) &&
-      ParticleAOSurfaceVC(q, pq, nq) && dot(nq, n) < uNormalTolerance)
+    ivec2 q = clamp(pixel + ivec2[4](ivec2(1, 0), ivec2(-1, 0), ivec2(0, 1), ivec2(0, -1))[k],
+      ivec2(0), size - 1);
+    float other = texelFetch(uGNormal, q, 0).w;
+    if (other > 0.0 && other != sphere)
     {
-      A = 1.0;
       return false;
     }
   }
-  // The 2 x 2 sparse blocks whose centres surround the pixel, weighted bilinearly by the
-  // distance of the pixel to the estimated pixels themselves.
+  // The 2 x 2 sparse blocks whose centres surround the pixel, those estimated on its sphere,
+  // weighted bilinearly by the distance of the pixel to the estimated pixels themselves.
   ivec2 last = textureSize(uSparse, 0) - 1;
   ivec2 b0 = (pixel - 1) / 2;
   float weights = 0.0, sum = 0.0;
@@ -179,18 +178,11 @@ bool ParticleAOFromSparse(ivec2 pixel, vec3 p, vec3 n, out float A)
     {
       ivec2 b = clamp(b0 + ivec2(i, j), ivec2(0), last);
       vec4 s = texelFetch(uSparse, b, 0);
-      if (s.g <= 0.0)
+      if (s.g <= 0.0 || s.a != sphere)
       {
         continue;
       }
-      ivec2 q = ParticleAOBlockPixel(b, int(s.b));
-      vec3 pq, nq;
-      if (!ParticleAOSurfaceVC(q, pq, nq) || dot(nq, n) < uNormalTolerance ||
-        abs(dot(pq - p, n)) > uPlaneTolerance)
-      {
-        continue;
-      }
-      vec2 d = abs(vec2(q - pixel));
+      vec2 d = abs(vec2(ParticleAOBlockPixel(b, int(s.b)) - pixel));
       float w = max(0.0, 2.0 - d.x) * max(0.0, 2.0 - d.y);
       weights += w;
       sum += w * s.r;
@@ -334,7 +326,8 @@ void main()
     ivec2 pixel = ParticleAOBlockPixel(block, k);
     if (all(lessThan(vec2(pixel), 1.0 / uInvSize)) && ParticleAOSurface(pixel, p, n))
     {
-      gl_FragData[0] = vec4(ParticleAOEstimate(p, n, pixel).r, 1.0, float(k), 0.0);
+      gl_FragData[0] = vec4(ParticleAOEstimate(p, n, pixel).r, 1.0, float(k),
+        texelFetch(uGNormal, pixel, 0).w);
       return;
     }
   }
@@ -349,7 +342,7 @@ void main()
     return;
   }
   float A;
-  if (ParticleAOFromSparse(pixel, p, n, A))
+  if (ParticleAOFromSparse(pixel, p, texelFetch(uGNormal, pixel, 0).w, A))
   {
     gl_FragData[0] = vec4(A, 1.0, 0.0, 0.0);
     return;
