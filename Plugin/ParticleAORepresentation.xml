@@ -106,6 +106,19 @@
           still render that ends the interaction completes them (0 = no limit; see
           vtkParticleAOMapper::SetSurfaceCacheInteractiveTexels).</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SurfaceCacheMemory" label="Surface Cache Memory (MiB)"
+        command="SetSurfaceCacheMemory" number_of_elements="1" default_values="256"
+        panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0"/>
+        <Hints>
+          <PropertyWidgetDecorator type="GenericDecorator" mode="visibility" property="AOMode"
+            value="1"/>
+        </Hints>
+        <Documentation>Cone Traced: the most GPU memory the surface cache's tiles may take, in
+          MiB. Where the data's spheres need more, only those that views show large enough on
+          screen get a tile; a view that needs more is drawn without the cache (see
+          vtkParticleAOMapper::SetSurfaceCacheMaxMemoryInBytes).</Documentation>
+      </IntVectorProperty>
       <DoubleVectorProperty name="NearFieldLength" label="Near Field Length"
         command="SetNearFieldLength" number_of_elements="1" default_values="2.5"
         panel_visibility="advanced">
@@ -208,6 +221,7 @@
             <Property name="NearFieldLength" panel_visibility="advanced"/>
             <Property name="SurfaceCacheResolution" panel_visibility="advanced"/>
             <Property name="SurfaceCacheInteractiveTexels" panel_visibility="advanced"/>
+            <Property name="SurfaceCacheMemory" panel_visibility="advanced"/>
             <Property name="VoxelResolution" panel_visibility="advanced"/>
             <Property name="RaysPerFrame" panel_visibility="advanced"/>
             <Property name="TotalRays"/>

@@ -557,6 +557,7 @@ bool vtkParticleAOMapper::EstimateAO(
       vtkErrorMacro(<< error);
       return false;
     }
+    impl.CacheUsed = impl.CacheUsed && !impl.Cache.Overflowed(); // drawn without it
     if (!estimator.Accumulates())
     {
       break;
@@ -606,7 +607,8 @@ bool vtkParticleAOMapper::PrepareSurfaceCache(
   vtkPolyData* input = this->CurrentInput;
   const bool radii = input->GetPointData()->GetArray(this->RadiusArrayName.c_str()) != nullptr;
   impl.CacheUsed = impl.Cache.Prepare(key.str(), input, radii ? this->RadiusArrayName.c_str() : "",
-    this->Radius, origin, scale, this->SurfaceCacheResolution);
+    this->Radius, origin, scale, this->SurfaceCacheResolution,
+    static_cast<std::size_t>(this->SurfaceCacheMaxMemoryInBytes));
   return impl.CacheUsed;
 }
 
@@ -825,6 +827,7 @@ void vtkParticleAOMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SparseEstimate: " << this->SparseEstimate << "\n";
   os << indent << "SurfaceCacheResolution: " << this->SurfaceCacheResolution << "\n";
   os << indent << "SurfaceCacheInteractiveTexels: " << this->SurfaceCacheInteractiveTexels << "\n";
+  os << indent << "SurfaceCacheMaxMemoryInBytes: " << this->SurfaceCacheMaxMemoryInBytes << "\n";
   os << indent << "VoxelResolution: " << this->VoxelResolution << "\n";
   os << indent << "RaysPerFrame: " << this->RaysPerFrame << "\n";
   os << indent << "TotalRays: " << this->TotalRays << "\n";

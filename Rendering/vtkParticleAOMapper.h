@@ -280,8 +280,10 @@ public:
    * a cold frame 2.7 x faster, a turning camera's frames the same; RESULTS.md, "Small spheres
    * on screen"). The cache is cleared when the scene or a setting changes. A cache takes
    * 4 ((SurfaceCacheResolution + 2)^2 + (SurfaceCacheResolution / 2 + 2)^2) bytes per sphere
-   * (with the coarse map of SurfaceCacheInteractiveTexels); scenes that would need more than 256 MiB
-   * (or 2^24 spheres) are drawn without it (GetSurfaceCacheUsed). With the cache on,
+   * (with the coarse map of SurfaceCacheInteractiveTexels): 5,920 at 32. Where the scene's
+   * spheres need more than SurfaceCacheMaxMemoryInBytes, only the spheres that views show large
+   * enough on screen get tiles (see there). Scenes of 2^24 spheres or more are drawn without it
+   * (GetSurfaceCacheUsed). With the cache on,
    * SparseEstimate has no effect. Why 32: at 16 the proteins' small visible patches between
    * creases are interpolated too coarsely (il2: RMSE 0.037, largest error 0.36, against the
    * suite's 0.03 / 0.25; at 24 0.0299); at 32 the accuracy suite is as without the cache or
@@ -328,6 +330,22 @@ public:
     this->SurfaceCacheInteractiveTexels = texels > 0 ? texels : 0;
   }
   vtkGetMacro(SurfaceCacheInteractiveTexels, int);
+  ///@}
+
+  ///@{
+  /**
+   * ConeTraced with the surface cache: the most GPU memory its tiles may take (default 256 MiB,
+   * as vtkGPUVolumeRayCastMapper's MaxMemoryInBytes counts bytes). Where every sphere's tile fits
+   * (1tii.pdb's 5,684 atoms: 34 MB at resolution 32), each sphere has its own from the start.
+   * Where not (rho.pdb's 51,983 atoms would take 308 MB), the tiles are a pool: a render gives
+   * one to each sphere whose pixels read the cache (those of spheres at least 6 pixels in radius
+   * on screen) and that has none, and the pool grows as views need more, up to this limit. A
+   * view that needs more tiles than the limit holds is drawn without the cache (as with
+   * SurfaceCacheResolution 0), and the pool starts again empty at the next render. The A of a
+   * sphere is the same from its own tile as from the pool's, bit for bit.
+   */
+  vtkSetClampMacro(SurfaceCacheMaxMemoryInBytes, vtkIdType, 0, VTK_ID_MAX);
+  vtkGetMacro(SurfaceCacheMaxMemoryInBytes, vtkIdType);
   ///@}
 
   ///@{
@@ -489,6 +507,7 @@ protected:
   bool SparseEstimate = true;
   int SurfaceCacheResolution = 32;
   int SurfaceCacheInteractiveTexels = 16384;
+  vtkIdType SurfaceCacheMaxMemoryInBytes = vtkIdType(256) << 20;
   int VoxelResolution = 64;
   int RaysPerFrame = 4;
   int TotalRays = 256;

@@ -292,6 +292,12 @@ void vtkParticleAORepresentation::SetConePyramid(int kind)
 vtkParticleAOForwardMacro(NearFieldRays, int)
 vtkParticleAOForwardMacro(SurfaceCacheResolution, int)
 vtkParticleAOForwardMacro(SurfaceCacheInteractiveTexels, int)
+
+void vtkParticleAORepresentation::SetSurfaceCacheMemory(int mebibytes)
+{
+  OnBoth(this->Mapper, this->LODMapper, &vtkParticleAOMapper::SetSurfaceCacheMaxMemoryInBytes,
+    static_cast<vtkIdType>(std::max(mebibytes, 0)) << 20);
+}
 vtkParticleAOForwardMacro(NearFieldLength, double)
 
 void vtkParticleAORepresentation::SetVoxelResolution(int resolution)

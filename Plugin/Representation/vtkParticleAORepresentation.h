@@ -71,6 +71,7 @@ public:
   void SetNearFieldLength(double radii);
   void SetSurfaceCacheResolution(int resolution);
   void SetSurfaceCacheInteractiveTexels(int texels);
+  void SetSurfaceCacheMemory(int mebibytes); // vtkParticleAOMapper::SurfaceCacheMaxMemoryInBytes
   void SetVoxelResolution(int resolution);
   void SetRaysPerFrame(int rays);
   void SetTotalRays(int rays);

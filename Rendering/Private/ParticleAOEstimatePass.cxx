@@ -130,7 +130,12 @@ bool EstimatePass::Draw(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActo
   {
     return this->DrawCached(frame, clear);
   }
-  return sparse.Enabled ? this->DrawSparse(frame, clear) : this->DrawPass(0, frame, clear);
+  return this->DrawUncached(frame, clear);
+}
+
+bool EstimatePass::DrawUncached(const Frame& frame, bool clear)
+{
+  return frame.Sparse.Enabled ? this->DrawSparse(frame, clear) : this->DrawPass(0, frame, clear);
 }
 
 bool EstimatePass::DrawSparse(const Frame& frame, bool clear)
@@ -191,6 +196,22 @@ bool EstimatePass::DrawCached(const Frame& frame, bool clear)
   const unsigned int budget = frame.Sparse.FineBudget;
   cache.ReserveList(std::size_t(size[0]) * size[1], budget ? budget : ~std::size_t(0));
   cache.Bind();
+  if (cache.Pooled())
+  {
+    if (!this->DrawPass(7, frame, false))
+    {
+      cache.Unbind();
+      return false;
+    }
+    if (!cache.HoldTiles())
+    {
+      // This view's spheres need more tiles than the cache may take: the pool starts again
+      // empty at the next frame, and this one goes without it.
+      cache.Unbind();
+      cache.SetLastFrame(0, false);
+      return this->DrawUncached(frame, clear);
+    }
+  }
   this->BindPixelList(frame);
   bool ok = this->DrawPass(4, frame, false);
   unsigned int asked = 0, coarse = 0;
@@ -250,7 +271,7 @@ bool EstimatePass::DrawPass(
   {
     const char* passes[Passes] = { "", " (sparse pass)", " (fill pass)", " (list pass)",
       " (surface cache: request pass)", " (surface cache: estimate pass)",
-      " (surface cache: lookup pass)" };
+      " (surface cache: lookup pass)", " (surface cache: tiles pass)" };
     frame.Error = std::string("Cannot compile the ") + estimator.Name() + " AO shader" +
       passes[pass] + ".";
     return false;
@@ -285,7 +306,7 @@ bool EstimatePass::DrawPass(
     program->SetUniformf("uLeastPixels2", 8.0f * 8.0f);
     program->SetUniformf("uRadius2", static_cast<float>(radius * radius));
   }
-  if (pass == 4)
+  if (pass == 4 || pass == 7)
   {
     program->SetUniformf("uLeastPixels2", LeastCachePixels * LeastCachePixels);
   }
@@ -294,6 +315,8 @@ bool EstimatePass::DrawPass(
     const int edge = frame.Sparse.Cache->Edge();
     glUniform1i(program->FindUniform("uTileEdge"), edge);
     glUniform1i(program->FindUniform("uCoarseEdge"), SurfaceCache::CoarseEdge(edge));
+    glUniform1ui(program->FindUniform("uCacheSpheres"),
+      static_cast<GLuint>(frame.Sparse.Cache->Spheres()));
   }
   if (pass == 4)
   {

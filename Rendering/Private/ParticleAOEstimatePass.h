@@ -69,17 +69,21 @@ public:
 
 private:
   struct Frame; // one Draw's arguments
-  static constexpr int Passes = 7;
+  static constexpr int Passes = 8;
   // One pass of glsl/ParticleAOEstimatePassFS.glsl (PARTICLEAO_PASS `pass`: 0 every pixel,
   // 1 sparse, 2 fill, 3 the fill's list of `listCount` pixels; with the surface cache 4 request,
-  // 5 `listCount` texels of the cache's list from entry `listStart` on, 6 lookup).
+  // 5 `listCount` texels of the cache's list from entry `listStart` on, 6 lookup, 7 the pool's
+  // tiles given).
   bool DrawPass(int pass, const Frame& frame, bool clear, unsigned int listCount = 0,
     unsigned int listStart = 0);
   // Sparse, fill, then the fill's list.
   bool DrawSparse(const Frame& frame, bool clear);
   // Request, the requested texels, lookup, then the request's list of pixels that estimate for
-  // themselves (those of spheres too small on screen for the cache to pay).
+  // themselves (those of spheres too small on screen for the cache to pay); first, from a pool
+  // of tiles, those the view's spheres need (without the cache where the pool cannot hold them).
   bool DrawCached(const Frame& frame, bool clear);
+  // Without the cache: sparse, or every pixel.
+  bool DrawUncached(const Frame& frame, bool clear);
   // The list of pixels of passes 2-4 (a count, then at most one entry per pixel of the
   // viewport), emptied and bound to binding 3; and its count after the pass that filled it.
   void BindPixelList(const Frame& frame);

@@ -28,7 +28,11 @@
 //  5: the listed texels estimated, one fragment each (packed as in pass 3), into the cache;
 //  6: lookup (every pixel, into the AO texture): the bilinear mean of the pixel's four fine
 //     texels when all hold A, else of its four coarse ones when they do (they do unless the
-//     pixel is in pass 4's list of pixels).
+//     pixel is in pass 4's list of pixels);
+//  7: tiles (before pass 4, when the cache is a pool of tiles, Private/ParticleAOSurfaceCache.h):
+//     a pixel of a sphere that has no tile yet, and is not under uLeastPixels pixels in radius,
+//     gives it the pool's next one (one pixel per sphere wins). Which sphere gets which tile
+//     depends on the order, which A does not.
 #ifndef PARTICLEAO_PASS
 #define PARTICLEAO_PASS 0
 #endif
@@ -78,7 +82,7 @@ ivec2 ParticleAOBlockPixel(ivec2 block, int k)
 }
 #endif
 
-#if PARTICLEAO_PASS == 2 || PARTICLEAO_PASS == 4
+#if PARTICLEAO_PASS == 2 || PARTICLEAO_PASS == 4 || PARTICLEAO_PASS == 7
 uniform float uLeastPixels2; // (the least sphere radius on screen, in pixels: see the passes)^2
 
 // Whether a sphere of radius `radius` (view units) spans fewer than uLeastPixels pixels at the
@@ -110,7 +114,7 @@ uint ParticleAOPackedEntry()
 }
 #endif
 
-#if PARTICLEAO_PASS == 4 || PARTICLEAO_PASS == 6
+#if PARTICLEAO_PASS == 4 || PARTICLEAO_PASS == 6 || PARTICLEAO_PASS == 7
 // The pixel's point id (the G-buffer's normal.w - 1) and its normal in scene coordinates; false
 // where no particle is.
 bool ParticleAOCachePixel(ivec2 pixel, out uint id, out vec3 n)
@@ -123,6 +127,19 @@ bool ParticleAOCachePixel(ivec2 pixel, out uint id, out vec3 n)
   id = uint(max(normal.w - 1.0, 0.0) + 0.5);
   n = normalize(uNormalToScene * normal.xyz);
   return normal.w >= 1.0;
+}
+#endif
+
+#if PARTICLEAO_PASS == 4 || PARTICLEAO_PASS == 7
+// Whether pixel `pixel` of sphere `id` estimates for itself: its sphere is under uLeastPixels
+// pixels in radius on screen, where its four texels would be four estimates of its own. The
+// sphere's radius in view units: scene units per view unit are the length of a column of
+// uVCToScene (a rigid view; the actor's scale taken as uniform).
+bool ParticleAOCacheSkips(ivec2 pixel, uint id)
+{
+  vec3 pVC, nVC;
+  ParticleAOSurfaceVC(pixel, pVC, nVC);
+  return ParticleAOUnderLeastPixels(pixel, pVC, cacheSpheres[id].w / length(uVCToScene[0].xyz));
 }
 #endif
 
@@ -205,20 +222,17 @@ void main()
   ivec2 pixel = ivec2(gl_FragCoord.xy);
   if (ParticleAOCachePixel(pixel, id, n))
   {
-    // A sphere under uLeastPixels pixels in radius on screen: the pixel estimates for itself
-    // (pass 3), cheaper than its four texels. The sphere's radius in view units: scene units
-    // per view unit are the length of a column of uVCToScene (a rigid view; the actor's scale
-    // taken as uniform).
-    vec3 pVC, nVC;
-    ParticleAOSurfaceVC(pixel, pVC, nVC);
-    if (ParticleAOUnderLeastPixels(pixel, pVC, cacheSpheres[id].w / length(uVCToScene[0].xyz)))
+    // A sphere small on screen: the pixel estimates for itself (pass 3), cheaper than its four
+    // texels. Every other sphere has a tile (pass 7).
+    if (ParticleAOCacheSkips(pixel, id))
     {
       listPixels[atomicAdd(listCount, 1u)] = uint(pixel.x) | (uint(pixel.y) << 16);
       discard;
     }
+    uint tile = cacheSlots[id];
     uint t[4];
     vec4 w;
-    ParticleAOCacheTexels(id, n, false, t, w);
+    ParticleAOCacheTexels(tile, n, false, t, w);
     // With a limit, a texel is claimed first and, once the list has a place for it, requested;
     // else put back (unknown). Without, the list holds every texel a frame can ask for.
     uint claim = uFineLimited ? PARTICLEAO_CACHE_CLAIMED : PARTICLEAO_CACHE_REQUESTED;
@@ -247,7 +261,7 @@ void main()
     }
     if (!sure)
     {
-      ParticleAOCacheTexels(id, n, true, t, w);
+      ParticleAOCacheTexels(tile, n, true, t, w);
       for (int k = 0; k < 4; ++k)
       {
         if (cacheTexels[t[k]] == PARTICLEAO_CACHE_UNKNOWN &&
@@ -258,6 +272,21 @@ void main()
         }
       }
     }
+  }
+  discard; // nothing drawn
+#elif PARTICLEAO_PASS == 7
+  uint id;
+  ivec2 pixel = ivec2(gl_FragCoord.xy);
+  if (ParticleAOCachePixel(pixel, id, n) && cacheSlots[id] == PARTICLEAO_CACHE_NO_TILE &&
+    !ParticleAOCacheSkips(pixel, id) &&
+    atomicCompSwap(cacheSlots[id], PARTICLEAO_CACHE_NO_TILE, PARTICLEAO_CACHE_TILE_PENDING) ==
+      PARTICLEAO_CACHE_NO_TILE)
+  {
+    // Each sphere wins once, so the count stays within the spheres; the pool's size is checked
+    // on the CPU (SurfaceCache::HoldTiles) before any texel of a tile past it is touched.
+    uint tile = atomicAdd(cacheTiles, 1u);
+    cacheSlots[uCacheSpheres + tile] = id;
+    atomicExchange(cacheSlots[id], tile);
   }
   discard; // nothing drawn
 #elif PARTICLEAO_PASS == 5
@@ -280,9 +309,14 @@ void main()
     gl_FragData[0] = vec4(0.0);
     return;
   }
+  uint tile = cacheSlots[id];
+  if (tile == PARTICLEAO_CACHE_NO_TILE)
+  {
+    discard; // a sphere small on screen, in the request's list of pixels: pass 3 estimates it
+  }
   uint t[4];
   vec4 w;
-  ParticleAOCacheTexels(id, n, false, t, w);
+  ParticleAOCacheTexels(tile, n, false, t, w);
   uint texels[4];
   bool fine = true;
   for (int k = 0; k < 4; ++k)
@@ -292,7 +326,7 @@ void main()
   }
   if (!fine)
   {
-    ParticleAOCacheTexels(id, n, true, t, w);
+    ParticleAOCacheTexels(tile, n, true, t, w);
     bool coarse = true;
     for (int k = 0; k < 4; ++k)
     {

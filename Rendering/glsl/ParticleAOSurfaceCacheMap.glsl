@@ -13,7 +13,19 @@
 // it is what the interpolation needs (leaving such texels out and renormalising the weights was
 // measured worse: RESULTS.md, "The surface cache").
 
+// The tiles: cacheTexels[tile * ParticleAOTileTexels() ...] is the tile `tile`'s.
 layout(std430, binding = 4) buffer ParticleAOSurfaceCacheTexels { uint cacheTexels[]; };
+// Which tile each sphere has: cacheSlots[id] for the sphere of point id `id` (or
+// PARTICLEAO_CACHE_NO_TILE), then cacheSlots[uCacheSpheres + tile], the sphere a tile belongs to.
+// A cache that holds a tile for every sphere has tile = id; one that cannot (a pool of tiles,
+// Private/ParticleAOSurfaceCache.h) gives the spheres tiles as the pixels of a frame first need
+// them (pass 7 of glsl/ParticleAOEstimatePassFS.glsl), cacheTiles counting those it gave.
+layout(std430, binding = 7) buffer ParticleAOSurfaceCacheSlots
+{
+  uint cacheTiles;
+  uint cacheSlots[];
+};
+uniform uint uCacheSpheres; // the drawn spheres
 // The drawn spheres in the estimator's scene coordinates (centre, radius), by point id.
 layout(std430, binding = 5) readonly buffer ParticleAOSurfaceCacheSpheres { vec4 cacheSpheres[]; };
 // The texels to estimate this frame: the fine ones the pixels asked for (cacheFine may exceed
@@ -31,6 +43,8 @@ uniform int uCoarseEdge; // the coarse map's (Private/ParticleAOSurfaceCache.h, 
 const uint PARTICLEAO_CACHE_UNKNOWN = 0xffffffffu;
 const uint PARTICLEAO_CACHE_REQUESTED = 0xfffffffeu;
 const uint PARTICLEAO_CACHE_CLAIMED = 0xfffffffdu;
+const uint PARTICLEAO_CACHE_NO_TILE = 0xffffffffu; // a sphere's slot: no tile (yet)
+const uint PARTICLEAO_CACHE_TILE_PENDING = 0xfffffffeu; // a pixel is giving it one
 
 bool ParticleAOCacheHoldsA(uint texel)
 {
@@ -86,9 +100,10 @@ vec3 ParticleAOCacheDirection(ivec2 texel, int edge)
 // The sphere and direction of cache texel `texel` (an index into cacheTexels).
 void ParticleAOCacheTexelPoint(uint texel, out uint id, out vec3 d)
 {
-  uint tile = ParticleAOTileTexels();
-  id = texel / tile;
-  uint at = texel - id * tile;
+  uint texels = ParticleAOTileTexels();
+  uint tile = texel / texels;
+  id = cacheSlots[uCacheSpheres + tile];
+  uint at = texel - tile * texels;
   uint side = uint(uTileEdge + 2);
   int edge = uTileEdge;
   if (at >= side * side)
@@ -100,9 +115,9 @@ void ParticleAOCacheTexelPoint(uint texel, out uint id, out vec3 d)
   d = ParticleAOCacheDirection(ivec2(int(at % side), int(at / side)), edge);
 }
 
-// The four texels around direction d of sphere `id` in its fine map, or its coarse one
+// The four texels around direction d of tile `tile` in its fine map, or its coarse one
 // (t[0] + (0,0), (1,0), (0,1), (1,1) of the map), and their bilinear weights.
-void ParticleAOCacheTexels(uint id, vec3 d, bool coarse, out uint t[4], out vec4 w)
+void ParticleAOCacheTexels(uint tile, vec3 d, bool coarse, out uint t[4], out vec4 w)
 {
   int edge = coarse ? ParticleAOCoarseEdge() : uTileEdge;
   // Texel x's centre lies at (x - 1/2) / edge of the square's width.
@@ -111,7 +126,7 @@ void ParticleAOCacheTexels(uint id, vec3 d, bool coarse, out uint t[4], out vec4
   vec2 f = clamp(c - vec2(c0), 0.0, 1.0);
   uint side = uint(edge + 2);
   uint fineSide = uint(uTileEdge + 2);
-  uint base = id * ParticleAOTileTexels() + (coarse ? fineSide * fineSide : 0u) +
+  uint base = tile * ParticleAOTileTexels() + (coarse ? fineSide * fineSide : 0u) +
     uint(c0.y) * side + uint(c0.x);
   t = uint[4](base, base + 1u, base + side, base + side + 1u);
   w = vec4((1.0 - f.x) * (1.0 - f.y), f.x * (1.0 - f.y), (1.0 - f.x) * f.y, f.x * f.y);

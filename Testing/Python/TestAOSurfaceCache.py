@@ -16,7 +16,10 @@ modified; it renders at the interactive rate with no budget, so that it fills th
   - A changed setting (NumberOfCones) or changed data (the points moved): the warm window's next
     still render takes the sparse estimate, as a new mapper's, and the turn after it fills the
     cache again as a cold frame does.
-  - A scene whose cache would not fit is drawn without it (GetSurfaceCacheUsed), as "off" draws it.
+  - More spheres than the cache's memory has tiles for (SurfaceCacheMaxMemoryInBytes): a pool of
+    tiles estimates the same texels and gives the same A as a tile for each sphere, bit for bit,
+    over turns that bring more spheres into view; a pool too small for the view is drawn without
+    the cache, as "off" draws it; zoomed in on a few atoms, the small pool holds the view again.
   - Play (time steps drawn once each, still renders): every step takes the sparse estimate (bit
     for bit the cache-off mapper's A) instead of filling a cache that no frame would reuse; the
     camera turned, the cache is filled.
@@ -41,7 +44,7 @@ from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 from TestAOAccuracy import Scene, compare, random_rotation, read_il2, report
 from TestAOSparse import edges
-from particleao_testing import ao_image, spheres
+from particleao_testing import ao_image
 from reference_ao import camera_of, reference_image  # on the path through TestAOAccuracy
 
 SIZE = (320, 320)
@@ -58,6 +61,10 @@ DRAG_RMSE = 0.010
 LEAST_CACHE_PIXELS = 6
 SMALL_EXACT, MIXED_RMS = 1e-5, 0.02
 REFERENCE_RAYS_SQRT = 24
+# A pool of tiles (SurfaceCacheMaxMemoryInBytes under the spheres' 2084 tiles): the turned views
+# below need 569-640 tiles (measured), so POOL_TILES holds them and TINY_POOL_TILES does not; the
+# view zoomed ZOOM_IN times shows 32 spheres large enough.
+POOL_TILES, TINY_POOL_TILES, ZOOM_IN = 1500, 40, 6.0
 ZOOM = 2.5
 TURNS = 4
 
@@ -343,24 +350,60 @@ def main():
            "after the points moved the warm window's render takes the sparse estimate, as a new mapper's")
     refills("the points moved")
 
-    # A scene too large for the cache at this resolution (4 x 130^2 bytes per sphere): drawn
-    # without it, as the mapper without a cache draws it.
-    side = 17
-    g = np.stack(np.meshgrid(*[np.arange(side)] * 3, indexing="ij"), -1).reshape(-1, 3) * 2.2
-    lattice = spheres(g, 1.0)
-    big = Scene(lattice, 4.0)
-    big.window.SetSize(96, 96)
-    big.mapper.SetAOModeToConeTraced()
-    big.mapper.SetSurfaceCacheResolution(128)
-    big.window.Render()
-    big.renderer.GetActiveCamera().Azimuth(2.0)  # the second estimate: the cache, if it fitted
-    big.window.Render()
-    a_big = ao_image(big.mapper)
-    expect(not big.mapper.GetSurfaceCacheUsed(), f"{side ** 3} spheres at resolution 128 are not cached")
-    big.mapper.SetSurfaceCacheResolution(0)
-    big.window.Render()
-    expect(same(a_big, ao_image(big.mapper)), "and drawn as without a cache")
-    for s in list(scenes.values()) + [big, play, play_off]:
+    # More spheres than the cache's memory holds tiles for (SurfaceCacheMaxMemoryInBytes): a pool
+    # of tiles, given to the spheres that the view shows large enough. From a view of its own (a
+    # camera of its own, turned as a user turns it), against a mapper with a tile for every
+    # sphere: the same texels estimated and the same A, bit for bit. First zoomed in on a few
+    # atoms, then zoomed out and turned three times: the pool grows from its first 256 tiles,
+    # keeping the zoomed view's, and more spheres come into view at each turn. A pool too small
+    # for the wide views draws them without the cache, as the cache-off mapper; zoomed in again,
+    # it holds the view (it started again empty).
+    tile_bytes = 4 * ((32 + 2) ** 2 + (16 + 2) ** 2)
+    pool_camera = vtk.vtkCamera()
+    pool_camera.DeepCopy(camera)
+
+    def pool_scene(memory_tiles, resolution=32):
+        s = Scene(poly, 6.0)
+        s.window.SetSize(*SIZE)
+        s.renderer.SetActiveCamera(pool_camera)
+        s.actor.SetOrientation(warm.actor.GetOrientation())
+        s.mapper.SetAOModeToConeTraced()
+        s.mapper.SetSurfaceCacheResolution(resolution)
+        if memory_tiles:
+            s.mapper.SetSurfaceCacheMaxMemoryInBytes(memory_tiles * tile_bytes)
+        s.window.Render()  # the first view: the sparse estimate
+        return s
+
+    own, pool, tiny = pool_scene(0), pool_scene(POOL_TILES), pool_scene(TINY_POOL_TILES)
+    pool_off = pool_scene(0, resolution=0)
+    pool_camera.Zoom(ZOOM_IN)
+    for step in ("zoomed in", "zoomed out, turned", "turned twice", "turned three times", "zoomed in again"):
+        if step == "zoomed out, turned":
+            pool_camera.Zoom(1.0 / ZOOM_IN)
+        if step == "zoomed in again":
+            pool_camera.Zoom(ZOOM_IN)
+        else:
+            pool_camera.Azimuth(3.0)
+            pool_camera.Elevation(1.5)
+            pool_camera.OrthogonalizeViewUp()
+        out = {}
+        for name, s in (("own", own), ("pool", pool), ("tiny", tiny), ("off", pool_off)):
+            s.renderer.ResetCameraClippingRange()
+            s.window.Render()
+            out[name] = (ao_image(s.mapper), s.mapper.GetSurfaceCacheTexelsEstimated(),
+                         s.mapper.GetSurfaceCacheUsed())
+        expect(out["own"][2] and out["pool"][2] and out["pool"][1] == out["own"][1] and
+               same(out["pool"][0], out["own"][0]),
+               f"{step}: a pool of {POOL_TILES} tiles for {poly.GetNumberOfPoints()} spheres estimates "
+               f"what a tile for each does ({out['pool'][1]}, {out['own'][1]} texels), the same A")
+        if step.startswith("zoomed in"):
+            expect(out["tiny"][2] and same(out["tiny"][0], out["own"][0]),
+                   f"{step}: a pool of {TINY_POOL_TILES} tiles holds the view, the same A")
+        else:
+            expect(not out["tiny"][2] and same(out["tiny"][0], out["off"][0]),
+                   f"{step}: a pool of {TINY_POOL_TILES} tiles, too few for the view: drawn without "
+                   f"the cache, as the cache-off mapper")
+    for s in list(scenes.values()) + [own, pool, tiny, pool_off, play, play_off]:
         if s.log["errors"] or s.log["warnings"]:
             failures.append(f"mapper messages: {s.log}")
     return report(failures)

@@ -99,6 +99,7 @@ defaults = {
     "SurfaceCacheResolution": (display.SurfaceCacheResolution, fresh.GetSurfaceCacheResolution()),
     "SurfaceCacheInteractiveTexels": (display.SurfaceCacheInteractiveTexels,
                                       fresh.GetSurfaceCacheInteractiveTexels()),
+    "SurfaceCacheMemory": (display.SurfaceCacheMemory, fresh.GetSurfaceCacheMaxMemoryInBytes() >> 20),
     "VoxelResolution": (display.VoxelResolution, fresh.GetVoxelResolution()),
     "RaysPerFrame": (display.RaysPerFrame, fresh.GetRaysPerFrame()),
     "TotalRays": (display.TotalRays, fresh.GetTotalRays()),
@@ -190,6 +191,9 @@ view.StillRender()
 check(mapper.IsConverged(), "the still render that follows completes the cache")
 display.SurfaceCacheInteractiveTexels = fresh.GetSurfaceCacheInteractiveTexels()
 display.SurfaceCacheResolution = fresh.GetSurfaceCacheResolution()
+display.SurfaceCacheMemory = 3
+check(mapper.GetSurfaceCacheMaxMemoryInBytes() == 3 << 20, "Surface Cache Memory (MiB) reaches the mapper in bytes")
+display.SurfaceCacheMemory = fresh.GetSurfaceCacheMaxMemoryInBytes() >> 20
 view.GetActiveCamera().Azimuth(-3.0)
 
 # 4. Ray Cast: 32 rays per pixel in one render give about the same A; then progressively.
