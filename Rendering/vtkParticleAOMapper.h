@@ -131,10 +131,13 @@ public:
    * ConeTraced: how many pyramid levels finer than the cone's footprint each sample reads
    * (default 0: the footprint's own level). The pyramid holds mean densities, so a thin closed
    * layer of spheres (a shell, a membrane) is diluted in coarse voxels and cones see through it
-   * (measured: A = 0.70 instead of 0 inside a shell one sphere thick, 6 cones); 1 to 2 levels
-   * finer fixes that (A <= 0.05 with 32 cones and 2) at the price of a slightly larger error on
-   * compact molecules (RMSE 0.062 -> 0.068 on il2.pdb, RESULTS.md). With a near field
-   * (NearFieldRays > 0) the cones beyond it read one level finer than this bias says.
+   * beyond the near field: inside a shell one sphere thick A = 0.38 with the defaults where the
+   * truth is 0 (TestAOMapper.py's closed case). 1 level finer gives 0.041 (2: 0.000), at the
+   * price of darker compact molecules: the accuracy suite's worst RMSE at the larger AO radius
+   * goes from 0.029 to 0.042 on il2.pdb and 0.036 on adk (RESULTS.md, "The surface cache in
+   * interactive renders"). So for membranes and vesicles set 1; DirectionalOpacity with 0.5
+   * gives 0.026. With a near field (NearFieldRays > 0) the cones beyond it read one level finer
+   * than this bias says.
    */
   vtkSetClampMacro(ConeLevelBias, double, 0.0, 4.0);
   vtkGetMacro(ConeLevelBias, double);
@@ -186,10 +189,10 @@ public:
    * against 644 ms, the medians of one run); Automatic reads level 0 back once per build where
    * the GPU voxelizes it.
    * The scene is rebuilt when this changes; DirectionalOpacity adds 6 bytes per voxel of GPU
-   * memory and one more pyramid pass to the build. Under MPI (vtkParticleAORepresentation) each
-   * rank's Automatic decides from its own scene (its particles and the occluders it received):
-   * for data whose union fraction lies near 0.9 the ranks may choose differently, so set the
-   * kind explicitly there.
+   * memory and one more pyramid pass to the build. Under MPI, vtkParticleAORepresentation passes
+   * every rank the whole scene's union fraction (SetAOScene), so Automatic decides on every rank
+   * as one process would (ctest Parallel.pyramid); a mapper given a piece without it decides from
+   * its own scene (its particles and the occluders it was given).
    */
   vtkSetClampMacro(ConePyramid, int, MEAN_DENSITY, AUTOMATIC);
   vtkGetMacro(ConePyramid, int);
