@@ -338,7 +338,9 @@ public:
   ///@{
   /**
    * ConeTraced with the surface cache: the most GPU memory its tiles may take (default 256 MiB,
-   * as vtkGPUVolumeRayCastMapper's MaxMemoryInBytes counts bytes). Where every sphere's tile fits
+   * as vtkGPUVolumeRayCastMapper's MaxMemoryInBytes counts bytes; under one tile: no cache; the
+   * spheres and their tiles' slots take 24 bytes a sphere more, the list of texels to estimate
+   * up to 32 bytes a pixel). Where every sphere's tile fits
    * (1tii.pdb's 5,684 atoms: 34 MB at resolution 32), each sphere has its own from the start.
    * Where not (rho.pdb's 51,983 atoms would take 308 MB), the tiles are a pool: a render gives
    * one to each sphere whose pixels read the cache (those of spheres at least 6 pixels in radius

@@ -34,6 +34,10 @@ fine texels a frame (SurfaceCacheInteractiveTexels), far fewer than its frames n
   - with the camera left still, renders at the interactive rate estimate the waiting texels until
     IsConverged(), and the A is then the warm window's bit for bit; so is a still render's (the one
     vtkRenderWindowInteractor draws when the drag ends), at once.
+A drag with the mouse through VTK's own interactor (vtkGenericRenderWindowInteractor and
+vtkInteractorStyleTrackballCamera, button press, four moves, release): each move is an interactive
+render that leaves texels waiting; the release's still render converges, to the A of a fresh
+mapper that filled its cache at that view, bit for bit.
 Usage: TestAOSurfaceCache.py <reference executable>
 """
 import sys
@@ -403,7 +407,53 @@ def main():
             expect(not out["tiny"][2] and same(out["tiny"][0], out["off"][0]),
                    f"{step}: a pool of {TINY_POOL_TILES} tiles, too few for the view: drawn without "
                    f"the cache, as the cache-off mapper")
-    for s in list(scenes.values()) + [own, pool, tiny, pool_off, play, play_off]:
+    # A drag with the mouse, through VTK's interactor and its trackball camera style: the button
+    # pressed, the mouse moved (each move renders at the interactor's desired rate: the budget,
+    # texels left waiting), the button released (the style's still render completes the cache).
+    # Its A is then a fresh mapper's whose cache was filled at that view, bit for bit.
+    user_camera = vtk.vtkCamera()
+    user_camera.DeepCopy(camera)
+    user = Scene(poly, 6.0)
+    user.window.SetSize(*SIZE)
+    user.renderer.SetActiveCamera(user_camera)
+    user.actor.SetOrientation(warm.actor.GetOrientation())
+    user.mapper.SetAOModeToConeTraced()
+    interactor = vtk.vtkGenericRenderWindowInteractor()
+    interactor.SetRenderWindow(user.window)
+    interactor.SetInteractorStyle(vtk.vtkInteractorStyleTrackballCamera())
+    interactor.Initialize()
+    user.renderer.ResetCameraClippingRange()
+    user.window.Render()
+    x, y = SIZE[0] // 2, SIZE[1] // 2
+    interactor.SetEventInformation(x, y)
+    interactor.LeftButtonPressEvent()
+    for k in range(1, 5):
+        interactor.SetEventInformation(x + 8 * k, y + 3 * k)
+        interactor.MouseMoveEvent()
+        expect(user.window.GetDesiredUpdateRate() >= 1.0 and user.mapper.GetSurfaceCacheUsed() and
+               not user.mapper.IsConverged() and user.mapper.GetSurfaceCacheTexelsEstimated() > 0,
+               f"mouse move {k}: an interactive render ({user.window.GetDesiredUpdateRate():g} frames a "
+               f"second) that leaves texels waiting ({user.mapper.GetSurfaceCacheTexelsEstimated()} "
+               f"estimated)")
+    interactor.LeftButtonReleaseEvent()
+    released = ao_image(user.mapper)
+    expect(user.window.GetDesiredUpdateRate() < 1.0 and user.mapper.IsConverged(),
+           "mouse released: the still render converges")
+    reference = Scene(poly, 6.0)
+    reference.window.SetSize(*SIZE)
+    reference.actor.SetOrientation(warm.actor.GetOrientation())
+    reference.mapper.SetAOModeToConeTraced()
+    elsewhere = vtk.vtkCamera()
+    elsewhere.DeepCopy(camera)
+    reference.renderer.SetActiveCamera(elsewhere)
+    reference.window.Render()  # another view first, so that the released view fills the cache
+    final = vtk.vtkCamera()
+    final.DeepCopy(user_camera)
+    reference.renderer.SetActiveCamera(final)
+    reference.window.Render()
+    expect(reference.mapper.GetSurfaceCacheUsed() and same(released, ao_image(reference.mapper)),
+           "mouse released: the A of a fresh mapper that filled its cache at that view, bit for bit")
+    for s in list(scenes.values()) + [own, pool, tiny, pool_off, user, reference, play, play_off]:
         if s.log["errors"] or s.log["warnings"]:
             failures.append(f"mapper messages: {s.log}")
     return report(failures)
