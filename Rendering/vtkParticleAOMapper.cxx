@@ -41,6 +41,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLState.h"
+#include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
@@ -479,6 +480,54 @@ bool vtkParticleAOMapper::UpdateScene(vtkOpenGLRenderWindow* window, vtkPolyData
   return impl.SceneBuilt;
 }
 
+vtkMTimeType vtkParticleAOMapper::AOSettingsTime()
+{
+  vtkMTimeType time = this->AOTime.GetMTime();
+  return this->ClippingPlanes ? std::max(time, this->ClippingPlanes->GetMTime()) : time;
+}
+
+void vtkParticleAOMapper::Modified()
+{
+  this->Superclass::Modified();
+  if (!this->ColourSetting)
+  {
+    this->AOTime.Modified();
+  }
+}
+
+// A setting of the picture, not of A: it modifies the mapper without starting the AO again.
+#define vtkParticleAOPictureSetting(name, type, call)                                             \
+  void vtkParticleAOMapper::Set##name(type value)                                                 \
+  {                                                                                                \
+    this->ColourSetting = true;                                                                    \
+    call;                                                                                          \
+    this->ColourSetting = false;                                                                   \
+  }
+vtkParticleAOPictureSetting(ScalarVisibility, vtkTypeBool, this->Superclass::SetScalarVisibility(value))
+vtkParticleAOPictureSetting(ColorMode, int, this->Superclass::SetColorMode(value))
+vtkParticleAOPictureSetting(ScalarMode, int, this->Superclass::SetScalarMode(value))
+vtkParticleAOPictureSetting(UseLookupTableScalarRange, vtkTypeBool,
+  this->Superclass::SetUseLookupTableScalarRange(value))
+vtkParticleAOPictureSetting(InterpolateScalarsBeforeMapping, vtkTypeBool,
+  this->Superclass::SetInterpolateScalarsBeforeMapping(value))
+vtkParticleAOPictureSetting(ArrayName, const char*, this->Superclass::SetArrayName(value))
+vtkParticleAOPictureSetting(ArrayId, int, this->Superclass::SetArrayId(value))
+vtkParticleAOPictureSetting(ArrayAccessMode, int, this->Superclass::SetArrayAccessMode(value))
+vtkParticleAOPictureSetting(ArrayComponent, int, this->Superclass::SetArrayComponent(value))
+vtkParticleAOPictureSetting(FieldDataTupleId, vtkIdType, this->Superclass::SetFieldDataTupleId(value))
+vtkParticleAOPictureSetting(AOOnly, bool,
+  if (this->AOOnly != value) { this->AOOnly = value; this->Modified(); })
+vtkParticleAOPictureSetting(MeasureTimes, bool,
+  if (this->MeasureTimes != value) { this->MeasureTimes = value; this->Modified(); })
+#undef vtkParticleAOPictureSetting
+
+void vtkParticleAOMapper::SetScalarRange(double low, double high)
+{
+  this->ColourSetting = true;
+  this->Superclass::SetScalarRange(low, high);
+  this->ColourSetting = false;
+}
+
 bool vtkParticleAOMapper::ViewChanged(vtkRenderer* ren, vtkActor* act, const int size[2])
 {
   // The view is the model -> clip matrix (projection x camera x actor) and the viewport's size,
@@ -489,7 +538,7 @@ bool vtkParticleAOMapper::ViewChanged(vtkRenderer* ren, vtkActor* act, const int
   Internals& impl = *this->Impl;
   vtkCamera* camera = ren->GetActiveCamera();
   std::ostringstream settingsKey;
-  settingsKey << impl.SceneKey << ' ' << this->GetMTime() << ' ' << size[0] << ' ' << size[1]
+  settingsKey << impl.SceneKey << ' ' << this->AOSettingsTime() << ' ' << size[0] << ' ' << size[1]
               << ' ' << this->AOMode;
   vtkNew<vtkMatrix4x4> modelToClip;
   vtkMatrix4x4::Multiply4x4(
@@ -591,7 +640,7 @@ bool vtkParticleAOMapper::PrepareSurfaceCache(
   // Cleared when the scene, a setting (the mapper's time) or the drawn spheres change.
   std::ostringstream key;
   key.precision(17);
-  key << impl.SceneKey << ' ' << this->GetMTime() << ' ' << this->CurrentInput->GetMTime() << ' '
+  key << impl.SceneKey << ' ' << this->AOSettingsTime() << ' ' << this->CurrentInput->GetMTime() << ' '
       << this->AORadiusUsed;
   // The still renders of new data or settings take the sparse estimate until the view moves.
   vtkNew<vtkMatrix4x4> modelView;

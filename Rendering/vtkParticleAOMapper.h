@@ -390,8 +390,9 @@ public:
   ///@{
   /**
    * Draw the accessibility A itself as grey (1 = white) instead of the shaded colour times A.
+   * Like the colour settings below, it changes the picture, not A: it keeps the estimate.
    */
-  vtkSetMacro(AOOnly, bool);
+  void SetAOOnly(bool aoOnly);
   vtkGetMacro(AOOnly, bool);
   vtkBooleanMacro(AOOnly, bool);
   ///@}
@@ -466,12 +467,34 @@ public:
    * of each pass of the last render: G-buffer, scene build (0 when nothing was rebuilt), AO
    * estimate, and the final shaded impostors.
    */
-  vtkSetMacro(MeasureTimes, bool);
+  void SetMeasureTimes(bool measure);
   vtkGetMacro(MeasureTimes, bool);
   double GetGBufferTime() const { return this->Times[0]; }
   double GetSceneBuildTime() const { return this->Times[1]; }
   double GetAOTime() const { return this->Times[2]; }
   double GetShadeTime() const { return this->Times[3]; }
+  ///@}
+
+  ///@{
+  /**
+   * vtkMapper's colour settings change the colours, not A: they mark the mapper modified (its
+   * VBO's colours are rebuilt) but keep the AO estimate, the ray-cast accumulation and the
+   * surface cache, as an edit of the lookup table's colours does. Every other change of the
+   * mapper (Modified) starts the AO again.
+   */
+  void SetScalarVisibility(vtkTypeBool visible) override;
+  void SetColorMode(int mode) override;
+  void SetScalarMode(int mode) override;
+  using Superclass::SetScalarRange;
+  void SetScalarRange(double low, double high) override;
+  void SetUseLookupTableScalarRange(vtkTypeBool use) override;
+  void SetInterpolateScalarsBeforeMapping(vtkTypeBool interpolate) override;
+  void SetArrayName(const char* name) override;
+  void SetArrayId(int id) override;
+  void SetArrayAccessMode(int mode) override;
+  void SetArrayComponent(int component) override;
+  void SetFieldDataTupleId(vtkIdType id) override;
+  void Modified() override;
   ///@}
 
   void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
@@ -545,6 +568,11 @@ private:
   bool UpdateScene(vtkOpenGLRenderWindow* window, vtkPolyData* input);
   /// Whether the view (or a setting, the scene, the viewport's size) changed since the estimate
   /// started: then it starts again (the rays accumulated so far are dropped).
+  /// What A depends on among the mapper's own times: its modifications but those of the colour
+  /// settings and the lookup table (vtkMapper::GetMTime adds that one), and its clipping planes'.
+  vtkMTimeType AOSettingsTime();
+  vtkTimeStamp AOTime;        // the last Modified outside a colour setting
+  bool ColourSetting = false; // within one
   bool ViewChanged(vtkRenderer* ren, vtkActor* act, const int size[2]);
   /// The impostors into the G-buffer (colour, normals, depth), without the actor's render passes.
   void RenderGBuffer(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act);

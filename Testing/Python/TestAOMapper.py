@@ -240,6 +240,15 @@ def cpu_accessibility(p, n, centres, radii, R, rays, rng):
     return 1.0 - np.mean(np.any(hit, axis=1))
 
 
+def rgb(window):
+    """The window's colours (vtkWindowToImageFilter: what a screenshot saves)."""
+    grab = vtk.vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    grab.Update()
+    return vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).copy()
+
+
 def real_view(size=(200, 200)):
     reader = particleao.vtkParticlePDBReader()
     reader.SetFileName(os.path.join(DATA, "il2.pdb"))
@@ -403,7 +412,7 @@ def case_pyramid_automatic():
 
 def case_rebuilds():
     """A camera move re-renders AO without rebuilding the grid or the pyramid; a data change
-    rebuilds; ray accumulation restarts on either."""
+    rebuilds; ray accumulation restarts on either, and on an AO setting, not on a colour one."""
     v, poly = real_view(size=(120, 120))
     m = v.mapper
     m.SetAOModeToConeTraced()
@@ -421,6 +430,37 @@ def case_rebuilds():
     v.camera.Elevation(10)
     v.window.Render()
     check(m.GetNumberOfAccumulatedRays() == 4, f"a camera move restarts accumulation ({m.GetNumberOfAccumulatedRays()})")
+    # Colours are not A: a colour map edit, another colouring, AO-only drawing change the
+    # picture and keep the accumulation (as a ParaView user recolours a converging view); an AO
+    # setting, or Modified() itself, restarts it.
+    lut = vtk.vtkLookupTable()
+    lut.SetHueRange(0.0, 0.6)
+    lut.Build()
+    m.SetLookupTable(lut)
+    m.SetScalarModeToUsePointFieldData()
+    m.SelectColorArray("radius")
+    m.SetScalarRange(1.0, 2.0)
+    m.SetAOOnly(False)
+    v.window.Render()
+    before = rgb(v.window)  # (its render accumulates 4 rays more)
+    rays = m.GetNumberOfAccumulatedRays()
+    for what, change in (("the lookup table's colours edited", lambda: (lut.SetHueRange(0.6, 0.0), lut.Build())),
+                         ("ScalarVisibility off", lambda: m.SetScalarVisibility(False)),
+                         ("AOOnly on", lambda: m.SetAOOnly(True))):
+        change()
+        v.window.Render()
+        after = rgb(v.window)
+        check(m.GetNumberOfAccumulatedRays() == rays + 8 and not np.array_equal(before, after),
+              f"{what}: the picture changes, the accumulation goes on ({rays} -> "
+              f"{m.GetNumberOfAccumulatedRays()} rays in two renders)")
+        before, rays = after, m.GetNumberOfAccumulatedRays()
+    m.SetAORadius(1.1 * m.GetAORadiusUsed())
+    v.window.Render()
+    check(m.GetNumberOfAccumulatedRays() == 4, f"an AO setting (AORadius) restarts it ({m.GetNumberOfAccumulatedRays()})")
+    v.window.Render()
+    m.Modified()
+    v.window.Render()
+    check(m.GetNumberOfAccumulatedRays() == 4, f"so does Modified() ({m.GetNumberOfAccumulatedRays()})")
     builds = m.GetNumberOfSceneBuilds()
     poly.GetPoints().SetPoint(0, 1.0, 2.0, 3.0)
     poly.GetPoints().Modified()

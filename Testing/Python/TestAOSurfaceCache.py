@@ -312,6 +312,17 @@ def main():
     shot = vtk_to_numpy(grab.GetOutput().GetPointData().GetScalars()).reshape(-1)
     expect(warm.mapper.GetSurfaceCacheTexelsEstimated() == 0, "a screenshot estimates no texel")
     expect(np.array_equal(shot, vtk_to_numpy(shown).reshape(-1)), "the screenshot is the window's picture")
+    # A colour map edit and AO-only drawing change the picture, not A: the cache is kept.
+    kept = ao_image(warm.mapper)
+    lut = warm.mapper.GetLookupTable()
+    lut.SetHueRange(0.3, 0.1)
+    lut.Build()
+    warm.mapper.SetAOOnly(False)
+    warm.window.Render()
+    expect(warm.mapper.GetSurfaceCacheUsed() and warm.mapper.GetSurfaceCacheTexelsEstimated() == 0 and
+           same(ao_image(warm.mapper), kept),
+           "a colour map edit and AOOnly off: the cache kept, no texel estimated, the same A")
+    warm.mapper.SetAOOnly(True)
 
     def fresh(data):
         """A new mapper and window (no frame before it) on the same view, 16 cones."""
