@@ -482,50 +482,48 @@ bool vtkParticleAOMapper::UpdateScene(vtkOpenGLRenderWindow* window, vtkPolyData
 
 vtkMTimeType vtkParticleAOMapper::AOSettingsTime()
 {
-  vtkMTimeType time = this->AOTime.GetMTime();
-  return this->ClippingPlanes ? std::max(time, this->ClippingPlanes->GetMTime()) : time;
-}
-
-void vtkParticleAOMapper::Modified()
-{
-  this->Superclass::Modified();
-  if (!this->ColourSetting)
+  const vtkMTimeType own = this->vtkAbstractMapper::GetMTime(); // the mapper's and its planes'
+  if (own != this->SeenTime)
   {
-    this->AOTime.Modified();
+    std::string picture = this->PictureSettings();
+    std::string ao = this->AOSettings();
+    if (picture == this->SeenPicture || ao != this->SeenAO)
+    {
+      this->AOTime.Modified();
+    }
+    this->SeenTime = own;
+    this->SeenPicture = std::move(picture);
+    this->SeenAO = std::move(ao);
   }
+  return this->AOTime.GetMTime();
 }
 
-// A setting of the picture, not of A: it modifies the mapper without starting the AO again.
-#define vtkParticleAOPictureSetting(name, type, call)                                             \
-  void vtkParticleAOMapper::Set##name(type value)                                                 \
-  {                                                                                                \
-    this->ColourSetting = true;                                                                    \
-    call;                                                                                          \
-    this->ColourSetting = false;                                                                   \
-  }
-vtkParticleAOPictureSetting(ScalarVisibility, vtkTypeBool, this->Superclass::SetScalarVisibility(value))
-vtkParticleAOPictureSetting(ColorMode, int, this->Superclass::SetColorMode(value))
-vtkParticleAOPictureSetting(ScalarMode, int, this->Superclass::SetScalarMode(value))
-vtkParticleAOPictureSetting(UseLookupTableScalarRange, vtkTypeBool,
-  this->Superclass::SetUseLookupTableScalarRange(value))
-vtkParticleAOPictureSetting(InterpolateScalarsBeforeMapping, vtkTypeBool,
-  this->Superclass::SetInterpolateScalarsBeforeMapping(value))
-vtkParticleAOPictureSetting(ArrayName, const char*, this->Superclass::SetArrayName(value))
-vtkParticleAOPictureSetting(ArrayId, int, this->Superclass::SetArrayId(value))
-vtkParticleAOPictureSetting(ArrayAccessMode, int, this->Superclass::SetArrayAccessMode(value))
-vtkParticleAOPictureSetting(ArrayComponent, int, this->Superclass::SetArrayComponent(value))
-vtkParticleAOPictureSetting(FieldDataTupleId, vtkIdType, this->Superclass::SetFieldDataTupleId(value))
-vtkParticleAOPictureSetting(AOOnly, bool,
-  if (this->AOOnly != value) { this->AOOnly = value; this->Modified(); })
-vtkParticleAOPictureSetting(MeasureTimes, bool,
-  if (this->MeasureTimes != value) { this->MeasureTimes = value; this->Modified(); })
-#undef vtkParticleAOPictureSetting
-
-void vtkParticleAOMapper::SetScalarRange(double low, double high)
+std::string vtkParticleAOMapper::PictureSettings() const
 {
-  this->ColourSetting = true;
-  this->Superclass::SetScalarRange(low, high);
-  this->ColourSetting = false;
+  // The lookup table by address only (compared, never used).
+  std::ostringstream out;
+  out.precision(17);
+  out << static_cast<const void*>(this->LookupTable) << ' ' << this->ScalarVisibility << ' '
+      << this->ColorMode << ' ' << this->ScalarMode << ' ' << this->ScalarRange[0] << ' '
+      << this->ScalarRange[1] << ' ' << this->UseLookupTableScalarRange << ' '
+      << this->InterpolateScalarsBeforeMapping << ' ' << this->ArrayId << ' '
+      << this->ArrayComponent << ' ' << this->ArrayAccessMode << ' ' << this->FieldDataTupleId
+      << ' ' << this->AOOnly << ' ' << this->MeasureTimes << ' '
+      << (this->ArrayName ? this->ArrayName : "");
+  return out.str();
+}
+
+std::string vtkParticleAOMapper::AOSettings() const
+{
+  std::ostringstream out;
+  out.precision(17);
+  out << this->AOMode << ' ' << this->AORadius << ' ' << this->NumberOfCones << ' '
+      << this->ConeAperture << ' ' << this->ConeLevelBias << ' ' << this->ConePyramid << ' '
+      << this->NearFieldRays << ' ' << this->NearFieldLength << ' ' << this->SparseEstimate << ' '
+      << this->SurfaceCacheResolution << ' ' << this->SurfaceCacheMaxMemoryInBytes << ' '
+      << this->VoxelResolution << ' ' << this->RaysPerFrame << ' ' << this->TotalRays << ' '
+      << this->Radius << ' ' << this->RadiusArrayName;
+  return out.str();
 }
 
 bool vtkParticleAOMapper::ViewChanged(vtkRenderer* ren, vtkActor* act, const int size[2])

@@ -392,7 +392,7 @@ public:
    * Draw the accessibility A itself as grey (1 = white) instead of the shaded colour times A.
    * Like the colour settings below, it changes the picture, not A: it keeps the estimate.
    */
-  void SetAOOnly(bool aoOnly);
+  vtkSetMacro(AOOnly, bool);
   vtkGetMacro(AOOnly, bool);
   vtkBooleanMacro(AOOnly, bool);
   ///@}
@@ -467,34 +467,12 @@ public:
    * of each pass of the last render: G-buffer, scene build (0 when nothing was rebuilt), AO
    * estimate, and the final shaded impostors.
    */
-  void SetMeasureTimes(bool measure);
+  vtkSetMacro(MeasureTimes, bool);
   vtkGetMacro(MeasureTimes, bool);
   double GetGBufferTime() const { return this->Times[0]; }
   double GetSceneBuildTime() const { return this->Times[1]; }
   double GetAOTime() const { return this->Times[2]; }
   double GetShadeTime() const { return this->Times[3]; }
-  ///@}
-
-  ///@{
-  /**
-   * vtkMapper's colour settings change the colours, not A: they mark the mapper modified (its
-   * VBO's colours are rebuilt) but keep the AO estimate, the ray-cast accumulation and the
-   * surface cache, as an edit of the lookup table's colours does. Every other change of the
-   * mapper (Modified) starts the AO again.
-   */
-  void SetScalarVisibility(vtkTypeBool visible) override;
-  void SetColorMode(int mode) override;
-  void SetScalarMode(int mode) override;
-  using Superclass::SetScalarRange;
-  void SetScalarRange(double low, double high) override;
-  void SetUseLookupTableScalarRange(vtkTypeBool use) override;
-  void SetInterpolateScalarsBeforeMapping(vtkTypeBool interpolate) override;
-  void SetArrayName(const char* name) override;
-  void SetArrayId(int id) override;
-  void SetArrayAccessMode(int mode) override;
-  void SetArrayComponent(int component) override;
-  void SetFieldDataTupleId(vtkIdType id) override;
-  void Modified() override;
   ///@}
 
   void RenderPiece(vtkRenderer* ren, vtkActor* act) override;
@@ -568,11 +546,23 @@ private:
   bool UpdateScene(vtkOpenGLRenderWindow* window, vtkPolyData* input);
   /// Whether the view (or a setting, the scene, the viewport's size) changed since the estimate
   /// started: then it starts again (the rays accumulated so far are dropped).
-  /// What A depends on among the mapper's own times: its modifications but those of the colour
-  /// settings and the lookup table (vtkMapper::GetMTime adds that one), and its clipping planes'.
+  /**
+   * The time of the last change of the mapper that A depends on, read at a render: a change of
+   * the mapper's own time (its settings, its clipping planes; not its lookup table's, which
+   * vtkMapper::GetMTime adds) counts unless it changed only the picture. The picture's settings
+   * (vtkMapper's colour settings, another lookup table, AOOnly, MeasureTimes) change the colours,
+   * not A: a recolouring (ParaView's Color By, a colour map edit) keeps the AO estimate, the
+   * ray-cast accumulation and the surface cache. vtkMapper sets some of them through functions
+   * that are not virtual (SetLookupTable, ColorByArrayComponent, which marks the mapper modified
+   * before it changes the array), so the change is read from the values at the render.
+   */
   vtkMTimeType AOSettingsTime();
-  vtkTimeStamp AOTime;        // the last Modified outside a colour setting
-  bool ColourSetting = false; // within one
+  std::string PictureSettings() const; // as text
+  std::string AOSettings() const;      // the mapper's AO settings, as text
+  vtkTimeStamp AOTime;
+  vtkMTimeType SeenTime = 0; // the mapper's own time, its picture and AO settings at the last read
+  std::string SeenPicture;
+  std::string SeenAO;
   bool ViewChanged(vtkRenderer* ren, vtkActor* act, const int size[2]);
   /// The impostors into the G-buffer (colour, normals, depth), without the actor's render passes.
   void RenderGBuffer(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkActor* act);

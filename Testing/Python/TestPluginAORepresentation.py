@@ -20,7 +20,8 @@ import tempfile
 
 import numpy as np
 from paraview import servermanager
-from paraview.simple import (Calculator, CreateView, Delete, GroupDatasets, LoadPlugin, MergeBlocks,
+from paraview.simple import (Calculator, ColorBy, CreateView, Delete, GetColorTransferFunction, GroupDatasets,
+                             LoadPlugin, MergeBlocks,
                              OpenDataFile, OutputPort, PointSource, ProgrammableSource,
                              Render, SaveData, SaveScreenshot, Show, Transform, UpdatePipeline)
 
@@ -219,6 +220,32 @@ while not mapper.IsConverged() and renders < 8:
     renders += 1
 print(f"progressive Ray Cast: {mapper.GetNumberOfAccumulatedRays()} rays per pixel after {renders} renders")
 check(mapper.IsConverged() and renders == 4, "progressive Ray Cast reaches Total Rays in 4 renders of 8 rays")
+# The user recolours the converged view: shaded, coloured by an array, then another colour map
+# preset. The picture changes; the rays are kept (colours are not A). One ray a render, so that
+# a restart could not converge again within the screenshots' renders.
+display.RaysPerFrame = 1
+renders = 0
+while (renders == 0 or not mapper.IsConverged()) and renders < 40:
+    Render(view)
+    renders += 1
+# (A screenshot of a view whose rays restarted would converge again: SaveScreenshot renders
+# until converged. So the rays are read after a plain Render.)
+display.AOOnly = 0
+ColorBy(display, ("POINTS", "bfactor"))
+display.RescaleTransferFunctionToDataRange(False, True)
+Render(view)
+kept = mapper.GetNumberOfAccumulatedRays()
+_, before = screenshot(view, "ray_bfactor")
+check(GetColorTransferFunction("bfactor").ApplyPreset("Viridis (matplotlib)", True), "the Viridis preset exists")
+Render(view)
+kept = min(kept, mapper.GetNumberOfAccumulatedRays())
+_, after = screenshot(view, "ray_bfactor_viridis")
+check(kept == 32 and float(np.mean(np.abs(after - before))) > 5.0,
+      f"Ray Cast recoloured (shaded, by bfactor, then the Viridis preset): the picture changes "
+      f"(mean {float(np.mean(np.abs(after - before))):.1f} grey levels), the 32 rays are kept "
+      f"(at least {kept} after each render)")
+ColorBy(display, None)
+display.AOOnly = 1
 
 # Coloured by an array through ParaView's lookup table (InterpolateScalarsBeforeMapping is on
 # by default in ParaView: it crashed VTK's sphere mapper).
