@@ -287,7 +287,8 @@ public:
    * spheres need more than SurfaceCacheMaxMemoryInBytes, only the spheres that views show large
    * enough on screen get tiles (see there). Scenes of 2^24 spheres or more are drawn without it
    * (GetSurfaceCacheUsed). With the cache on,
-   * SparseEstimate has no effect. Why 32: at 16 the proteins' small visible patches between
+   * SparseEstimate applies only to the renders drawn without it (a new key's first view, a view
+   * the cache's memory cannot hold). Why 32: at 16 the proteins' small visible patches between
    * creases are interpolated too coarsely (il2: RMSE 0.037, largest error 0.36, against the
    * suite's 0.03 / 0.25; at 24 0.0299); at 32 the accuracy suite is as without the cache or
    * better. On 1tii at 1024² a turning camera's frames take 1.1-1.4 x vtkSSAOPass-32's; a cold
