@@ -391,7 +391,8 @@ public:
   ///@{
   /**
    * Draw the accessibility A itself as grey (1 = white) instead of the shaded colour times A.
-   * Like the colour settings below, it changes the picture, not A: it keeps the estimate.
+   * It changes the picture, not A: like recolouring (vtkMapper's colour settings, the lookup
+   * table), it keeps the AO estimate, the ray-cast accumulation and the surface cache.
    */
   vtkSetMacro(AOOnly, bool);
   vtkGetMacro(AOOnly, bool);

@@ -46,8 +46,6 @@ public:
   SurfaceCache(const SurfaceCache&) = delete;
   SurfaceCache& operator=(const SurfaceCache&) = delete;
 
-  /// The memory a cache takes by default (vtkParticleAOMapper::SurfaceCacheMaxMemoryInBytes).
-  static constexpr std::size_t DefaultMaxBytes = std::size_t(256) << 20;
   /// The tiles a pool holds at first (it grows in the frame that needs more: one copy).
   static constexpr std::size_t FirstPoolTiles = 256;
   /// The coarse map's edge for a fine map of edge `edge`.
