@@ -130,14 +130,16 @@ public:
   /**
    * ConeTraced: how many pyramid levels finer than the cone's footprint each sample reads
    * (default 0: the footprint's own level). The pyramid holds mean densities, so a thin closed
-   * layer of spheres (a shell, a membrane) is diluted in coarse voxels and cones see through it
-   * beyond the near field: inside a shell one sphere thick A = 0.38 with the defaults where the
-   * truth is 0 (TestAOMapper.py's closed case). 1 level finer gives 0.041 (2: 0.000), at the
-   * price of darker compact molecules: the accuracy suite's worst RMSE at the larger AO radius
-   * goes from 0.029 to 0.042 on il2.pdb and 0.036 on adk (RESULTS.md, "The surface cache in
-   * interactive renders"). So for membranes and vesicles set 1; DirectionalOpacity with 0.5
-   * gives 0.026. With a near field (NearFieldRays > 0) the cones beyond it read one level finer
-   * than this bias says.
+   * layer of spheres (a shell, a membrane) is diluted in coarse voxels and cones see through it:
+   * inside a shell one sphere thick the cones alone give A = 0.68 where the truth is 0
+   * (TestAOMapper.py's closed case). With the defaults the near field covers that case (a point
+   * whose near field is empty and whose every cone meets something is traced exactly up to
+   * AORadius: A = 0.000; NearFieldLength). A layer seen from a point with neighbours of its own
+   * is still the cones' (before that extension, the same shell gave 0.38 with the defaults, and
+   * 1 level finer 0.041, 2: 0.000, at the price of darker compact molecules: the accuracy
+   * suite's worst RMSE at the larger AO radius went from 0.029 to 0.042 on il2.pdb and 0.036 on
+   * adk; RESULTS.md, "The surface cache in interactive renders"). With a near field
+   * (NearFieldRays > 0) the cones beyond it read one level finer than this bias says.
    */
   vtkSetClampMacro(ConeLevelBias, double, 0.0, 4.0);
   vtkGetMacro(ConeLevelBias, double);
@@ -213,12 +215,18 @@ public:
    * of the largest particle radius, at most AORadius; default 2.5) of the surface, A is not read
    * from the pyramid but from NearFieldRays (0...32, default 32; 0 = none: cones from the
    * surface) fixed, cosine-weighted, stratified rays against the spheres of the hash grid. Each
-   * ray is a thin cone (half as wide as its share of the hemisphere); a sphere covers the part of
-   * it that its disc overlaps (of the part of the sphere a ray enters within NearFieldLength: the
-   * cones beyond see the rest), so the estimate is smooth, not noisy. The covers of all rays by
-   * one sphere come from a table indexed by the sphere's direction and angular size (made once
-   * per number of rays, 0.1-0.2 s), one texture fetch per sphere: the number of rays costs
-   * almost nothing, the walk through the hash grid around each pixel is the near field's cost.
+   * ray is a thin cone (half as wide as its share of the hemisphere) cut into 4 quarters; a
+   * sphere covers the quarters that its disc covers (of the part of the sphere a ray enters
+   * within NearFieldLength: the cones beyond see the rest), and a ray is as open as its quarters
+   * no sphere covers, so the spheres' union closes it and the estimate is smooth, not noisy.
+   * The quarters one sphere covers come from a table indexed by its direction and angular size
+   * (made once per number of rays, 0.05-0.15 s), one texture fetch per sphere: the number of
+   * rays costs almost nothing, the walk through the hash grid around each pixel is the near
+   * field's cost. Where no quarter is covered within NearFieldLength and yet every cone beyond
+   * meets something (the point is enclosed: a vesicle, a cavity), the near field runs again up
+   * to AORadius if it meets at most about 2,000 spheres and rows of cells (a closed shell one
+   * sphere thick 4.2 radii away: A 0.40 -> 0.000; shells 5-10 radii away 0.00-0.04; none of the
+   * proteins' pixels, so their frames are unchanged; RESULTS.md, "A far closed layer").
    * Each ray belongs to the closest cone, which continues it beyond NearFieldLength through the
    * pyramid (one level finer than without a near field); A = mean over the rays of (near
    * openness x far transmittance of its cone). The near field is where most of the occlusion of

@@ -2,48 +2,58 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace particleao
 {
 
 namespace
 {
-// The area of the intersection of two discs of radii a, b whose centres are c apart.
-double Lens(double a, double b, double c)
-{
-  const double pi = 3.14159265358979323846;
-  if (c >= a + b)
-  {
-    return 0.0;
-  }
-  if (c <= std::fabs(a - b))
-  {
-    const double m = std::min(a, b);
-    return pi * m * m;
-  }
-  const double ca = std::min(1.0, std::max(-1.0, (c * c + a * a - b * b) / (2.0 * c * a)));
-  const double cb = std::min(1.0, std::max(-1.0, (c * c + b * b - a * a) / (2.0 * c * b)));
-  const double k = (-c + a + b) * (c + a - b) * (c - a + b) * (c + a + b);
-  return a * a * std::acos(ca) + b * b * std::acos(cb) - 0.5 * std::sqrt(std::max(0.0, k));
-}
-}
+constexpr double Pi = 3.14159265358979323846;
 
-double NearRayCover(const float ray[3], const double w[3], double s, double tanHalfWidth)
+// The sample directions of one thick ray: NearCoverTable::SectorSamples per quarter of its disc
+// (4 rings of equal area x 4 azimuths within the quarter, the rings staggered), each unit.
+std::vector<double> SectorSamples(const float ray[3], double width)
 {
-  const double c = std::min(1.0, std::max(-1.0, ray[0] * w[0] + ray[1] * w[1] + ray[2] * w[2]));
-  if (s >= 1.0)
+  const int m = NearCoverTable::SectorSamples;
+  const double d[3] = { ray[0], ray[1], ray[2] };
+  double e1[3] = { 0.0, 0.0, 0.0 };
+  e1[std::fabs(d[0]) < 0.6 ? 0 : 1] = 1.0;
+  const double k = e1[0] * d[0] + e1[1] * d[1] + e1[2] * d[2];
+  double l = 0.0;
+  for (int a = 0; a < 3; ++a)
   {
-    return c > 0.0 ? 1.0 : 0.0; // the point inside the sphere: the half space towards it
+    e1[a] -= k * d[a];
+    l += e1[a] * e1[a];
   }
-  const double angle = std::acos(c);       // from the ray to the sphere's centre
-  const double radius = std::asin(s);      // the sphere's angular radius
-  if (tanHalfWidth <= 0.0)
+  for (double& x : e1)
   {
-    return angle < radius ? 1.0 : 0.0; // a binary ray
+    x /= std::sqrt(l);
   }
-  const double pi = 3.14159265358979323846;
-  const double width = std::atan(tanHalfWidth);
-  return std::min(1.0, Lens(width, radius, angle) / (pi * width * width));
+  const double e2[3] = { d[1] * e1[2] - d[2] * e1[1], d[2] * e1[0] - d[0] * e1[2],
+    d[0] * e1[1] - d[1] * e1[0] };
+  std::vector<double> samples;
+  for (int sector = 0; sector < NearCoverTable::Levels; ++sector)
+  {
+    for (int j = 0; j < m; ++j)
+    {
+      const int ring = j / 4;
+      const double off = std::tan(std::sqrt((ring + 0.5) / (m / 4)) * width);
+      const double phi = (sector + (j % 4 + 0.25 + 0.5 * (ring % 2)) / 4.0) * 0.5 * Pi;
+      double v[3], n2 = 0.0;
+      for (int a = 0; a < 3; ++a)
+      {
+        v[a] = d[a] + off * (std::cos(phi) * e1[a] + std::sin(phi) * e2[a]);
+        n2 += v[a] * v[a];
+      }
+      for (double x : v)
+      {
+        samples.push_back(x / std::sqrt(n2));
+      }
+    }
+  }
+  return samples;
+}
 }
 
 void NearCoverDirectionBin(const double w[3], int& u, int& v)
@@ -94,17 +104,23 @@ NearCoverTable MakeNearCoverTable(const std::vector<float>& rays, double tanHalf
   const int d = NearCoverTable::DirectionBins;
   const int sizes = NearCoverTable::SizeBins;
   const int levels = NearCoverTable::Levels;
+  const int m = NearCoverTable::SectorSamples;
   const int count = std::min(32, static_cast<int>(rays.size() / 3));
   table.Planes.assign(static_cast<size_t>(d) * d * sizes * levels, 0u);
   const double width = tanHalfWidth > 0.0 ? std::atan(tanHalfWidth) : 0.0;
+  std::vector<std::vector<double>> samples;
+  for (int r = 0; r < count; ++r)
+  {
+    samples.push_back(SectorSamples(&rays[3 * r], width));
+  }
   for (int k = 0; k < sizes; ++k)
   {
     const double s = static_cast<double>(k) / (sizes - 1);
     // Rays farther than (radius + width) from w are not covered, those within (radius - width)
-    // wholly: only the rest need the lens.
+    // wholly: only the rest need their samples.
     const double radius = std::asin(std::min(1.0, s));
-    const double pi = 3.14159265358979323846;
-    const double none = radius + width >= pi ? -2.0 : std::cos(radius + width);
+    const double cosRadius = std::cos(radius);
+    const double none = radius + width >= Pi ? -2.0 : std::cos(radius + width);
     const double all = radius > width ? std::cos(radius - width) : 2.0;
     for (int v = 0; v < d; ++v)
     {
@@ -116,15 +132,30 @@ NearCoverTable MakeNearCoverTable(const std::vector<float>& rays, double tanHalf
         for (int r = 0; r < count; ++r)
         {
           const double c = rays[3 * r] * w[0] + rays[3 * r + 1] * w[1] + rays[3 * r + 2] * w[2];
-          if (s < 1.0 && c <= none)
+          const bool inside = s >= 1.0; // the half space towards w
+          const bool binary = width <= 0.0;
+          if (inside || binary || c > all)
+          {
+            const bool hit = inside ? c > 0.0 : (binary ? c > cosRadius : true);
+            for (int p = 0; p < levels && hit; ++p)
+            {
+              cell[p] |= 1u << r;
+            }
+            continue;
+          }
+          if (c <= none)
           {
             continue;
           }
-          const double cover =
-            s < 1.0 && c > all ? 1.0 : NearRayCover(&rays[3 * r], w, s, tanHalfWidth);
           for (int p = 0; p < levels; ++p)
           {
-            if (cover >= (p + 0.5) / levels)
+            int hits = 0;
+            for (int j = 0; j < m; ++j)
+            {
+              const double* q = &samples[r][3 * (m * p + j)];
+              hits += q[0] * w[0] + q[1] * w[1] + q[2] * w[2] > cosRadius;
+            }
+            if (hits >= NearCoverTable::SectorThreshold)
             {
               cell[p] |= 1u << r;
             }

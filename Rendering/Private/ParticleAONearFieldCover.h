@@ -1,25 +1,31 @@
 /**
  * @file ParticleAONearFieldCover.h
- * @brief The near field's cover table: which of the near-field rays a sphere covers, and how
- * much, from the sphere's direction and angular size as seen from the surface point alone.
+ * @brief The near field's cover table: which parts of the near-field rays a sphere covers, from
+ * the sphere's direction and angular size as seen from the surface point alone.
  *
  * The near field of cone tracing (glsl/ParticleAOConeTracedEstimatorNearField.glsl) casts n <= 32
  * fixed thick rays in the (b1, b2, n) frame of the surface: ray k is the cone of angular radius
- * atan(T) around d_k. A sphere seen in the unit direction w at angular radius asin(s)
- * (s = r / |centre - p|) covers the fraction of the ray's disc that its own disc overlaps: the
- * two discs' lens, with the angle between d_k and w as the centres' distance, over the ray's disc
- * (flat discs of those angular radii: exact for small ones, and the sphere's disc is exact on the
- * unit sphere of directions). s >= 1 (the point inside the sphere) closes the rays of the half
- * space towards w. T = 0: binary rays (covered where angle(d_k, w) < asin(s)). The ray's openness
- * is 1 - the largest cover of the spheres it meets.
+ * atan(T) around d_k. Its disc of directions is cut into 4 quarters (about d_k, in a frame of
+ * d_k's own), and each quarter is sampled by SectorSamples directions (4 rings of equal area x
+ * 4 azimuths). A sphere seen in the unit direction w at angular radius asin(s) (s = r / |centre
+ * - p|) covers a quarter where at least SectorThreshold of its samples point into the sphere.
+ * s >= 1 (the point inside the sphere) closes the rays of the half space towards w. T = 0:
+ * binary rays (every quarter covered where angle(d_k, w) < asin(s)).
  *
- * The table samples cover over (w, s): w by an octahedral map of the unit sphere
+ * The table samples this over (w, s): w by an octahedral map of the unit sphere
  * (DirectionBins^2 cells, the cell of w as NearCoverDirectionBin computes it), s in SizeBins
- * steps from 0 to 1 (the nearest, NearCoverSizeBin). Each cell holds cover quantised to
- * quarters as 4 bit planes of 32 rays (plane p has bit k where cover_k >= (p + 1/2) / 4), so the
- * largest cover over spheres is the bitwise OR of their cells, and the openness summed over a
- * set of rays m is |m| - (sum over planes of popcount(plane & m)) / 4. One texture fetch and an
- * OR per sphere stand for the per-ray tests: the cost no longer grows with the rays.
+ * steps from 0 to 1 (the nearest, NearCoverSizeBin). Each cell holds 4 bit planes of 32 rays
+ * (plane p has bit k where the sphere covers quarter p of ray k), so the spheres' union is the
+ * bitwise OR of their cells: a ray half covered by one sphere and half by another is closed,
+ * as the ray caster sees it (a layer of overlapping spheres closes every ray that crosses it).
+ * The openness summed over a set of rays m is |m| - (sum over planes of popcount(plane & m)) / 4.
+ * One texture fetch and an OR per sphere stand for the per-ray tests: the cost does not grow
+ * with the rays.
+ *
+ * SectorThreshold (9 of 16) was chosen on the AO accuracy suite; the quarters' former
+ * alternative, each ray's largest single-sphere cover in quarters, missed unions (a closed shell
+ * one sphere thick traced by the near field: A 0.17 inside against 0.00 now) and was no better
+ * elsewhere (RESULTS.md, "The near field's union").
  */
 #ifndef ParticleAONearFieldCover_h
 #define ParticleAONearFieldCover_h
@@ -34,14 +40,12 @@ struct NearCoverTable
 {
   static constexpr int DirectionBins = 64; ///< octahedral cells per axis
   static constexpr int SizeBins = 64;      ///< s = 0, 1/63, ..., 1
-  static constexpr int Levels = 4;         ///< bit planes (cover in quarters)
+  static constexpr int Levels = 4;         ///< bit planes (the rays' quarters)
+  static constexpr int SectorSamples = 16;  ///< sample directions per quarter of a ray
+  static constexpr int SectorThreshold = 9; ///< samples in the sphere that cover a quarter
   /// 4 words (the planes) per cell; cells x (octahedral u) fastest, then v, then s.
   std::vector<std::uint32_t> Planes;
 };
-
-/// The cover of the thick ray `ray` (unit) of half-width tan `tanHalfWidth` by a sphere in the
-/// unit direction `w` at s = r / distance (>= 1: the point inside it).
-double NearRayCover(const float ray[3], const double w[3], double s, double tanHalfWidth);
 
 /// The octahedral cell (u, v) of the unit direction w: as the shader computes it.
 void NearCoverDirectionBin(const double w[3], int& u, int& v);

@@ -14,6 +14,11 @@
 // uNearLength of the surface, against the spheres, as 4 bit planes), cone i starts at uFarStart (that
 // length, in voxels) from the surface point itself, and w_i is the summed openness of its rays
 // over the number of rays: A = mean over rays of (open near) x (the far transmittance of its cone).
+// Where the near field is all open (the point faces empty space) but every cone meets something
+// (the point is enclosed), the near field is run again up to the AO radius and gives A alone:
+// an enclosing layer far away is what the pyramid's mean dilutes most.
+// Beyond a near field the steps' opacities are partly correlated (FAR_CORRELATION): a body that
+// covers part of a cone's cross-section covers much the same part at its next step.
 
 uniform sampler3D uPyramid; // the density pyramid, or the directional one
 uniform vec3 uInvPaddedDims; // 1 / texture level-0 dimensions
@@ -38,8 +43,8 @@ vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
 #if PARTICLEAO_NEAR_RAYS > 0
   // Beyond the loop budget (a pile of coincident spheres), cones from the surface instead.
   uvec4 closed;
-  bool nearDone =
-    ParticleAONearField(p * uVoxelSize + uVoxelToGrid + n * (1e-3 * uMaxRadius), n, b1, b2, closed);
+  vec3 near = p * uVoxelSize + uVoxelToGrid + n * (1e-3 * uMaxRadius);
+  bool nearDone = ParticleAONearField(near, n, b1, b2, uNearLength, uBudget, false, closed);
   if (nearDone)
   {
     origin = p;
@@ -52,6 +57,7 @@ vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
   // levels, and opacity scaled by 0.8-0.9, trade the drum against the proteins).
   float lodBias = uLodBias + (nearDone ? 1.0 : 0.0);
   float A = 0.0;
+  float leastOpacity = 1.0; // of the cones traced
   for (int i = 0; i < uCones; ++i)
   {
     float weight = uConeWeights[i];
@@ -101,10 +107,49 @@ vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
       float rho = clamp(textureLod(uPyramid, q * uInvPaddedDims, lod).r, 0.0, 1.0);
 #endif
       float alpha = 1.0 - pow(1.0 - rho, step / exp2(lod));
-      opacity += (1.0 - opacity) * alpha;
+      // FAR_CORRELATION: the share of a step's opacity that coincides with what the steps
+      // before it already cover (0: independent steps, the product of transmittances; 1: the
+      // largest). Measured beyond a near field on the accuracy suite's larger radius (worst
+      // RMSE il2 / adk / drum; mean error): 0: 0.0297 / 0.0283 / 0.0285, -0.009 / -0.010 /
+      // -0.011; 0.15: 0.0289 / 0.0280 / 0.0280; 0.3: 0.0285 / 0.0278 / 0.0282, -0.005 / -0.008
+      // / -0.006 (the drum's largest error 0.17 -> 0.20). Checked on BenchmarkConePyramid's
+      // scenes, which did not choose it (0 -> 0.3, the pyramid Automatic picks): the RSA
+      // packing 0.0728 -> 0.0580, 1tii 0.0291 -> 0.0291, rho 0.0284 -> 0.0282.
+      const float FAR_CORRELATION = 0.3;
+      float c = nearDone ? FAR_CORRELATION : 0.0;
+      opacity = mix(opacity + (1.0 - opacity) * alpha, max(opacity, alpha), c);
       t += step;
     }
     A += weight * (1.0 - min(opacity, 1.0));
+    leastOpacity = min(leastOpacity, opacity);
   }
+#if PARTICLEAO_NEAR_RAYS > 0
+  // The extension: where no ray's quarter is covered within uNearLength (the point faces empty
+  // space) and yet every cone beyond meets something (opacity at least EXTEND_ENCLOSED: the
+  // point is enclosed), the cones are least to be trusted: an enclosing layer far away, which
+  // the pyramid's mean dilutes. There the near field runs again up to the AO radius, if that
+  // takes at most EXTEND_BUDGET loop steps (rows of cells and spheres, counted first from the
+  // rows alone), and A is its openness. Measured: a closed shell one sphere thick of radius 6
+  // around a sphere of radius 1 (AO.closed), A inside 0.40 -> 0.000 (its walk takes 257-512
+  // steps); shells of radius 5-10 (417-1,667 spheres) 0.000-0.036, 12 (2,400) 0.10 (over the
+  // budget); no pixel extends on 1tii, il2, adk, rho or a random gas: a tenth of the proteins'
+  // pixels face empty space within the near field, but some cone of each leaves the molecule
+  // (RESULTS.md, "A far closed layer").
+  const float EXTEND_ENCLOSED = 0.1;
+  const uint EXTEND_BUDGET = 2048u;
+  if (nearDone && leastOpacity >= EXTEND_ENCLOSED && uFarStart < uAORadius &&
+    all(equal(closed, uvec4(0u))))
+  {
+    uvec4 whole;
+    uint budget = uBudget > 0u ? min(uBudget, EXTEND_BUDGET) : EXTEND_BUDGET;
+    float reach = uAORadius * uVoxelSize;
+    if (ParticleAONearField(near, n, b1, b2, reach, budget, true, whole) &&
+      ParticleAONearField(near, n, b1, b2, reach, budget, false, whole))
+    {
+      int quarters = bitCount(whole.x) + bitCount(whole.y) + bitCount(whole.z) + bitCount(whole.w);
+      A = 1.0 - 0.25 * float(quarters) / float(PARTICLEAO_NEAR_RAYS);
+    }
+  }
+#endif
   return vec4(A, 1.0, 0.0, 0.0);
 }

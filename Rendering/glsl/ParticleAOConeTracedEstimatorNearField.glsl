@@ -1,17 +1,19 @@
 // The near field of cone tracing, from the spheres themselves: PARTICLEAO_NEAR_RAYS (<= 32) fixed
 // thick rays (cosine-weighted, in the (b1, b2, n) frame of the surface) against the spheres of the
-// hash grid (glsl/ParticleAOSceneGPUHashGrid.glsl) within uNearLength of the point. A thick ray
-// is a thin cone; a sphere covers the part of it that its disc overlaps, and the ray's openness
-// is 1 - the largest cover of the spheres it meets. The covers of all rays by one sphere depend
-// only on the sphere's direction w from the point (in the surface frame) and on s, the sine of
-// its angular radius: they are read from a table (Private/ParticleAONearFieldCover.h: an
-// octahedral map of w by PARTICLEAO_NEAR_DIRECTION_BINS^2 cells x PARTICLEAO_NEAR_SIZE_BINS
-// steps of s, each cell's covers in quarters as 4 bit planes of the 32 rays), and the largest
-// cover over spheres is the OR of their cells: one fetch per sphere, whatever the number of rays.
-// One pass over the spheres with centres within uNearLength + r of p, in the box of the half
+// hash grid (glsl/ParticleAOSceneGPUHashGrid.glsl) within a length of the point (uNearLength, or
+// the whole AO radius where the caller extends it). A thick ray is a thin cone, cut into 4
+// quarters; a sphere covers the quarters that its disc covers, and the ray's openness is the
+// share of its quarters that no sphere covers (the spheres' union). The quarters one sphere
+// covers depend only on the sphere's direction w from the point (in the surface frame) and on s,
+// the sine of its angular radius: they are read from a table (Private/ParticleAONearFieldCover.h:
+// an octahedral map of w by PARTICLEAO_NEAR_DIRECTION_BINS^2 cells x PARTICLEAO_NEAR_SIZE_BINS
+// steps of s, each cell's quarters as 4 bit planes of the 32 rays), and the union over spheres is
+// the OR of their cells: one fetch per sphere, whatever the number of rays.
+// One pass over the spheres with centres within the length + r of p, in the box of the half
 // ball above the tangent plane, each row of cells cut to the ball and to the centres that may
-// reach above the plane; spheres out of reach, below the plane, or the pixel's own are skipped. The spheres' count is held to the loop budget uBudget (as the ray caster's): beyond it
-// the near field gives up and the caller traces cones from the surface instead.
+// reach above the plane; spheres out of reach, below the plane, or the pixel's own are skipped.
+// The spheres' count is held to a loop budget (the ray caster's, uBudget, or less): beyond it the
+// near field gives up and the caller traces cones from the surface instead.
 // Scene units: world units from the hash grid's origin.
 
 uniform highp usampler3D uNearCover;
@@ -30,12 +32,15 @@ ivec3 ParticleAONearCoverCell(vec3 w, float s)
   return ivec3(uv, int(min(s, 1.0) * float(PARTICLEAO_NEAR_SIZE_BINS - 1) + 0.5));
 }
 
-// The 4 bit planes of the rays' largest cover (plane p: the rays covered at least (p + 1/2) / 4).
-// Returns false when the spheres to test exceed the loop budget uBudget (then `closed` is partial).
-bool ParticleAONearField(vec3 p, vec3 n, vec3 b1, vec3 b2, out uvec4 closed)
+// The 4 bit planes of the rays' covered quarters, of the spheres within nearLength of p.
+// Returns false when the spheres to test exceed `budget` loop steps (0: none; then `closed` is
+// partial). With `countOnly` the rows' spheres are counted, not tested: whether the walk would
+// keep to the budget, at the rows' cost alone (`closed` stays empty).
+bool ParticleAONearField(vec3 p, vec3 n, vec3 b1, vec3 b2, float nearLength, uint budget,
+  bool countOnly, out uvec4 closed)
 {
   closed = uvec4(0u);
-  float reach = uNearLength + uMaxRadius;
+  float reach = nearLength + uMaxRadius;
   // The box of the half ball of radius `reach` above the tangent plane (an axis along n is cut
   // at the rim, reach sqrt(1 - n_a^2)), grown by r_max against n: a centre up to r_max below
   // the plane lies within r_max of a point of the half ball.
@@ -95,17 +100,17 @@ bool ParticleAONearField(vec3 p, vec3 n, vec3 b1, vec3 b2, out uvec4 closed)
       uint first = cellStarts[row + uint(x0)];
       uint end = cellStarts[row + uint(x1) + 1u];
       work += 1u + (end - first);
-      if (uBudget > 0u && work > uBudget)
+      if (budget > 0u && work > budget)
       {
         return false;
       }
-      for (uint i = first; i < end; ++i)
+      for (uint i = first; i < (countOnly ? first : end); ++i)
       {
         vec4 sphere = sortedParticles[i];
         vec3 oc = p - sphere.xyz;
         float oc2 = dot(oc, oc);
         float r2 = sphere.w * sphere.w;
-        float far = uNearLength + sphere.w;
+        float far = nearLength + sphere.w;
         // Out of reach, or below the tangent plane (the pixel's own sphere too: p lies on it, a
         // little outside, so oc is r along n).
         if (oc2 > far * far || dot(oc, n) > sphere.w)
@@ -113,17 +118,17 @@ bool ParticleAONearField(vec3 p, vec3 n, vec3 b1, vec3 b2, out uvec4 closed)
           continue;
         }
         // The sphere's direction from p in the surface frame, and the sine s of the angular
-        // radius of its part that a ray enters within uNearLength: its whole silhouette (r / d)
+        // radius of its part that a ray enters within nearLength: its whole silhouette (r / d)
         // when the tangent rays' length sqrt(d^2 - r^2) is within, else the circle where the
-        // sphere meets the ball of radius uNearLength around p (cos = (d^2 + L^2 - r^2) / 2dL),
+        // sphere meets the ball of radius nearLength around p (cos = (d^2 + L^2 - r^2) / 2dL),
         // so that the cones beyond see the rest. s >= 1 (p inside another sphere, where two
         // meet, within the depth's rounding) closes the half space towards it.
         float inv = inversesqrt(max(oc2, 1e-30));
         vec3 w = -vec3(dot(oc, b1), dot(oc, b2), dot(oc, n)) * inv;
         float s = sphere.w * inv;
-        if (oc2 - r2 > uNearLength * uNearLength)
+        if (oc2 - r2 > nearLength * nearLength)
         {
-          float c = (oc2 + uNearLength * uNearLength - r2) * inv / (2.0 * uNearLength);
+          float c = (oc2 + nearLength * nearLength - r2) * inv / (2.0 * nearLength);
           s = sqrt(max(0.0, 1.0 - c * c));
         }
         closed |= texelFetch(uNearCover, ParticleAONearCoverCell(w, s), 0);

@@ -1,9 +1,15 @@
 // The near field's cover table (Rendering/Private/ParticleAONearFieldCover.h) against covers
-// computed here in 3D, not from the flat discs the table's own code uses:
-//  - thick rays (16 and 32 of them, at the mapper's width): at 8,000 random (cell, ray) pairs,
-//    the cover the bit planes give (a quarter per plane) is within 1/8 (the quantisation) + 0.04
-//    of the fraction of the ray's cone of directions that hits the sphere, by Monte Carlo (2,304
-//    directions, stratified) against the sphere placed in space;
+// computed here in 3D, not from the table's own samples:
+//  - thick rays (16 and 32 of them, at the mapper's width), at 4,000 random (cell, ray) pairs:
+//    each quarter of the ray's cone of directions (its azimuths from the frame the header names)
+//    is covered in the table where Monte Carlo (stratified in solid angle, against the sphere
+//    placed in space) finds more than 9/16 + 0.15 of it in the sphere, and not where it finds
+//    less than 9/16 - 0.15; the ray's cover (a quarter per plane) is within 0.25 + 0.04 of the
+//    fraction of its cone that hits the sphere, and within 0.06 on average;
+//  - unions: 2,000 pairs of spheres on opposite sides of a thick ray, each covering most of it
+//    and both together all of it: the OR of their cells is within 0.08 on average of the
+//    fraction of the ray's cone that hits either sphere (each ray's largest single cover in
+//    quarters, the table's former contents, is 0.24 off);
 //  - binary rays: at every cell's centre direction and size step, each bit is whether the ray's
 //    axis passes within the sphere's radius of its centre;
 //  - the direction cells invert (the centre of cell (u, v) falls in (u, v)) and a random
@@ -60,13 +66,18 @@ void Centre(const double* w, double s, double* c)
   }
 }
 
-// The fraction of the cone of half-width atan(t) around d whose directions hit the sphere
-// (directions uniform in solid angle: 48 x 48 strata of cos and azimuth).
-double ConeCover(const float* d, const double* w, double s, double t)
+// The fraction of the cone of half-width atan(t) around d whose directions hit any of the
+// `spheres` (1 or 2: unit directions w, sizes s), over the quarter `quarter` of its azimuths
+// (-1: all), directions uniform in solid angle: 48 x 48 strata of cos and azimuth. The frame
+// (e1, e2, d) is the header's: e1 the x axis (y where |d_x| >= 0.6) made orthogonal to d.
+double ConeCover(const float* d, const double* const* w, const double* s, int spheres, double t,
+  int quarter = -1)
 {
-  double c[3];
-  Centre(w, s, c);
-  // A frame (e1, e2, d).
+  double c[2][3];
+  for (int k = 0; k < spheres; ++k)
+  {
+    Centre(w[k], s[k], c[k]);
+  }
   const double dz[3] = { d[0], d[1], d[2] };
   double e1[3] = { 0, 0, 0 };
   e1[std::fabs(dz[0]) < 0.6 ? 0 : 1] = 1.0;
@@ -83,6 +94,9 @@ double ConeCover(const float* d, const double* w, double s, double t)
   const double e2[3] = { dz[1] * e1[2] - dz[2] * e1[1], dz[2] * e1[0] - dz[0] * e1[2],
     dz[0] * e1[1] - dz[1] * e1[0] };
   const double cosMax = 1.0 / std::sqrt(1.0 + t * t);
+  const double pi = 3.14159265358979323846;
+  const double phi0 = quarter < 0 ? 0.0 : quarter * 0.5 * pi;
+  const double span = quarter < 0 ? 2.0 * pi : 0.5 * pi;
   int hits = 0;
   const int n = 48;
   for (int i = 0; i < n; ++i)
@@ -91,17 +105,23 @@ double ConeCover(const float* d, const double* w, double s, double t)
     const double st = std::sqrt(1.0 - ct * ct);
     for (int j = 0; j < n; ++j)
     {
-      const double phi = (j + 0.5) / n * 2.0 * 3.14159265358979323846;
+      const double phi = phi0 + (j + 0.5) / n * span;
       double v[3];
       for (int a = 0; a < 3; ++a)
       {
         v[a] = ct * dz[a] + st * (std::cos(phi) * e1[a] + std::sin(phi) * e2[a]);
       }
-      hits += Hits(v, c);
+      bool hit = false;
+      for (int q = 0; q < spheres; ++q)
+      {
+        hit = hit || Hits(v, c[q]);
+      }
+      hits += hit;
     }
   }
   return static_cast<double>(hits) / (n * n);
 }
+
 }
 
 int main()
@@ -120,11 +140,13 @@ int main()
       Check(table.Planes.size() == static_cast<size_t>(4) * d * d * sizes, "table size",
         static_cast<double>(table.Planes.size()));
       long mismatches = 0;
-      double worst = 0.0;
+      double worst = 0.0, total = 0.0;
       std::mt19937 pick(n);
       std::uniform_int_distribution<int> cells(0, d - 1), steps(0, sizes - 2), ray(0, n - 1);
+      std::normal_distribution<double> g;
       // The last step (s = 1) is the inside case, checked below.
       const int trials = t > 0.0 ? 4000 : d * d * (sizes - 1);
+      // (thick rays: the random cells)
       for (int trial = 0; trial < trials; ++trial)
       {
         int u = cells(pick), v = cells(pick), k = steps(pick), r = ray(pick);
@@ -161,17 +183,80 @@ int main()
           continue;
         }
         int planes = 0;
+        const double* ws[1] = { w };
         for (int p = 0; p < 4; ++p)
         {
-          planes += (cell[p] >> r) & 1u;
+          const bool bit = (cell[p] >> r) & 1u;
+          planes += bit;
+          const double quarter = ConeCover(&rays[3 * r], ws, &s, 1, t, p);
+          const double threshold = 9.0 / 16.0;
+          mismatches += (quarter > threshold + 0.15 && !bit) || (quarter < threshold - 0.15 && bit);
         }
-        const double error = std::fabs(0.25 * planes - ConeCover(&rays[3 * r], w, s, t));
+        const double error = std::fabs(0.25 * planes - ConeCover(&rays[3 * r], ws, &s, 1, t));
         worst = std::fmax(worst, error);
-        mismatches += error > 0.125 + 0.04;
+        total += error;
+        mismatches += error > 0.25 + 0.04;
       }
-      Check(mismatches == 0, "cells whose cover is not the ray's", mismatches);
-      std::printf("%d rays, width %.3f: largest cover error %.3f over %d cells\n", n, t, worst,
-        trials);
+      Check(mismatches == 0, "cells whose quarters are not the ray's", mismatches);
+      if (t > 0.0)
+      {
+        Check(total / trials < 0.06, "mean cover error", total / trials);
+      }
+      std::printf("%d rays, width %.3f: cover error largest %.3f, mean %.4f over %d cells\n", n,
+        t, worst, total / trials, trials);
+      if (t > 0.0)
+      {
+        // Unions: two spheres on opposite sides of ray q (their centres 0.9 of the ray's
+        // width off its axis, at a random azimuth; angular radius 1.4 widths): each covers most
+        // of the ray, both together all of it.
+        double unionError = 0.0;
+        const int pairs = 2000;
+        for (int trial = 0; trial < pairs; ++trial)
+        {
+          const int q = ray(pick);
+          const double width = std::atan(t);
+          const int size = particleao::NearCoverSizeBin(std::sin(1.4 * width));
+          const float* axis3 = &rays[3 * q];
+          double side[3] = { g(pick), g(pick), g(pick) };
+          const double along = side[0] * axis3[0] + side[1] * axis3[1] + side[2] * axis3[2];
+          double l = 0.0;
+          for (int a = 0; a < 3; ++a)
+          {
+            side[a] -= along * axis3[a];
+            l += side[a] * side[a];
+          }
+          double w2[2][3], s2[2];
+          int u2[2], v2[2], k2[2];
+          for (int a = 0; a < 2; ++a)
+          {
+            double raw[3];
+            for (int b = 0; b < 3; ++b)
+            {
+              raw[b] = std::cos(0.9 * width) * axis3[b] +
+                (a == 0 ? 1.0 : -1.0) * std::sin(0.9 * width) * side[b] / std::sqrt(l);
+            }
+            particleao::NearCoverDirectionBin(raw, u2[a], v2[a]);
+            particleao::NearCoverDirectionOfBin(u2[a], v2[a], w2[a]);
+            k2[a] = size;
+            s2[a] = static_cast<double>(size) / (sizes - 1);
+          }
+          int planes2 = 0;
+          for (int p = 0; p < 4; ++p)
+          {
+            std::uint32_t bits = 0u;
+            for (int a = 0; a < 2; ++a)
+            {
+              bits |= table.Planes[4 * ((static_cast<size_t>(k2[a]) * d + v2[a]) * d + u2[a]) + p];
+            }
+            planes2 += (bits >> q) & 1u;
+          }
+          const double* ws2[2] = { w2[0], w2[1] };
+          unionError += std::fabs(0.25 * planes2 - ConeCover(&rays[3 * q], ws2, s2, 2, t));
+        }
+        Check(unionError / pairs < 0.08, "mean cover error of two spheres' union", unionError / pairs);
+        std::printf("%d rays, width %.3f: two spheres' union, mean cover error %.4f over %d pairs\n",
+          n, t, unionError / pairs, pairs);
+      }
       // s = 1: the rays towards the sphere closed, the others open.
       for (int v = 0; v < d; ++v)
       {

@@ -52,10 +52,11 @@ SIZE = (128, 128)
 RAY_RMSE, RAY_MEAN, COVER = 0.02, 0.01, 0.005
 # (Data set, radius index) -> ConeTraced (RMSE, |mean error|, largest |A - reference| of a pixel)
 # bars: issue 18's RMSE 0.03 and largest error 0.25 everywhere. Measured (worst view, the
-# defaults: 9 cones, ConePyramid Automatic): il2 0.019 / 0.029 RMSE, adk 0.018 / 0.028, drum
-# 0.022 / 0.028; largest errors il2 0.13 / 0.15, adk 0.13 / 0.14, drum 0.16 / 0.17 (the far
-# field's); mean error of the worst view at the larger radius il2 -0.010, adk -0.012, drum
-# -0.013. With 6 cones the larger radius is 0.033 / 0.029 / 0.031 (il2 and the drum fail). The
+# defaults: 9 cones, ConePyramid Automatic): il2 0.019 / 0.0285 RMSE, adk 0.018 / 0.028, drum
+# 0.022 / 0.028; largest errors il2 0.13 / 0.16, adk 0.13 / 0.16, drum 0.18 / 0.20 (the far
+# field's); mean error of the worst view at the larger radius il2 -0.006, adk -0.009, drum
+# -0.011 (-0.010 / -0.012 / -0.013 before the far steps' correlation, RESULTS.md "A far closed
+# layer"). With 6 cones the larger radius is 0.033 / 0.029 / 0.031 (il2 and the drum fail). The
 # drum's larger radius is Automatic's DirectionalOpacity (its spheres do not overlap); with the
 # mean density (6 cones) it is 0.050 / 0.31 / +0.031 and fails. The proteins' mean errors were
 # -0.019 / -0.018 before the far footprints cleared the tangent plane by a quarter footprint.

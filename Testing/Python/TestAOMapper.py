@@ -88,7 +88,7 @@ CONE_ANALYTIC = 0.07  # MeanDensity: measured at most 0.043 (9 cones; 0.065 with
 # 0.092 under the floating sphere (6 or 9 cones): a solid sphere's crossed opacity counted again at
 # each overlapping step of a cone, where the step correction assumes an uncorrelated medium.
 CONE_ANALYTIC_DIRECTIONAL = 0.10
-CONE_CLOSED = 0.05  # 32 cones, 2 levels finer (measured 0.007); defaults: see case_closed
+CONE_CLOSED = 0.05  # issue 18's bar inside a closed shell (measured: the defaults 0.000; see case_closed)
 
 
 def case_open():
@@ -116,7 +116,8 @@ def case_open():
 
 
 def case_closed():
-    """A sphere inside a closed shell of overlapping spheres, seen from inside: A = 0."""
+    """A sphere inside a closed shell of overlapping spheres, seen from inside: A = 0, from VTK's
+    default camera direction and from three turned cameras with roll."""
     n = 600
     i = np.arange(n) + 0.5
     phi = np.arccos(1 - 2 * i / n)
@@ -125,47 +126,63 @@ def case_closed():
     centres = np.vstack([[0, 0, 0], shell])
     radii = np.concatenate([[1.0], np.full(n, 0.8)])
     v = View(spheres(centres, radii), size=(120, 120))  # every pixel sees the inside: rays of R = 8 radii
-    v.camera.SetPosition(0, 0, 3.5)
-    v.camera.SetFocalPoint(0, 0, 0)
-    v.camera.SetViewUp(0, 1, 0)
-    v.camera.SetViewAngle(60)
-    v.camera.SetClippingRange(0.1, 20)
     v.mapper.SetAORadius(8.0)
-    A = v.render_ao("RayCast", rays=256)
-    centre = v.around(A, [0, 0, 1.0], 2)
-    check(centre == 0.0, f"RayCast: point inside the shell, A = {centre:.4f} (exact 0)")
-    check(np.isfinite(A).all(), "RayCast: the shell fills the view")
-    # Cone tracing on a mean-density pyramid sees through a shell one sphere thick at coarse
-    # levels (documented at SetConeLevelBias): the shell is 4.2 radii away, beyond the exact near
-    # field (NearFieldLength 2.5), so with the defaults A is far from 0 (measured 0.38 with
-    # 9 cones, 0.52 with 6; cones only: 0.70): the shell's spheres overlap, so Automatic reads the
-    # mean density, which dilutes the layer. With 32 cones reading 2 levels finer it is within
-    # CONE_CLOSED.
-    A = v.render_ao("ConeTraced")
-    default = v.around(A, [0, 0, 1.0], 2)
-    check(default < 0.6, f"ConeTraced defaults: A = {default:.4f} inside the shell (known dilution, < 0.6)")
+    rng = np.random.default_rng(5)
+    views = [(np.array([0.0, 0.0, 1.0]), np.array([0.0, 1.0, 0.0]))]
+    for _ in range(3):
+        d = rng.normal(size=3)
+        d /= np.linalg.norm(d)
+        up = rng.normal(size=3)
+        up -= d * d.dot(up)
+        views.append((d, up / np.linalg.norm(up)))
+
+    def worst_inside(mode, **kw):
+        """The largest A, over the views, at the central sphere's points facing the camera and
+        36 degrees off it (up and sideways)."""
+        worst = 0.0
+        for d, up in views:
+            v.camera.SetPosition(*(3.5 * d))
+            v.camera.SetFocalPoint(0, 0, 0)
+            v.camera.SetViewUp(*up)
+            v.camera.SetViewAngle(60)
+            v.camera.SetClippingRange(0.1, 20)
+            A = v.render_ao(mode, **kw)
+            check(np.isfinite(A).all(), f"{mode}: the shell fills the view")
+            for p in (d, d + 0.6 * up, d - 0.6 * np.cross(d, up)):
+                worst = max(worst, v.around(A, list(p / np.linalg.norm(p)), 1))
+        return worst
+
+    worst = worst_inside("RayCast", rays=256)
+    check(worst == 0.0, f"RayCast: points inside the shell, largest A = {worst:.4f} (exact 0)")
+    # ConeTraced with the defaults: the shell is 4.2 radii away, beyond the near field
+    # (NearFieldLength 2.5), where the cones read a mean-density pyramid that dilutes a layer one
+    # sphere thick (the shell's spheres overlap, so Automatic reads the mean). But the near field
+    # there is empty and every cone meets the shell: the near field is extended to the AO radius
+    # (glsl/ParticleAOConeTracedEstimatorFS.glsl), and its rays' quarters close where the shell's
+    # spheres together cover them. Measured 0.0000; without the extension 0.45, with it but each
+    # ray's largest single cover (the cover table before) 0.18.
+    worst = worst_inside("ConeTraced")
+    check(worst <= CONE_CLOSED, f"ConeTraced defaults: largest A = {worst:.4f} inside the shell "
+          f"(exact 0, issue 18's bar {CONE_CLOSED})")
     check(v.mapper.GetConePyramidUsed() == v.mapper.MEAN_DENSITY, "Automatic: MeanDensity (overlapping spheres)")
-    # The directional opacity pyramid keeps the crossed shell opaque at coarse levels: with the
-    # other defaults A falls to a quarter (measured 0.089 with 9 cones, 0.19 with 6: the cones'
-    # gaps between the shell's spheres remain), and to 0.03 with 32 cones, without reading finer
-    # levels.
+    # The cones alone (no near field) see through the shell at coarse levels (documented at
+    # SetConeLevelBias; measured 0.68); the directional opacity pyramid keeps the crossed shell
+    # opaque at coarse levels (0.29; with 32 cones 0.13: the cones' gaps between the shell's
+    # spheres remain), and reading 2 levels finer with 32 cones closes it (0.006).
+    v.mapper.SetNearFieldRays(0)
+    default = worst_inside("ConeTraced")
+    check(default > 0.5, f"ConeTraced cones alone: A = {default:.4f} inside the shell (known dilution, > 0.5)")
     v.mapper.SetConePyramidToDirectionalOpacity()
-    A = v.render_ao("ConeTraced")
-    directional = v.around(A, [0, 0, 1.0], 2)
-    check(directional <= 0.15 and directional < default - 0.2,
-          f"ConeTraced DirectionalOpacity: A = {directional:.4f} inside the shell (<= 0.15, "
-          f"mean density's {default:.4f} - 0.2)")
-    v.mapper.SetNumberOfCones(32)
-    A = v.render_ao("ConeTraced")
-    centre = v.around(A, [0, 0, 1.0], 2)
-    check(abs(centre) <= CONE_CLOSED,
-          f"ConeTraced DirectionalOpacity, 32 cones: A = {centre:.4f} (exact 0, tolerance {CONE_CLOSED})")
+    directional = worst_inside("ConeTraced")
+    check(directional <= 0.4 and directional < default - 0.3,
+          f"ConeTraced cones alone, DirectionalOpacity: A = {directional:.4f} inside the shell "
+          f"(<= 0.4, mean density's {default:.4f} - 0.3)")
     v.mapper.SetConePyramidToMeanDensity()
     v.mapper.SetNumberOfCones(32)
     v.mapper.SetConeLevelBias(2.0)
-    A = v.render_ao("ConeTraced")
-    centre = v.around(A, [0, 0, 1.0], 2)
-    check(abs(centre) <= CONE_CLOSED, f"ConeTraced 32 cones, 2 levels finer: A = {centre:.4f} (exact 0, tolerance {CONE_CLOSED})")
+    worst = worst_inside("ConeTraced")
+    check(worst <= CONE_CLOSED, f"ConeTraced cones alone, 32 cones 2 levels finer: A = {worst:.4f} "
+          f"(exact 0, tolerance {CONE_CLOSED})")
 
 
 def case_analytic():
