@@ -35,29 +35,20 @@ uniform vec3 uVoxelToGrid;   // the voxel grid's corner in the hash grid's frame
 uniform int uConeRays[32];   // bit mask of the near-field rays (glsl/ParticleAOConeTracedEstimatorNearField.glsl) of cone i
 uniform float uFarStart;     // voxels along the cone before its first sample, with a near field
 
-vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
+// The cones from the surface point p (in voxels) along n, beyond a near field whose rays'
+// covered quarters are `closed` where nearDone, else from the surface. Returns A; leastOpacity
+// is the smallest opacity of the cones traced.
+float ParticleAOCones(vec3 p, vec3 n, vec3 b1, vec3 b2, bool nearDone, uvec4 closed,
+  out float leastOpacity)
 {
-  vec3 b1, b2;
-  ParticleAOBasis(n, b1, b2);
-  vec3 origin = p + n * uStartOffset;
-#if PARTICLEAO_NEAR_RAYS > 0
   // Beyond the loop budget (a pile of coincident spheres), cones from the surface instead.
-  uvec4 closed;
-  vec3 near = p * uVoxelSize + uVoxelToGrid + n * (1e-3 * uMaxRadius);
-  bool nearDone = ParticleAONearField(near, n, b1, b2, uNearLength, uBudget, false, closed);
-  if (nearDone)
-  {
-    origin = p;
-  }
-#else
-  const bool nearDone = false;
-#endif
+  vec3 origin = nearDone ? p : p + n * uStartOffset;
   // Beyond a near field the cones read one level finer (measured on the accuracy suite, R = 6
   // radii on the drum: worst RMSE 0.083 -> 0.056; proteins within 0.006; 0.5, 0.75 and 1.5
   // levels, and opacity scaled by 0.8-0.9, trade the drum against the proteins).
   float lodBias = uLodBias + (nearDone ? 1.0 : 0.0);
   float A = 0.0;
-  float leastOpacity = 1.0; // of the cones traced
+  leastOpacity = 1.0;
   for (int i = 0; i < uCones; ++i)
   {
     float weight = uConeWeights[i];
@@ -123,13 +114,22 @@ vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
     A += weight * (1.0 - min(opacity, 1.0));
     leastOpacity = min(leastOpacity, opacity);
   }
+  return A;
+}
+
+vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
+{
+  vec3 b1, b2;
+  ParticleAOBasis(n, b1, b2);
+  float leastOpacity;
 #if PARTICLEAO_NEAR_RAYS > 0
   // The extension: where no ray's quarter is covered within uNearLength (the point faces empty
   // space) and yet every cone beyond meets something (opacity at least EXTEND_ENCLOSED: the
   // point is enclosed), the cones are least to be trusted: an enclosing layer far away, which
   // the pyramid's mean dilutes. There the near field runs again up to the AO radius, if that
   // takes at most EXTEND_BUDGET loop steps (rows of cells and spheres, counted first from the
-  // rows alone), and A is its openness. Measured: a closed shell one sphere thick of radius 6
+  // rows alone: one call of the walk for both, so that the shader holds one copy of it),
+  // and A is its openness. Measured: a closed shell one sphere thick of radius 6
   // around a sphere of radius 1 (AO.closed), A inside 0.40 -> 0.000 (its walk takes 257-512
   // steps); shells of radius 5-10 (417-1,667 spheres) 0.000-0.036, 12 (2,400) 0.10 (over the
   // budget); no pixel extends on 1tii, il2, adk, rho or a random gas: a tenth of the proteins'
@@ -137,19 +137,36 @@ vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
   // (RESULTS.md, "A far closed layer").
   const float EXTEND_ENCLOSED = 0.1;
   const uint EXTEND_BUDGET = 2048u;
-  if (nearDone && leastOpacity >= EXTEND_ENCLOSED && uFarStart < uAORadius &&
-    all(equal(closed, uvec4(0u))))
+  vec3 near = p * uVoxelSize + uVoxelToGrid + n * (1e-3 * uMaxRadius);
+  float A = 1.0;
+  for (int pass = 0; pass < 3; ++pass)
   {
-    uvec4 whole;
-    uint budget = uBudget > 0u ? min(uBudget, EXTEND_BUDGET) : EXTEND_BUDGET;
-    float reach = uAORadius * uVoxelSize;
-    if (ParticleAONearField(near, n, b1, b2, reach, budget, true, whole) &&
-      ParticleAONearField(near, n, b1, b2, reach, budget, false, whole))
+    bool extended = pass > 0;
+    uvec4 closed;
+    bool done = ParticleAONearField(near, n, b1, b2, extended ? uAORadius * uVoxelSize : uNearLength,
+      extended ? (uBudget > 0u ? min(uBudget, EXTEND_BUDGET) : EXTEND_BUDGET) : uBudget, pass == 1,
+      closed);
+    if (pass == 0)
     {
-      int quarters = bitCount(whole.x) + bitCount(whole.y) + bitCount(whole.z) + bitCount(whole.w);
+      A = ParticleAOCones(p, n, b1, b2, done, closed, leastOpacity);
+      if (!done || leastOpacity < EXTEND_ENCLOSED || uFarStart >= uAORadius ||
+        any(notEqual(closed, uvec4(0u))))
+      {
+        break;
+      }
+    }
+    else if (!done)
+    {
+      break;
+    }
+    else if (pass == 2)
+    {
+      int quarters = bitCount(closed.x) + bitCount(closed.y) + bitCount(closed.z) + bitCount(closed.w);
       A = 1.0 - 0.25 * float(quarters) / float(PARTICLEAO_NEAR_RAYS);
     }
   }
+#else
+  float A = ParticleAOCones(p, n, b1, b2, false, uvec4(0u), leastOpacity);
 #endif
   return vec4(A, 1.0, 0.0, 0.0);
 }
