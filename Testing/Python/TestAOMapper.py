@@ -115,18 +115,23 @@ def case_open():
     check(not v.log["errors"] and not v.log["warnings"], "no errors or warnings")
 
 
-def case_closed():
-    """A sphere inside a closed shell of overlapping spheres, seen from inside: A = 0, from VTK's
-    default camera direction and from three turned cameras with roll."""
-    n = 600
+def closed_shell(radius=6.0):
+    """A sphere of radius 1 at the centre of a closed shell of `radius`, one sphere thick: a
+    Fibonacci lattice of overlapping spheres of radius 0.8, 600 of them at radius 6 (the same
+    spacing at other radii). Returns (centres, radii)."""
+    n = int(round(600 * (radius / 6.0) ** 2))
     i = np.arange(n) + 0.5
     phi = np.arccos(1 - 2 * i / n)
     theta = math.pi * (1 + 5**0.5) * i
-    shell = 6.0 * np.column_stack([np.cos(theta) * np.sin(phi), np.sin(theta) * np.sin(phi), np.cos(phi)])
-    centres = np.vstack([[0, 0, 0], shell])
-    radii = np.concatenate([[1.0], np.full(n, 0.8)])
-    v = View(spheres(centres, radii), size=(120, 120))  # every pixel sees the inside: rays of R = 8 radii
-    v.mapper.SetAORadius(8.0)
+    shell = radius * np.column_stack([np.cos(theta) * np.sin(phi), np.sin(theta) * np.sin(phi), np.cos(phi)])
+    return np.vstack([[0, 0, 0], shell]), np.concatenate([[1.0], np.full(n, 0.8)])
+
+
+def worst_inside_shell(v, mode, checked=True, **kw):
+    """The largest A that `v` (a View of closed_shell) shows at the central sphere's points facing
+    the camera and 36 degrees off it (up and sideways), over 4 cameras inside the shell: VTK's
+    default direction and 3 turned ones with roll. `checked`: check that the shell fills each
+    view."""
     rng = np.random.default_rng(5)
     views = [(np.array([0.0, 0.0, 1.0]), np.array([0.0, 1.0, 0.0]))]
     for _ in range(3):
@@ -135,22 +140,29 @@ def case_closed():
         up = rng.normal(size=3)
         up -= d * d.dot(up)
         views.append((d, up / np.linalg.norm(up)))
+    worst = 0.0
+    for d, up in views:
+        v.camera.SetPosition(*(3.5 * d))
+        v.camera.SetFocalPoint(0, 0, 0)
+        v.camera.SetViewUp(*up)
+        v.camera.SetViewAngle(60)
+        v.camera.SetClippingRange(0.1, 40)
+        A = v.render_ao(mode, **kw)
+        if checked:
+            check(np.isfinite(A).all(), f"{mode}: the shell fills the view")
+        for p in (d, d + 0.6 * up, d - 0.6 * np.cross(d, up)):
+            worst = max(worst, v.around(A, list(p / np.linalg.norm(p)), 1))
+    return worst
+
+
+def case_closed():
+    """A sphere inside a closed shell of overlapping spheres, seen from inside: A = 0, from VTK's
+    default camera direction and from three turned cameras with roll."""
+    v = View(spheres(*closed_shell()), size=(120, 120))  # every pixel sees the inside: rays of R = 8 radii
+    v.mapper.SetAORadius(8.0)
 
     def worst_inside(mode, **kw):
-        """The largest A, over the views, at the central sphere's points facing the camera and
-        36 degrees off it (up and sideways)."""
-        worst = 0.0
-        for d, up in views:
-            v.camera.SetPosition(*(3.5 * d))
-            v.camera.SetFocalPoint(0, 0, 0)
-            v.camera.SetViewUp(*up)
-            v.camera.SetViewAngle(60)
-            v.camera.SetClippingRange(0.1, 20)
-            A = v.render_ao(mode, **kw)
-            check(np.isfinite(A).all(), f"{mode}: the shell fills the view")
-            for p in (d, d + 0.6 * up, d - 0.6 * np.cross(d, up)):
-                worst = max(worst, v.around(A, list(p / np.linalg.norm(p)), 1))
-        return worst
+        return worst_inside_shell(v, mode, **kw)
 
     worst = worst_inside("RayCast", rays=256)
     check(worst == 0.0, f"RayCast: points inside the shell, largest A = {worst:.4f} (exact 0)")
