@@ -241,18 +241,22 @@ public:
    *  | none              | 0.066 0.071 | 0.068 0.072 | 0.138 0.151 | 1.3-1.45        |
    *  | 16, 2.5           | 0.032 -     | 0.028 -     | 0.039 -     | 2.2             |
    *  | 32, 2             | 0.022 0.056 | 0.018 0.054 | 0.022 0.056 | 2.0             |
-   *  | 32, 2.5           | 0.019 0.038 | 0.018 0.035 | 0.022 0.049 | 2.1-2.2         |
-   *  | 32, 3             | 0.019 0.033 | 0.018 0.028 | 0.022 0.045 | 2.3             |
-   * (the rows with 2 radii and 9 cones, 0.042 0.040 0.041 at the larger radius, were measured
-   * before the far cones' footprint was lifted off the tangent plane; RESULTS.md has both.)
-   * The default, 32 rays over 2.5 radii, keeps every view within RMSE 0.03 where the near field
-   * covers the AO radius (16 rays leave il2 at 0.032 and the drum at 0.039) and within 0.05 at
-   * the larger radius; 3 radii are more exact there (the proteins within 0.033) and about 9 %
-   * slower. The error left is the far field's at the larger radius (proteins too dark by about
-   * 0.015 on average, the drum's largest errors 0.33): the mean-density pyramid. The near field
-   * costs the walk through the hash grid around each pixel: 2.1-2.2 x SSAO-32 against 1.3-1.45 x
-   * without it on llvmpipe, so it misses issue 18's 1.5 x; NearFieldRays 0 is the fast, less
-   * exact choice (RESULTS.md, "The near field's cover table").
+   * (those three rows from before the far cones' footprint was lifted off the tangent plane,
+   * before the rays' quarters and 9 cones; RESULTS.md has them.) Measured again 2026-12-24:
+   *  | 32, 2.5 (default) | 0.019 0.029 | 0.018 0.028 | 0.022 0.028 | 1.88-1.93       |
+   *  | 32, 3             | 0.019 0.028 | 0.018 0.024 | 0.022 0.025 | 1.94            |
+   *  | 32, 4             | 0.019 0.023 | 0.018 0.020 | 0.022 0.023 | 2.12-2.15       |
+   *  | 32, 8 (covers R)  | 0.019 0.020 | 0.018 0.019 | 0.022 0.025 | as 4 (6: 2.14)  |
+   * (the frame at 1tii's default AO radius, 4 radii: a length of 4 covers it and no cone is
+   * traced). The default, 32 rays over 2.5 radii, keeps every view within RMSE 0.03 at both
+   * radii; a near field that covers the AO radius is as exact as the table of quarters allows
+   * (RMSE 0.019-0.025, largest errors 0.11-0.13 against 0.16-0.20) for 13 % more frame time at
+   * 1tii's default radius, and more for larger radii (the spheres walked grow as the cube of the
+   * length).
+   * The near field costs the walk through the hash grid around each pixel: 1.9-2.2 x SSAO-32
+   * against 1.3-1.45 x without it on llvmpipe, so it misses issue 18's 1.5 x; NearFieldRays 0 is
+   * the fast, less exact choice (RESULTS.md, "The near field's cover table", "A far closed
+   * layer").
    */
   vtkSetClampMacro(NearFieldRays, int, 0, 32);
   vtkGetMacro(NearFieldRays, int);
