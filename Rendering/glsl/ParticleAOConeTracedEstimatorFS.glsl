@@ -56,8 +56,8 @@ float ParticleAOCones(vec3 p, vec3 n, vec3 b1, vec3 b2, bool nearDone, uvec4 clo
 #if PARTICLEAO_NEAR_RAYS > 0
     if (nearDone)
     {
-      // The cone's near rays: their openness summed (each plane of `closed` a quarter of a
-      // ray's cover), each ray weighing 1 / PARTICLEAO_NEAR_RAYS.
+      // The cone's near rays: their openness summed (each plane of `closed` one quarter of
+      // every ray), each ray weighing 1 / PARTICLEAO_NEAR_RAYS.
       uint rays = uint(uConeRays[i]);
       int quarters = bitCount(closed.x & rays) + bitCount(closed.y & rays) +
         bitCount(closed.z & rays) + bitCount(closed.w & rays);
