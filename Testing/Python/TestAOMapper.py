@@ -515,10 +515,12 @@ def case_cone_vs_ray():
     rmse = float(np.sqrt(np.mean((A[mask] - ref[mask]) ** 2)))
     bias = float(np.mean(A[mask] - ref[mask]))
     print(f"ConeTraced vs RayCast: RMSE {rmse:.4f}, mean difference {bias:+.4f}")
-    # The accuracy suite's bars (TestAOAccuracy.py: RMSE 0.06, |mean| 0.04 on il2); measured
-    # RMSE 0.032, mean -0.008 (the far field's darkness, see there; 0.044, -0.020 with 16 rays).
-    check(rmse <= 0.06, f"RMSE {rmse:.4f} <= 0.06")
-    check(abs(bias) <= 0.04, f"|mean difference| {abs(bias):.4f} <= 0.04")
+    # Measured 2026-12-24 (the defaults: the near field's quarters, 9 cones): RMSE 0.027, mean
+    # -0.005 (the far field's slight darkness, TestAOAccuracy.py; RayCast's 1024 rays add their
+    # own noise, RMSE 0.011-0.014). Before: 0.032 / -0.008, and 0.044 / -0.020 with 16 rays. The
+    # bars leave 30 % above the RMSE measured.
+    check(rmse <= 0.035, f"RMSE {rmse:.4f} <= 0.035")
+    check(abs(bias) <= 0.015, f"|mean difference| {abs(bias):.4f} <= 0.015")
 
 
 def case_compose():

@@ -38,11 +38,13 @@ VIEWS = [(30, 0, 0), (40, 50, 40), (100, -60, 75)]
 STEPS = 4
 # Measured on this machine (llvmpipe; the printed table has every stop's numbers):
 SERIAL_RMSE = 0.005  # Cone Traced, representation vs serial mapper: measured 0.0000
-# Cone Traced (defaults, exact near field): measured RMSE 0.043-0.045 (cones only: 0.061-0.067)
-# and mean A 0.020-0.026 below the reference's (cones only: within 0.008, their errors of both
-# signs cancelled): the far field's pyramid makes compact molecules too dark (TestAOAccuracy.py).
-CONE_MEAN = 0.035    # Cone Traced (defaults) |mean A - reference's|
-CONE_RMSE = 0.06     # Cone Traced (defaults) vs reference
+# Cone Traced (defaults: the near field's quarters, 9 cones): measured 2026-12-24 RMSE
+# 0.0249-0.0259 and mean A 0.0036-0.0059 below the reference's (the first defaults with a near
+# field: 0.043-0.045 and 0.020-0.026; cones only: 0.061-0.067): the far field's pyramid makes
+# compact molecules a little too dark (TestAOAccuracy.py). The bars leave 40 % above the RMSE
+# measured; a camera bug of issue 13's kind (mean moved by 0.2) fails them by far.
+CONE_MEAN = 0.015    # Cone Traced (defaults) |mean A - reference's|
+CONE_RMSE = 0.035    # Cone Traced (defaults) vs reference
 RAY_MEAN = 0.01      # Ray Cast 1024 rays |mean A - reference's|: measured 0.0003
 RAY_RMSE = 0.02      # Ray Cast 1024 rays vs reference (1024 rays): measured 0.0136
 
