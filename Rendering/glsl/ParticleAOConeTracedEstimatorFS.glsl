@@ -127,9 +127,9 @@ vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
   // space) and yet every cone beyond meets something (opacity at least EXTEND_ENCLOSED: the
   // point is enclosed), the cones are least to be trusted: an enclosing layer far away, which
   // the pyramid's mean dilutes. There the near field runs again up to the AO radius, if that
-  // takes at most EXTEND_BUDGET loop steps (rows of cells and spheres, counted first from the
-  // rows alone: one call of the walk for both, so that the shader holds one copy of it),
-  // and A is its openness. Measured: a closed shell one sphere thick of radius 6
+  // takes at most EXTEND_BUDGET loop steps (rows of cells and spheres; beyond them the walk gives
+  // up and the cones' A stays), and A is its openness. Both walks are one call in a loop, so
+  // that the shader holds one copy of it. Measured: a closed shell one sphere thick of radius 6
   // around a sphere of radius 1 (AO.closed), A inside 0.40 -> 0.000 (its walk takes 257-512
   // steps); shells of radius 5-10 (417-1,667 spheres) 0.000-0.036, 12 (2,400) 0.10 (over the
   // budget); no pixel extends on 1tii, il2, adk, rho or a random gas: a tenth of the proteins'
@@ -139,30 +139,26 @@ vec4 ParticleAOEstimate(vec3 p, vec3 n, ivec2 pixel)
   const uint EXTEND_BUDGET = 2048u;
   vec3 near = p * uVoxelSize + uVoxelToGrid + n * (1e-3 * uMaxRadius);
   float A = 1.0;
-  for (int pass = 0; pass < 3; ++pass)
+  for (int pass = 0; pass < 2; ++pass)
   {
-    bool extended = pass > 0;
+    bool extended = pass == 1;
     uvec4 closed;
     bool done = ParticleAONearField(near, n, b1, b2, extended ? uAORadius * uVoxelSize : uNearLength,
-      extended ? (uBudget > 0u ? min(uBudget, EXTEND_BUDGET) : EXTEND_BUDGET) : uBudget, pass == 1,
-      closed);
-    if (pass == 0)
+      extended ? (uBudget > 0u ? min(uBudget, EXTEND_BUDGET) : EXTEND_BUDGET) : uBudget, closed);
+    if (extended)
     {
-      A = ParticleAOCones(p, n, b1, b2, done, closed, leastOpacity);
-      if (!done || leastOpacity < EXTEND_ENCLOSED || uFarStart >= uAORadius ||
-        any(notEqual(closed, uvec4(0u))))
+      if (done)
       {
-        break;
+        int quarters = bitCount(closed.x) + bitCount(closed.y) + bitCount(closed.z) + bitCount(closed.w);
+        A = 1.0 - 0.25 * float(quarters) / float(PARTICLEAO_NEAR_RAYS);
       }
-    }
-    else if (!done)
-    {
       break;
     }
-    else if (pass == 2)
+    A = ParticleAOCones(p, n, b1, b2, done, closed, leastOpacity);
+    if (!done || leastOpacity < EXTEND_ENCLOSED || uFarStart >= uAORadius ||
+      any(notEqual(closed, uvec4(0u))))
     {
-      int quarters = bitCount(closed.x) + bitCount(closed.y) + bitCount(closed.z) + bitCount(closed.w);
-      A = 1.0 - 0.25 * float(quarters) / float(PARTICLEAO_NEAR_RAYS);
+      break;
     }
   }
 #else

@@ -34,10 +34,9 @@ ivec3 ParticleAONearCoverCell(vec3 w, float s)
 
 // The 4 bit planes of the rays' covered quarters, of the spheres within nearLength of p.
 // Returns false when the spheres to test exceed `budget` loop steps (0: none; then `closed` is
-// partial). With `countOnly` the rows' spheres are counted, not tested: whether the walk would
-// keep to the budget, at the rows' cost alone (`closed` stays empty).
+// partial).
 bool ParticleAONearField(vec3 p, vec3 n, vec3 b1, vec3 b2, float nearLength, uint budget,
-  bool countOnly, out uvec4 closed)
+  out uvec4 closed)
 {
   closed = uvec4(0u);
   float reach = nearLength + uMaxRadius;
@@ -104,7 +103,7 @@ bool ParticleAONearField(vec3 p, vec3 n, vec3 b1, vec3 b2, float nearLength, uin
       {
         return false;
       }
-      for (uint i = first; i < (countOnly ? first : end); ++i)
+      for (uint i = first; i < end; ++i)
       {
         vec4 sphere = sortedParticles[i];
         vec3 oc = p - sphere.xyz;
