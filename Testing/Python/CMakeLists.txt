@@ -7,6 +7,14 @@ set(python_env
   "PARTICLEAO_DATA=${CMAKE_SOURCE_DIR}/Data"
   "PARTICLEAO_PLUGIN=$<TARGET_FILE:ParticleAO>")
 set(fail_on_vtk_messages "ERR\\|;WARN\\|;Traceback")
+# pvbatch and pvpython: off screen, and without ParaView's own X display test. That test opens an
+# X connection of its own and, when it fails (as about one in a dozen does here, see
+# shared/STACK.md), does not abort: the process goes on believing it cannot render. Under MPI that
+# rank then takes another delivery path than the others (it gathers data to rank 0 while they
+# composite), and the run hangs instead of failing. Without the test, a rank's only X connection
+# is its render window's, whose failure aborts with "bad X server connection", which
+# Utilities/ctest-retry-x.sh recognises.
+set(paraview_flags --force-offscreen-rendering --disable-xdisplay-test)
 
 # particleao_python_cases(<prefix> <script> CASES <case>... LABELS <label>... FAIL <regex>...):
 # one entry <prefix><case> a case, `/usr/bin/python3 <script> <case>` with python_env, its
@@ -29,7 +37,7 @@ function (particleao_paraview_script name script)
   foreach (exe IN ITEMS pvbatch pvpython)
     string(TOUPPER "${exe}" exe_var)
     add_test(NAME ${name}.${exe}
-      COMMAND "${${exe_var}}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
+      COMMAND "${${exe_var}}" ${paraview_flags} "${CMAKE_CURRENT_SOURCE_DIR}/${script}")
     set_tests_properties(${name}.${exe} PROPERTIES ENVIRONMENT "${python_env}"
       FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
     if (arg_LABELS)
@@ -85,9 +93,9 @@ set_tests_properties(Python.VDBWriter PROPERTIES ENVIRONMENT "${python_env}"
 find_program(PVBATCH pvbatch REQUIRED)
 find_program(PVPYTHON pvpython REQUIRED)
 add_test(NAME ParaView.PluginLoad.pvbatch
-  COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLoad.py")
+  COMMAND "${PVBATCH}" ${paraview_flags} "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLoad.py")
 add_test(NAME ParaView.PluginLoad.pvpython
-  COMMAND "${PVPYTHON}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLoad.py")
+  COMMAND "${PVPYTHON}" ${paraview_flags} "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginLoad.py")
 set_tests_properties(Python.VoxelizerErrors PROPERTIES ENVIRONMENT "${python_env}"
   FAIL_REGULAR_EXPRESSION "Traceback")
 set_tests_properties(Python.HashGrid Python.VoxelizerDensity Python.CoverageExactVsOverlap ParaView.PluginLoad.pvbatch ParaView.PluginLoad.pvpython
@@ -119,7 +127,7 @@ particleao_python_cases(Reader. TestReaders.py
 particleao_paraview_script(ParaView.AORepresentation TestPluginAORepresentation.py LABELS x)
 
 add_test(NAME ParaView.Readers.pvbatch
-  COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginReaders.py")
+  COMMAND "${PVBATCH}" ${paraview_flags} "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginReaders.py")
 set_tests_properties(ParaView.Readers.pvbatch PROPERTIES ENVIRONMENT "${python_env}"
   FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 
@@ -185,7 +193,7 @@ set(parallel_tmp "${CMAKE_CURRENT_BINARY_DIR}/parallel")
 file(MAKE_DIRECTORY "${parallel_tmp}")
 set(parallel_env ${python_env} "PARTICLEAO_TEST_TMP=${parallel_tmp}")
 add_test(NAME Parallel.render.1
-  COMMAND "${PVBATCH}" --force-offscreen-rendering
+  COMMAND "${PVBATCH}" ${paraview_flags}
           "${CMAKE_CURRENT_SOURCE_DIR}/TestParallel.py" render "${parallel_tmp}")
 set_tests_properties(Parallel.render.1 PROPERTIES ENVIRONMENT "${parallel_env}" LABELS "mpi;x"
   FIXTURES_SETUP parallel_render_reference FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
@@ -193,27 +201,40 @@ foreach (ranks IN ITEMS 2 3)
   foreach (case IN ITEMS voxels vdb pvti errors render pyramid)
     add_test(NAME Parallel.${case}.${ranks}
       COMMAND "${MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
-              "${PVBATCH}" --symmetric --force-offscreen-rendering
+              "${PVBATCH}" --symmetric ${paraview_flags}
               "${CMAKE_CURRENT_SOURCE_DIR}/TestParallel.py" ${case} "${parallel_tmp}")
     set_tests_properties(Parallel.${case}.${ranks} PROPERTIES ENVIRONMENT "${parallel_env}"
-      LABELS "mpi" PROCESSORS ${ranks} FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
+      LABELS "mpi" PROCESSORS ${ranks} TIMEOUT 300 FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
   endforeach ()
   set_tests_properties(Parallel.render.${ranks} PROPERTIES FIXTURES_REQUIRED parallel_render_reference
     LABELS "mpi;x")
 endforeach ()
+
+# A failed X connection in ParaView's own X display test (see paraview_flags) on one of 3 ranks:
+# the run must pass (with --disable-xdisplay-test that connection is not opened), not hang.
+add_library(ParticleAOFailXDisplayTest MODULE FailXDisplayTest.c)
+target_link_libraries(ParticleAOFailXDisplayTest PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME Parallel.xdisplay_test.3
+  COMMAND "${MPIEXEC}" --allow-run-as-root --oversubscribe -n 3
+          -x "LD_PRELOAD=$<TARGET_FILE:ParticleAOFailXDisplayTest>"
+          -x PARTICLEAO_FAIL_XDISPLAY_TEST_RANK=1
+          "${PVBATCH}" --symmetric ${paraview_flags}
+          "${CMAKE_CURRENT_SOURCE_DIR}/TestParallel.py" xdisplay_test)
+set_tests_properties(Parallel.xdisplay_test.3 PROPERTIES ENVIRONMENT "${parallel_env}"
+  LABELS "mpi;x" PROCESSORS 3 TIMEOUT 120 FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 
 # The voxelizer as a user's script runs it (issue 14): OpenDataFile, the proxy's defaults plus
 # Resolution, SaveData to .vdb and .pvti; plain pvbatch writes the one-process files (a fixture),
 # `mpiexec -n 2`/`-n 3 pvbatch --symmetric` compare theirs with them (PDB, GRO, LAMMPS dump).
 set(parallel_script_tmp "${CMAKE_CURRENT_BINARY_DIR}/parallel-script")
 add_test(NAME ParallelScript.1
-  COMMAND "${PVBATCH}" --force-offscreen-rendering
+  COMMAND "${PVBATCH}" ${paraview_flags}
           "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelScript.py" "${parallel_script_tmp}")
 set_tests_properties(ParallelScript.1 PROPERTIES FIXTURES_SETUP parallel_script_reference)
 foreach (ranks IN ITEMS 2 3)
   add_test(NAME ParallelScript.${ranks}
     COMMAND "${MPIEXEC}" --allow-run-as-root --oversubscribe -n ${ranks}
-            "${PVBATCH}" --symmetric --force-offscreen-rendering
+            "${PVBATCH}" --symmetric ${paraview_flags}
             "${CMAKE_CURRENT_SOURCE_DIR}/TestParallelScript.py" "${parallel_script_tmp}")
   set_tests_properties(ParallelScript.${ranks} PROPERTIES PROCESSORS ${ranks}
     FIXTURES_REQUIRED parallel_script_reference)
@@ -231,9 +252,9 @@ foreach (case IN ITEMS window_to_image cli)
     COMMAND /usr/bin/python3 "${CMAKE_CURRENT_SOURCE_DIR}/TestSavedImages.py" ${case})
 endforeach ()
 add_test(NAME SavedImages.screenshot
-  COMMAND "${PVPYTHON}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestSavedImages.py" screenshot)
+  COMMAND "${PVPYTHON}" ${paraview_flags} "${CMAKE_CURRENT_SOURCE_DIR}/TestSavedImages.py" screenshot)
 add_test(NAME ParaView.AOCamera.pvbatch
-  COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginAOCamera.py")
+  COMMAND "${PVBATCH}" ${paraview_flags} "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginAOCamera.py")
 set_tests_properties(SavedImages.window_to_image SavedImages.cli SavedImages.screenshot
   ParaView.AOCamera.pvbatch PROPERTIES
   ENVIRONMENT "${python_env};PARTICLEAO_REFERENCE_AO=$<TARGET_FILE:ParticleAOReferenceAO>"
@@ -250,7 +271,7 @@ particleao_python_cases(Trajectory. TestTrajectory.py
   CASES frames radii arrays_units errors sibling pieces
   LABELS reader FAIL Traceback)
 add_test(NAME ParaView.Trajectory.pvbatch
-  COMMAND "${PVBATCH}" --force-offscreen-rendering "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginTrajectory.py")
+  COMMAND "${PVBATCH}" ${paraview_flags} "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginTrajectory.py")
 set_tests_properties(ParaView.Trajectory.pvbatch PROPERTIES ENVIRONMENT "${python_env}"
   LABELS "reader;x" FAIL_REGULAR_EXPRESSION "${fail_on_vtk_messages}")
 # The command line over frames: render|voxelize FILE [TRAJECTORY] --frames a:b[:step] / --time,

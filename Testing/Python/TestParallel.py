@@ -24,6 +24,11 @@ Cases (every rank runs the script; ParaView's pipeline hands each rank its piece
   cluster far from it (the pieces in file order: the first rank a packing, the last a molecule-like
   blob): "Particle AO" with ConePyramid Automatic reads on every rank the kind the serial
   vtkParticleAOMapper reads for the whole file, by the whole scene's union fraction.
+- xdisplay_test: the pyramid case with FailXDisplayTest.c preloaded, which fails the X connection
+  of ParaView's rendering-capability test on one rank (as the sandbox's X failures do). Every rank
+  checks that the library is loaded and armed; with pvbatch's --disable-xdisplay-test the run
+  passes, without it the run hangs (that rank delivers data to rank 0 while the others
+  composite) and ctest's TIMEOUT fails it.
 A failed check or any VTK error/warning (ctest's FAIL_REGULAR_EXPRESSION) fails the test.
 """
 import math
@@ -461,10 +466,21 @@ def case_pyramid():
     del view
 
 
+def case_xdisplay_test():
+    import ctypes
+    try:
+        armed = ctypes.c_int.in_dll(ctypes.CDLL(None), "particleao_fail_xdisplay_test_rank").value
+    except ValueError:
+        armed = None
+    check(armed is not None and 0 <= armed < RANKS,
+          "FailXDisplayTest is preloaded and fails the X display test of a rank of %d (rank %s)" % (RANKS, armed))
+    case_pyramid()
+
+
 case = sys.argv[1]
 if case == "render":
     case_render(sys.argv[2])
 else:
     {"voxels": case_voxels, "vdb": case_vdb, "pvti": case_pvti, "errors": case_errors,
-     "pyramid": case_pyramid}[case]()
+     "pyramid": case_pyramid, "xdisplay_test": case_xdisplay_test}[case]()
 mpi_finish(CONTROLLER)
