@@ -255,6 +255,9 @@ add_test(NAME SavedImages.screenshot
   COMMAND "${PVPYTHON}" ${paraview_flags} "${CMAKE_CURRENT_SOURCE_DIR}/TestSavedImages.py" screenshot)
 add_test(NAME ParaView.AOCamera.pvbatch
   COMMAND "${PVBATCH}" ${paraview_flags} "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginAOCamera.py")
+# Inside a closed shell one sphere thick (issue 18): "Particle AO" from a camera inside, turned as
+# a user drags it, A at the central sphere and in the saved screenshot (TestPluginAOShell.py).
+particleao_paraview_script(ParaView.AOShell TestPluginAOShell.py LABELS "ao;x")
 set_tests_properties(SavedImages.window_to_image SavedImages.cli SavedImages.screenshot
   ParaView.AOCamera.pvbatch PROPERTIES
   ENVIRONMENT "${python_env};PARTICLEAO_REFERENCE_AO=$<TARGET_FILE:ParticleAOReferenceAO>"

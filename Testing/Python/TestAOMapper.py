@@ -15,7 +15,7 @@ import vtk
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
 import particleao
-from particleao_testing import FAILURES, AOWindow, ao_image, check, observe, spheres
+from particleao_testing import FAILURES, AOWindow, ao_image, check, closed_shell, observe, spheres
 
 DATA = os.environ.get("PARTICLEAO_DATA", os.path.join(os.path.dirname(__file__), "..", "..", "Data"))
 class View(AOWindow):
@@ -113,18 +113,6 @@ def case_open():
         worst = max(abs(t - 1.0) for t in tops)
         check(worst <= tol, f"{mode}: open plane, top points |A - 1| = {worst:.4f} <= {tol}")
     check(not v.log["errors"] and not v.log["warnings"], "no errors or warnings")
-
-
-def closed_shell(radius=6.0):
-    """A sphere of radius 1 at the centre of a closed shell of `radius`, one sphere thick: a
-    Fibonacci lattice of overlapping spheres of radius 0.8, 600 of them at radius 6 (the same
-    spacing at other radii). Returns (centres, radii)."""
-    n = int(round(600 * (radius / 6.0) ** 2))
-    i = np.arange(n) + 0.5
-    phi = np.arccos(1 - 2 * i / n)
-    theta = math.pi * (1 + 5**0.5) * i
-    shell = radius * np.column_stack([np.cos(theta) * np.sin(phi), np.sin(theta) * np.sin(phi), np.cos(phi)])
-    return np.vstack([[0, 0, 0], shell]), np.concatenate([[1.0], np.full(n, 0.8)])
 
 
 def worst_inside_shell(v, mode, checked=True, **kw):

@@ -1,4 +1,6 @@
 """Helpers shared by ParticleAO's Python tests (imported from the tests' own folder)."""
+import math
+
 import numpy as np
 import vtk
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
@@ -210,3 +212,15 @@ def spheres(centres, radii):
     r.SetName("radius")
     poly.GetPointData().AddArray(r)
     return poly
+
+
+def closed_shell(radius=6.0):
+    """A sphere of radius 1 at the centre of a closed shell of `radius`, one sphere thick: a
+    Fibonacci lattice of overlapping spheres of radius 0.8, 600 of them at radius 6 (the same
+    spacing at other radii). Returns (centres, radii)."""
+    n = int(round(600 * (radius / 6.0) ** 2))
+    i = np.arange(n) + 0.5
+    phi = np.arccos(1 - 2 * i / n)
+    theta = math.pi * (1 + 5**0.5) * i
+    shell = radius * np.column_stack([np.cos(theta) * np.sin(phi), np.sin(theta) * np.sin(phi), np.cos(phi)])
+    return np.vstack([[0, 0, 0], shell]), np.concatenate([[1.0], np.full(n, 0.8)])
