@@ -208,6 +208,7 @@ foreach (ranks IN ITEMS 2 3)
   endforeach ()
   set_tests_properties(Parallel.render.${ranks} PROPERTIES FIXTURES_REQUIRED parallel_render_reference
     LABELS "mpi;x")
+  set_tests_properties(Parallel.pyramid.${ranks} PROPERTIES LABELS "mpi;x") # it renders too
 endforeach ()
 
 # A failed X connection in ParaView's own X display test (see paraview_flags) on one of 3 ranks:
