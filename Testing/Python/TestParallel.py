@@ -474,6 +474,8 @@ def case_xdisplay_test():
         armed = None
     check(armed is not None and 0 <= armed < RANKS,
           "FailXDisplayTest is preloaded and fails the X display test of a rank of %d (rank %s)" % (RANKS, armed))
+    check("OMPI_COMM_WORLD_RANK" in os.environ,
+          "Open MPI names the rank (OMPI_COMM_WORLD_RANK), which FailXDisplayTest reads")
     case_pyramid()
 
 
