@@ -120,6 +120,8 @@ NearCoverTable MakeNearCoverTable(const std::vector<float>& rays, double tanHalf
     // wholly: only the rest need their samples.
     const double radius = std::asin(std::min(1.0, s));
     const double cosRadius = std::cos(radius);
+    const bool inside = s >= 1.0; // the half space towards w
+    const bool binary = width <= 0.0;
     const double none = radius + width >= Pi ? -2.0 : std::cos(radius + width);
     const double all = radius > width ? std::cos(radius - width) : 2.0;
     for (int v = 0; v < d; ++v)
@@ -132,8 +134,6 @@ NearCoverTable MakeNearCoverTable(const std::vector<float>& rays, double tanHalf
         for (int r = 0; r < count; ++r)
         {
           const double c = rays[3 * r] * w[0] + rays[3 * r + 1] * w[1] + rays[3 * r + 2] * w[2];
-          const bool inside = s >= 1.0; // the half space towards w
-          const bool binary = width <= 0.0;
           if (inside || binary || c > all)
           {
             const bool hit = inside ? c > 0.0 : (binary ? c > cosRadius : true);

@@ -8,8 +8,9 @@
  * atan(T) around d_k. Its disc of directions is cut into 4 quarters about d_k: quarter p spans
  * the azimuths [p, p + 1) x 90 degrees from e1 towards e2, where e1 is the x axis (the y axis
  * where |d_k,x| >= 0.6) made orthogonal to d_k and e2 = d_k x e1. Each quarter is sampled by
- * SectorSamples directions (4 rings of equal area x 4 azimuths). A sphere seen in the unit direction w at angular radius asin(s) (s = r / |centre
- * - p|) covers a quarter where at least SectorThreshold of its samples point into the sphere.
+ * SectorSamples directions (4 rings of equal area x 4 azimuths). A sphere seen in the unit
+ * direction w at angular radius asin(s) (s = r / |centre - p|) covers a quarter where at least
+ * SectorThreshold of its samples point into the sphere.
  * s >= 1 (the point inside the sphere) closes the rays of the half space towards w. T = 0:
  * binary rays (every quarter covered where angle(d_k, w) < asin(s)).
  *

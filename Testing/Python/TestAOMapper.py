@@ -148,11 +148,7 @@ def case_closed():
     default camera direction and from three turned cameras with roll."""
     v = View(spheres(*closed_shell()), size=(120, 120))  # every pixel sees the inside: rays of R = 8 radii
     v.mapper.SetAORadius(8.0)
-
-    def worst_inside(mode, **kw):
-        return worst_inside_shell(v, mode, **kw)
-
-    worst = worst_inside("RayCast", rays=256)
+    worst = worst_inside_shell(v, "RayCast", rays=256)
     check(worst == 0.0, f"RayCast: points inside the shell, largest A = {worst:.4f} (exact 0)")
     # ConeTraced with the defaults: the shell is 4.2 radii away, beyond the near field
     # (NearFieldLength 2.5), where the cones read a mean-density pyramid that dilutes a layer one
@@ -161,7 +157,7 @@ def case_closed():
     # (glsl/ParticleAOConeTracedEstimatorFS.glsl), and its rays' quarters close where the shell's
     # spheres together cover them. Measured 0.0000; without the extension 0.45, with it but each
     # ray's largest single cover (the cover table before) 0.18.
-    worst = worst_inside("ConeTraced")
+    worst = worst_inside_shell(v, "ConeTraced")
     check(worst <= CONE_CLOSED, f"ConeTraced defaults: largest A = {worst:.4f} inside the shell "
           f"(exact 0, issue 18's bar {CONE_CLOSED})")
     check(v.mapper.GetConePyramidUsed() == v.mapper.MEAN_DENSITY, "Automatic: MeanDensity (overlapping spheres)")
@@ -170,17 +166,17 @@ def case_closed():
     # opaque at coarse levels (0.29; with 32 cones 0.13: the cones' gaps between the shell's
     # spheres remain), and reading 2 levels finer with 32 cones closes it (0.006).
     v.mapper.SetNearFieldRays(0)
-    default = worst_inside("ConeTraced")
+    default = worst_inside_shell(v, "ConeTraced")
     check(default > 0.5, f"ConeTraced cones alone: A = {default:.4f} inside the shell (known dilution, > 0.5)")
     v.mapper.SetConePyramidToDirectionalOpacity()
-    directional = worst_inside("ConeTraced")
+    directional = worst_inside_shell(v, "ConeTraced")
     check(directional <= 0.4 and directional < default - 0.3,
           f"ConeTraced cones alone, DirectionalOpacity: A = {directional:.4f} inside the shell "
           f"(<= 0.4, mean density's {default:.4f} - 0.3)")
     v.mapper.SetConePyramidToMeanDensity()
     v.mapper.SetNumberOfCones(32)
     v.mapper.SetConeLevelBias(2.0)
-    worst = worst_inside("ConeTraced")
+    worst = worst_inside_shell(v, "ConeTraced")
     check(worst <= CONE_CLOSED, f"ConeTraced cones alone, 32 cones 2 levels finer: A = {worst:.4f} "
           f"(exact 0, tolerance {CONE_CLOSED})")
 
